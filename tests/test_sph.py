@@ -266,17 +266,62 @@ def _small_settings(**kw) -> SphSettings:
 
 
 def test_tank_bins_cells_and_hydrostatic_start():
-    from hyparshield.sph.tank import build_tank
+    """The tank is one lattice (GenCase's layout): no two particles closer than dp, the panel's particles
+    behind the shield in a layer at least 2hs deep, the water in front; every bin's force splits over
+    the cells with weights that add up to one, and every cell gets some."""
+    from scipy.spatial import cKDTree
+
+    from hyparshield.geometry import shield_points
+    from hyparshield.sph.neighbours import FLUID
+    from hyparshield.sph.tank import QUADS, build_tank
 
     s = _small_settings()
     t = build_tank(SMALL, 0.6, s)
     assert t.panel_layers * s.dp >= 2 * s.hs  # the backing layer is at least the kernel support
-    assert t.bins.exact_for(2) and t.n_fluid > 0
-    idx = t.bins.cell_index(2)
-    assert set(np.unique(idx)) == set(range(16))
+    pos, code = t.parts.pos, t.parts.code
+    dist, _ = cKDTree(pos).query(pos, k=2)
+    assert dist[:, 1].min() == pytest.approx(s.dp, rel=1e-9)
+    # against an independent dense sample of the shield: panel particles within the layer, water off it
+    g = np.linspace(0.0, 1.0, 121)
+    l1, l2 = (a.ravel() for a in np.meshgrid(g, g, indexing="ij"))
+    surf = np.concatenate([shield_points(SMALL, l1, l2, beta=b, side=sd, x0=s.x0) for sd, b in QUADS])
+    d_panel, _ = cKDTree(surf).query(pos[code >= 0])
+    assert d_panel.max() <= (t.panel_layers + 1) * s.dp  # the layer, and the wedge behind a seam
+    d_water, _ = cKDTree(pos[code >= 0]).query(pos[code == FLUID])
+    assert d_water.min() >= s.dp * (1 - 1e-9) and t.n_fluid > 0
+    assert t.bins.size == t.n_panel
+    for n in (1, 2):
+        idx, w = t.bins.weights(n)
+        np.testing.assert_allclose(w.sum(axis=1), 1.0)
+        assert np.all(w >= 0) and set(np.unique(idx[w > 0])) == set(range(4 * n * n))
     assert abs(t.hw_particles - 0.6) <= s.dp / 2 + 1e-9
     rho = t.parts.rho
     assert rho.min() >= 1000.0 and rho[t.parts.pos[:, 2].argmin()] > 1000.0
+
+
+def test_tank_first_step_forces_match_exact_hydrostatics(ti_cfg):
+    """At rest, the first step's panel forces summed per cell follow the exact hydrostatic cell forces
+    (METHOD §2.4) for the particles' water level. Measured on the small panel at dp = 0.05 m (8 spacings
+    per half width): totals −6.6 % (x) and −6.8 % (z), the worst of the loaded cells of 2 × 2 per
+    quadrant 18 % off (dynamic boundaries carry a little less than the hydrostatic force at coarse
+    spacings; the validation panel at dp = 0.25 m gives −2.6 %). The panel laid on the shield with the
+    fluid's mass, as before session 3, gave +56 %."""
+    from hyparshield.exact import exact_cell_forces
+    from hyparshield.sph.solver import Solver
+    from hyparshield.sph.tank import build_tank
+
+    s = _small_settings()
+    t = build_tank(SMALL, 0.6, s)
+    solver = Solver(t.parts, t.phys, t.bins.size)
+    solver.step()
+    fb = solver.panel_forces()
+    ex = exact_cell_forces(SMALL, t.hw_particles, 2, x0=s.x0).force
+    got = t.bins.to_cells(fb, 2)
+    np.testing.assert_allclose(got.sum(axis=0), ex.sum(axis=0), rtol=0.10, atol=1e-6 * np.abs(ex).max())
+    big = np.linalg.norm(ex, axis=1) > 0.2 * np.linalg.norm(ex, axis=1).max()
+    rel = np.linalg.norm(got - ex, axis=1)[big] / np.linalg.norm(ex, axis=1)[big]
+    print("first step: totals", got.sum(axis=0), "exact", ex.sum(axis=0), "per-cell error max", rel.max())
+    assert rel.max() < 0.25
 
 
 @pytest.mark.parametrize("arch", ["cpu", "cuda"])

@@ -1,13 +1,16 @@
 """Panel force bins and their mapping to shield cells (METHOD §4.2, §4.3).
 
-Every panel boundary particle belongs to one *bin*: the column of particles
-(the shield particle and the layers behind it) at one sampling point
-(λ1, λ2) of one quadrant. The solver sums mb·dv/dt over each bin; any cell
-grid n is then the sum of the bins whose sampling point falls in the cell.
-When n divides the sampling counts (M1, M2 per section), each cell holds
-exactly its own columns; otherwise a cell edge is snapped to the nearest
-column boundary (within dp/2 on the shield). The tank builder chooses
-M1, M2 as multiples of the case's ``cells``, so the main grid is exact.
+Every panel boundary particle is its own *bin*. It stands on the fluid's
+lattice behind the shield (DualSPHysics' GenCase convention), and its *foot*
+is the nearest point of the shield: quadrant q and (λ1, λ2). The solver sums
+mb·dv/dt per bin; any cell grid n is then made from the bins by splitting
+each bin's force over the cells that its share of the shield overlaps: a
+dp × dp square around the foot (in λ: dp/|∂Π/∂λ1| by dp/|∂Π/∂λ2|), clipped to
+its quadrant. Each bin's weights add up to one, so the cells keep the total
+force exactly, and a cell edge no longer counts whole lattice columns on one
+side or the other (which made cells a few dp across lumpy by ±1 column).
+The cells are never narrower than dp (the tank checks it), so a bin meets
+at most 2 × 2 cells.
 """
 
 from __future__ import annotations
@@ -21,55 +24,70 @@ from ..cells import CellForces, cell_grid
 from ..geometry import Panel
 
 
+def _split(lam: np.ndarray, half: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray]:
+    """The (≤ 2) cells of n along one λ that [lam − half, lam + half] ∩ [0, 1] meets, and their weights."""
+    a = np.clip(lam - half, 0.0, 1.0)
+    b = np.clip(lam + half, 0.0, 1.0)
+    i0 = np.minimum((a * n).astype(int), n - 1)
+    i1 = np.minimum(i0 + 1, n - 1)
+    edge = np.minimum((i0 + 1) / n, b)
+    span = np.maximum(b - a, 1e-300)
+    w0 = np.where(b > a, (edge - a) / span, 1.0)
+    return np.stack([i0, i1], axis=1), np.stack([w0, 1.0 - w0], axis=1)
+
+
 @dataclass(frozen=True)
 class BinMap:
-    """Sampling points of the panel bins: quadrant q, λ1 and λ2 midpoints, per-quadrant counts."""
+    """The panel bins: each one's quadrant q, foot (λ1, λ2) and share of the shield (half-widths in λ)."""
 
     quadrant: np.ndarray  # (B,) int
-    lam1: np.ndarray  # (B,) sampling λ1
-    lam2: np.ndarray  # (B,) sampling λ2
-    m1: int  # columns along λ1 per quadrant
-    m2: tuple[int, int]  # columns along λ2 for β = 1, 2
+    lam1: np.ndarray  # (B,) λ1 of the foot
+    lam2: np.ndarray  # (B,) λ2 of the foot
+    half1: np.ndarray  # (B,) half the share's width along λ1 (dp / 2 / |∂Π/∂λ1|)
+    half2: np.ndarray  # (B,) half the share's width along λ2
 
     @property
     def size(self) -> int:
         """Number of bins."""
         return int(self.quadrant.size)
 
-    def cell_index(self, n: int) -> np.ndarray:
-        """Cell id (as in :mod:`hyparshield.cells`) of each bin for n × n cells per quadrant."""
-        i1 = np.minimum((self.lam1 * n).astype(int), n - 1)
-        i2 = np.minimum((self.lam2 * n).astype(int), n - 1)
-        return (self.quadrant * n + i1) * n + i2
+    def weights(self, n: int) -> tuple[np.ndarray, np.ndarray]:
+        """(cell ids (B, 4), weights (B, 4)) of each bin for n × n cells per quadrant; rows sum to 1."""
+        i1, w1 = _split(self.lam1, self.half1, n)
+        i2, w2 = _split(self.lam2, self.half2, n)
+        q = self.quadrant[:, None, None]
+        idx = (q * n + i1[:, :, None]) * n + i2[:, None, :]
+        return idx.reshape(-1, 4), (w1[:, :, None] * w2[:, None, :]).reshape(-1, 4)
 
-    def exact_for(self, n: int) -> bool:
-        """True when n divides every sampling count (cells then hold whole columns only)."""
-        return self.m1 % n == 0 and all(m % n == 0 for m in self.m2)
+    def matrix(self, n: int) -> Any:
+        """The (4n², B) sparse matrix that sums bin forces into the cells of n."""
+        from scipy.sparse import csr_matrix
+
+        idx, w = self.weights(n)
+        cols = np.repeat(np.arange(self.size), 4)
+        return csr_matrix((w.ravel(), (idx.ravel(), cols)), shape=(4 * n * n, self.size))
 
     def to_cells(self, bin_force: np.ndarray, n: int) -> np.ndarray:
         """Sum bin forces (B, 3) N into the 4n² cells, (4n², 3) N."""
-        out = np.zeros((4 * n * n, 3))
-        np.add.at(out, self.cell_index(n), np.asarray(bin_force, float))
-        return out
+        return np.asarray(self.matrix(n) @ np.asarray(bin_force, float))
 
 
 def cell_forces(binmap: BinMap, bin_force: np.ndarray, panel: Panel, n: int, x0: Any,
                 settings: dict[str, Any]) -> CellForces:
     """CellForces (model "sph") for n × n cells per quadrant from averaged bin forces (N).
 
-    Each cell's centre of pressure (``lam_point``) is the |f|-weighted mean of its bins' (λ1, λ2).
+    Each cell's centre of pressure (``lam_point``) is the |f|-weighted mean of its bins' feet (λ1, λ2).
     """
     grid = cell_grid(panel, n, x0)
-    extra = {} if binmap.exact_for(n) else {"cell_edges_snapped_to_columns": True}
-    idx, ncell = binmap.cell_index(n), 4 * n * n
+    mat = binmap.matrix(n)
     w = np.linalg.norm(np.asarray(bin_force, float), axis=1)
-    tot = np.bincount(idx, w, ncell)
+    tot = mat @ w
     centre = np.stack([grid.lam1.mean(axis=1), grid.lam2.mean(axis=1)], axis=1)
     with np.errstate(invalid="ignore", divide="ignore"):
-        lp = np.stack([np.bincount(idx, w * binmap.lam1, ncell), np.bincount(idx, w * binmap.lam2, ncell)], 1)
+        lp = np.stack([mat @ (w * binmap.lam1), mat @ (w * binmap.lam2)], 1)
         lp = lp / tot[:, None]
     lp = np.where((tot > 0)[:, None], lp, centre)
     lp = np.clip(lp, np.stack([grid.lam1[:, 0], grid.lam2[:, 0]], 1), np.stack([grid.lam1[:, 1], grid.lam2[:, 1]], 1))
     return CellForces(grid, binmap.to_cells(bin_force, n), "sph", panel.to_dict(),
-                      tuple(float(v) for v in np.asarray(x0, float)), {**settings, **extra, "cells": n},
+                      tuple(float(v) for v in np.asarray(x0, float)), {**settings, "cells": n},
                       lam_point=lp)

@@ -192,13 +192,11 @@ def run_tank(panel: Panel, hw: float, settings: SphSettings | None = None, rho0:
     out = Path(out) if out is not None else None
     solver = Solver(tank.parts, tank.phys, tank.bins.size)
     n_main = s.cells
-    cell_idx = tank.bins.cell_index(n_main)
+    cell_mat = tank.bins.matrix(n_main)
     ncell = 4 * n_main * n_main
 
     def to_cells(fb: np.ndarray) -> np.ndarray:
-        c = np.zeros((ncell, 3))
-        np.add.at(c, cell_idx, fb)
-        return c
+        return np.asarray(cell_mat @ fb)
 
     acc = _Accum(tank.bins.size, ncell, s)
     meta = _meta(s, tank.parts.n, panel, hw)
@@ -312,8 +310,8 @@ def write_outputs(out: str | Path, r: SphResult) -> None:
     lines = ["t,kinetic_energy,max_speed"] + [",".join(repr(float(v)) for v in row) for row in r.flow]
     write_text_atomic(out / "fluid_timeseries.csv", "\n".join(lines) + "\n")
     with atomic_path(out / "panel_bins.npz") as tmp, open(tmp, "wb") as fh:
-        np.savez(fh, quadrant=r.bins.quadrant, lam1=r.bins.lam1, lam2=r.bins.lam2, m1=r.bins.m1,
-                 m2=np.array(r.bins.m2), force=r.bin_force)
+        np.savez(fh, quadrant=r.bins.quadrant, lam1=r.bins.lam1, lam2=r.bins.lam2, half1=r.bins.half1,
+                 half2=r.bins.half2, force=r.bin_force)
     write_text_atomic(out / "summary.json", json.dumps(r.summary, indent=1))
 
 
@@ -325,7 +323,7 @@ def cell_forces_from_run(out: str | Path, panel: Panel, n: int) -> CellForces:
     base = load_cell_forces(out / "cell_forces.csv")
     base.check_panel(panel)
     with np.load(out / "panel_bins.npz") as z:
-        bins = BinMap(z["quadrant"], z["lam1"], z["lam2"], int(z["m1"]), tuple(int(v) for v in z["m2"]))
+        bins = BinMap(z["quadrant"], z["lam1"], z["lam2"], z["half1"], z["half2"])
         force = z["force"]
     return cell_forces(bins, force, panel, n, base.x0, {k: v for k, v in base.settings.items() if k != "cells"})
 

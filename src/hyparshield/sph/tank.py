@@ -3,23 +3,31 @@
 The tank is the box [0, Lx] × [−W/2, W/2] × [0, Lz] (inner faces, m); walls and
 floor are three layers of boundary particles beyond those faces (DualSPHysics'
 convention: boundary particles sit dp/2 outside the face and the fluid
-lattice starts dp/2 inside it, so the faces lie half-way). The panel's
-boundary particles lie on the shield (P23, offset x0) on a λ grid of about dp
-spacing, with layers every dp along the shield normal behind it, at least
-2hs thick, so no fluid passes. Water fills the lattice points in front of the
-shield (at least dp/2 from it, which makes the mean gap dp, as at the walls)
-up to the still-water level. Fluid and boundary start from hydrostatic
-density and pressure.
+lattice starts dp/2 inside it, so the faces lie half-way). Every particle,
+fluid, wall or panel, stands on that one lattice of spacing dp, as
+DualSPHysics' GenCase lays a case out: the panel's boundary particles are the
+lattice points on and behind the shield (P23, offset x0), to a depth of at
+least 2hs along its normal, so no fluid passes; the water is the lattice
+points in front of it up to the still-water level. No two particles start
+closer than dp. Fluid and boundary start from hydrostatic density and
+pressure.
+
+(Until session 3 the panel's particles lay on the shield itself, on a λ grid
+aligned with the cells and so denser than dp, each with the fluid's mass: the
+validation panel at dp = 0.25 m, 7 cells, then weighed 1.56 times the water it
+replaced, the first step put 56 % too much force on it, and the tank was never
+at rest; at coarse spacings it went unstable after some seconds.)
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
-from ..geometry import Panel, shield_area_vector, shield_points
+from ..geometry import Panel, bilinear_patch, shield_area_vector, shield_points
 from .forces import BinMap
 from .neighbours import FLUID, WALL
 from .settings import SphSettings
@@ -41,7 +49,7 @@ class Tank:
     n_fluid: int
     n_wall: int
     n_panel: int
-    panel_layers: int
+    panel_layers: int  # lattice spacings behind the shield that the panel's particles fill
 
 
 def lattice(lo: tuple[float, float, float], counts: tuple[int, int, int], dp: float) -> np.ndarray:
@@ -51,19 +59,37 @@ def lattice(lo: tuple[float, float, float], counts: tuple[int, int, int], dp: fl
     return np.stack([a.ravel() for a in g], axis=1)
 
 
+def width_lattice(w: float, dp: float, y0: float = 0.0) -> tuple[float, int]:
+    """The y lattice across a width w (m) from y0: (first point's lower edge (m), number of points).
+
+    floor(w/dp) points centred in [y0, y0 + w], so the side walls can stand at the exact faces when
+    dp does not divide w (the points then keep a gap of (w − n·dp)/2 < dp/2 more from each wall).
+    """
+    n = max(1, math.floor(w / dp + 1e-9))
+    return y0 + 0.5 * (w - n * dp), n
+
+
 def box_walls(size: tuple[float, float, float], dp: float, layers: int = WALL_LAYERS, lid: bool = False,
               y0: float = 0.0) -> np.ndarray:
     """Boundary particles of a box [0, Lx] × [y0, y0 + Ly] × [0, Lz] (open top unless ``lid``), (N, 3) m.
 
-    The inner faces fall half-way between the outer fluid lattice and the first wall layer.
+    The inner faces fall half-way between the outer fluid lattice and the first wall layer. The side
+    walls (y) stand at exactly y0 and y0 + Ly, with the lattice of :func:`width_lattice` between them;
+    in x and z the box is round(L/dp) spacings long (an open box's walls end ``layers`` spacings lower).
     """
-    n = [max(1, round(s / dp)) for s in size]
-    lo = (-layers * dp, y0 - layers * dp, -layers * dp)
-    pts = lattice(lo, (n[0] + 2 * layers, n[1] + 2 * layers, n[2] + layers * (2 if lid else 0)), dp)
-    inside = ((pts[:, 0] > 0) & (pts[:, 0] < n[0] * dp) & (pts[:, 1] > y0) & (pts[:, 1] < y0 + n[1] * dp)
+    nx, nz = (max(1, round(s / dp)) for s in (size[0], size[2]))
+    ylo, ny = width_lattice(size[1], dp, y0)
+    wl = (np.arange(layers) + 0.5) * dp
+    ax = [np.concatenate([-wl[::-1], (np.arange(nx) + 0.5) * dp, nx * dp + wl]),
+          np.concatenate([y0 - wl[::-1], ylo + (np.arange(ny) + 0.5) * dp, y0 + size[1] + wl]),
+          np.concatenate([-wl[::-1], (np.arange(nz) + 0.5) * dp, nz * dp + wl]) if lid
+          else np.concatenate([-wl[::-1], (np.arange(nz - layers) + 0.5) * dp])]  # open: walls end `layers` below
+    g = np.meshgrid(*ax, indexing="ij")
+    pts = np.stack([a.ravel() for a in g], axis=1)
+    inside = ((pts[:, 0] > 0) & (pts[:, 0] < nx * dp) & (pts[:, 1] > y0) & (pts[:, 1] < y0 + size[1])
               & (pts[:, 2] > 0))
     if lid:
-        inside &= pts[:, 2] < n[2] * dp
+        inside &= pts[:, 2] < nz * dp
     return pts[~inside]
 
 
@@ -82,6 +108,12 @@ def physics_from(settings: SphSettings, rho0: float, g: float, hswl: float) -> P
 
 
 # ---- the validation tank ---------------------------------------------------------
+def shield_corners(panel: Panel, x0: Any) -> np.ndarray:
+    """The corners of the four shield quadrants (16, 3) m."""
+    return np.concatenate([shield_points(panel, np.array([0.0, 1.0, 0.0, 1.0]), np.array([0.0, 0.0, 1.0, 1.0]),
+                                         beta=b, side=sd, x0=x0) for sd, b in QUADS])
+
+
 def check_tank(panel: Panel, hw: float, s: SphSettings) -> tuple[float, float, float]:
     """Validate the tank for ``panel`` and water height ``hw`` (m); return the box (Lx, W, Lz) in m."""
     lx, w, lz = s.box
@@ -109,8 +141,7 @@ def check_tank(panel: Panel, hw: float, s: SphSettings) -> tuple[float, float, f
     if dp > resolve:
         raise ValueError(f"[sph] dp = {dp:g} m cannot resolve the panel and water (needs ≥ 4 particles "
                          f"across min(c, b1, b2, hw)): use dp ≤ {resolve:.4g} m")
-    corners = np.concatenate([shield_points(panel, np.array([0.0, 1.0, 0.0, 1.0]), np.array([0.0, 0.0, 1.0, 1.0]),
-                                            beta=b, side=sd, x0=s.x0) for sd, b in QUADS])
+    corners = shield_corners(panel, s.x0)
     back = 2.0 * s.hs + dp
     if corners[:, 0].min() < dp or corners[:, 0].max() + back > lx or corners[:, 2].max() > lz:
         raise ValueError(
@@ -121,64 +152,83 @@ def check_tank(panel: Panel, hw: float, s: SphSettings) -> tuple[float, float, f
     return lx, w, lz
 
 
-def _panel_particles(panel: Panel, s: SphSettings) -> tuple[np.ndarray, np.ndarray, BinMap, int]:
-    """Panel boundary particles (N, 3), their bin ids, the bin map and the number of layers."""
-    dp, n = s.dp, s.cells
-    m1 = n * math.ceil(panel.c / (n * dp))
-    a = panel.angles(0.0)
-    m2 = (n * math.ceil(float(a.k1) / (n * dp)), n * math.ceil(float(a.k2) / (n * dp)))
-    layers = math.ceil(2.0 * s.hs / dp) + 1
-    pts, ids, bq, bl1, bl2 = [], [], [], [], []
-    start = 0
+def _shield_samples(panel: Panel, s: SphSettings, spacing: float) -> dict[str, np.ndarray]:
+    """Points on the shield about ``spacing`` (m) apart: positions, unit normals (into the panel),
+    quadrant, (λ1, λ2) and whether the point lies on an outer edge of the shield (not a seam)."""
+    out: dict[str, list[np.ndarray]] = {k: [] for k in ("pos", "nrm", "q", "l1", "l2", "outer")}
     for q, (side, beta) in enumerate(QUADS):
-        mm2 = m2[beta - 1]
-        l1, l2 = np.meshgrid((np.arange(m1) + 0.5) / m1, (np.arange(mm2) + 0.5) / mm2, indexing="ij")
-        l1, l2 = l1.ravel(), l2.ravel()
-        p = shield_points(panel, l1, l2, beta=beta, side=side, x0=s.x0)
-        nrm = shield_area_vector(panel, l1, l2, beta=beta, side=side)
-        nrm /= np.linalg.norm(nrm, axis=1, keepdims=True)
-        bid = start + np.arange(l1.size)
-        for k in range(layers):
-            pts.append(p + k * dp * nrm)
-            ids.append(bid)
-        bq.append(np.full(l1.size, q))
-        bl1.append(l1)
-        bl2.append(l2)
-        start += l1.size
-    pos, code = np.concatenate(pts), np.concatenate(ids)
-    keep = pos[:, 2] > 0.0  # the floor takes over below its face
-    bins = BinMap(np.concatenate(bq), np.concatenate(bl1), np.concatenate(bl2), m1, m2)
-    return pos[keep], code[keep].astype(np.int32), bins, layers
-
-
-def _shield_samples(panel: Panel, s: SphSettings, spacing: float) -> tuple[np.ndarray, np.ndarray]:
-    """Points on the shield about ``spacing`` (m) apart and their unit normals (into the panel)."""
-    m = max(4, math.ceil(max(panel.c, panel.b1, panel.b2, 1e-9) / spacing))
-    l1, l2 = (a.ravel() for a in np.meshgrid((np.arange(m) + 0.5) / m, (np.arange(m) + 0.5) / m, indexing="ij"))
-    surf, nrm = [], []
-    for side, beta in QUADS:
-        surf.append(shield_points(panel, l1, l2, beta=beta, side=side, x0=s.x0))
+        lens = (panel.c, float(panel.angles(0.0).k1 if beta == 1 else panel.angles(0.0).k2))
+        m1, m2 = (max(4, math.ceil(v / spacing)) for v in lens)
+        l1, l2 = (a.ravel() for a in np.meshgrid((np.arange(m1) + 0.5) / m1, (np.arange(m2) + 0.5) / m2,
+                                                 indexing="ij"))
         v = shield_area_vector(panel, l1, l2, beta=beta, side=side)
-        nrm.append(v / np.linalg.norm(v, axis=1, keepdims=True))
-    return np.concatenate(surf), np.concatenate(nrm)
+        out["pos"].append(shield_points(panel, l1, l2, beta=beta, side=side, x0=s.x0))
+        out["nrm"].append(v / np.linalg.norm(v, axis=1, keepdims=True))
+        out["q"].append(np.full(l1.size, q))
+        out["l1"].append(l1)
+        out["l2"].append(l2)
+        # outer edges: λ1 = 1 (the side walls), the base (β = 1, λ2 = 0) and the top (β = 2, λ2 = 1)
+        far2 = (l2 < 1.0 / m2) if beta == 1 else (l2 > 1.0 - 1.0 / m2)
+        out["outer"].append((l1 > 1.0 - 1.0 / m1) | far2)
+    return {k: np.concatenate(v) for k, v in out.items()}
+
+
+@dataclass(frozen=True)
+class _Foot:
+    """Nearest shield sample of each point: its index into the samples and the signed normal distance (m,
+    negative on the water side) and the distance along the shield (m)."""
+
+    idx: np.ndarray
+    d: np.ndarray
+    tang: np.ndarray
+
+
+def _nearest(samples: dict[str, np.ndarray], pts: np.ndarray) -> _Foot:
+    from scipy.spatial import cKDTree
+
+    _, idx = cKDTree(samples["pos"]).query(pts)
+    off = pts - samples["pos"][idx]
+    nrm = samples["nrm"][idx]
+    d = np.einsum("ij,ij->i", off, nrm)
+    return _Foot(idx, d, np.linalg.norm(off - d[:, None] * nrm, axis=1))
+
+
+def _shield_foot(panel: Panel, s: SphSettings, pts: np.ndarray) -> tuple[dict[str, np.ndarray], _Foot]:
+    """Signed distance of points from the shield and their feet on it.
+
+    A coarse sample (4 dp apart) gives the side of far points in front; points within 3 dp of the
+    shield, or behind it, are measured again against a sample dp/6 apart, whose index the result
+    holds (0 for the far points in front, which are water whatever their foot).
+    """
+    coarse = _shield_samples(panel, s, max(4.0 * s.dp, 0.2))
+    fine = _shield_samples(panel, s, s.dp / 6.0)
+    f0 = _nearest(coarse, pts)
+    near = f0.d > -3.0 * s.dp
+    f1 = _nearest(fine, pts[near])
+    idx = np.zeros(len(pts), dtype=np.int64)
+    d, tang = f0.d.copy(), f0.tang.copy()
+    idx[near], d[near], tang[near] = f1.idx, f1.d, f1.tang
+    return fine, _Foot(idx, d, tang)
 
 
 def _shield_distance(panel: Panel, s: SphSettings, pts: np.ndarray) -> np.ndarray:
-    """Signed distance (m) of points from the shield, negative on the water side.
+    """Signed distance (m) of points from the shield, negative on the water side."""
+    return _shield_foot(panel, s, pts)[1].d
 
-    A coarse sample gives the side of far points; points within 3 dp are
-    measured again against a sample dp/4 apart.
-    """
-    from scipy.spatial import cKDTree
 
-    surf, nrm = _shield_samples(panel, s, max(4.0 * s.dp, 0.2))
-    _, idx = cKDTree(surf).query(pts)
-    d = np.einsum("ij,ij->i", pts - surf[idx], nrm[idx])
-    near = np.abs(d) < 3.0 * s.dp
-    surf, nrm = _shield_samples(panel, s, s.dp / 4.0)
-    _, idx = cKDTree(surf).query(pts[near])
-    d[near] = np.einsum("ij,ij->i", pts[near] - surf[idx], nrm[idx])
-    return d
+def _panel_bins(panel: Panel, s: SphSettings, samples: dict[str, np.ndarray], idx: np.ndarray) -> BinMap:
+    """One bin per panel particle from its foot (sample index): quadrant, λ and its dp × dp share in λ."""
+    q, l1, l2 = samples["q"][idx], samples["l1"][idx], samples["l2"][idx]
+    h1, h2 = np.empty(idx.size), np.empty(idx.size)
+    for k, (side, beta) in enumerate(QUADS):
+        m = q == k
+        if np.any(m):
+            pa = bilinear_patch(panel, beta, side, "shield")
+            t1 = pa.a + l2[m][:, None] * pa.d  # ∂Π/∂λ1
+            t2 = pa.b + l1[m][:, None] * pa.d  # ∂Π/∂λ2
+            h1[m] = 0.5 * s.dp / np.linalg.norm(t1, axis=-1)
+            h2[m] = 0.5 * s.dp / np.linalg.norm(t2, axis=-1)
+    return BinMap(q.astype(np.int64), l1, l2, h1, h2)
 
 
 def build_tank(panel: Panel, hw: float, s: SphSettings, rho0: float = 1000.0, g: float = 9.81) -> Tank:
@@ -188,12 +238,21 @@ def build_tank(panel: Panel, hw: float, s: SphSettings, rho0: float = 1000.0, g:
     zb = s.x0[2] + panel.tpe * math.cos(panel.theta_star)
     nz = max(1, round((zb + hw) / dp))
     z_surface = nz * dp
-    ppos, pcode, bins, layers = _panel_particles(panel, s)
-    # fluid: lattice points in front of the shield, at least dp/2 from it
+    layers = math.ceil(2.0 * s.hs / dp) + 1
+    thick = layers * dp
+    # the lattice over the water and the panel; each point is water (in front of the shield), panel
+    # (behind it, within `thick` along its normal, not beyond an outer edge) or nothing
+    shield_x = shield_corners(panel, s.x0)[:, 0].max()
+    ylo, ny = width_lattice(w, dp, -w / 2)
+    nzt = max(nz, math.ceil(min(lz, panel.h_star + thick) / dp))
+    pts = lattice((0.0, ylo, 0.0), (min(round(lx / dp), math.ceil((shield_x + thick) / dp)), ny, nzt), dp)
+    samples, foot = _shield_foot(panel, s, pts)
+    behind = (foot.d >= 0.0) & (foot.d < thick) & ((foot.tang < 0.5 * dp) | ~samples["outer"][foot.idx])
+    ppos = pts[behind]
+    bins = _panel_bins(panel, s, samples, foot.idx[behind])
+    pcode = np.arange(len(ppos), dtype=np.int32)
+    fl = pts[(foot.d < 0.0) & (pts[:, 2] < z_surface)]
     x_max = float(ppos[:, 0].max())
-    nx = min(round(lx / dp), math.ceil(x_max / dp))
-    fl = lattice((0.0, -w / 2, 0.0), (nx, round(w / dp), nz), dp)
-    fl = fl[_shield_distance(panel, s, fl) <= -0.5 * dp]
     walls = box_walls((lx, w, lz), dp, WALL_LAYERS, y0=-w / 2)
     walls = walls[(walls[:, 0] <= x_max + 2.0 * s.hs) & (walls[:, 2] <= lz)]
     phys = physics_from(s, rho0, g, z_surface)
