@@ -299,6 +299,25 @@ def test_tank_bins_cells_and_hydrostatic_start():
     assert rho.min() >= 1000.0 and rho[t.parts.pos[:, 2].argmin()] > 1000.0
 
 
+def test_tank_side_walls_stand_at_the_panel_edges_whatever_dp():
+    """dp = 0.06 m does not divide the 0.8 m width: the side walls still stand at y = ±c (their first
+    layer dp/2 beyond), the water lattice is centred between them, and no gap opens beside the panel.
+    (Before, the lattice ran round(W/dp)·dp = 0.84 m and left the panel 4 cm short of one wall.)"""
+    from hyparshield.sph.neighbours import FLUID, WALL
+    from hyparshield.sph.tank import build_tank
+
+    s = _small_settings(dp=0.06)
+    t = build_tank(SMALL, 0.6, s)
+    pos, code = t.parts.pos, t.parts.code
+    y_wall = np.abs(pos[code == WALL, 1])
+    inner = y_wall[y_wall > SMALL.c - 1e-9]
+    assert inner.min() == pytest.approx(SMALL.c + s.dp / 2)
+    yf = pos[code == FLUID, 1]
+    assert yf.min() == pytest.approx(-yf.max()) and yf.max() < SMALL.c - s.dp / 2 + 1e-9
+    yp = pos[code >= 0, 1]
+    assert yp.max() > SMALL.c - s.dp  # the panel's particles reach the wall's first layer within dp
+
+
 def test_tank_first_step_forces_match_exact_hydrostatics(ti_cfg):
     """At rest, the first step's panel forces summed per cell follow the exact hydrostatic cell forces
     (METHOD §2.4) for the particles' water level. Measured on the small panel at dp = 0.05 m (8 spacings
