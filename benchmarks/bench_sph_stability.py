@@ -5,6 +5,8 @@
     .venv/bin/python benchmarks/bench_sph_stability.py switch [--dp 0.25] [--cells 7] [--t-switch 6]
         [--span 2.5] [--fastest 0]               # one state at t-switch continued with each pass
     .venv/bin/python benchmarks/bench_sph_stability.py profile [--dp 0.02] [--steps 20]   # ms per kernel
+    .venv/bin/python benchmarks/bench_sph_stability.py acoustic [--verlet-steps 10,40,400] [--delta 0]
+        [--alpha 0.01] [--t-end 4] [--precision f32]   # sound noise in a closed box: damped or grown?
 
 ``longrun`` is the validation tank (METHOD §2.5 panel, hw = 7.4 m, settling start of 1 s) run with the
 chosen interaction pass. ``switch`` builds the tank that ``validate --dp 0.25`` runs (the panel binned
@@ -13,6 +15,12 @@ continues that same state for ``span`` seconds with each pass, printing the flui
 largest speed every 0.25 s (with ``--fastest K``: the K fastest fluid particles every 0.025 s of the
 pair-once continuation, with their distance from the shield). CPU runs are deterministic, so these
 reproduce the recorded figures on the same code.
+
+``acoustic`` isolates the time integrator: a closed box of water, 2 m a side at dp = 0.25 m, full (a lid,
+no free surface), no gravity, c0 of the validation tank (coefsound 20, hswl 7.5 m), random velocities of
+0.01 m/s at the start. With nothing to feed it the sound should only decay; the fluid's kinetic energy
+every t-end/10 shows whether the Verlet scheme's Euler step every ``verlet_steps`` steps (forward Euler
+amplifies an oscillation of frequency ω by 1 + ω²dt² in energy) outruns the artificial viscosity.
 """
 
 from __future__ import annotations
@@ -148,6 +156,39 @@ def cmd_profile(a) -> None:
                       "particle_steps_per_s": parts.n / total}))
 
 
+def cmd_acoustic(a) -> None:
+    from dataclasses import replace
+
+    from hyparshield.sph import _ti
+    from hyparshield.sph.neighbours import FLUID, WALL
+    from hyparshield.sph.settings import SphSettings
+    from hyparshield.sph.tank import box_walls, lattice, physics_from
+
+    _ti.ensure_init("cpu", a.precision)
+    from hyparshield.sph.solver import ParticleSet, Solver
+
+    dp, side = 0.25, 2.0
+    n = round(side / dp)
+    fl = lattice((0.0, 0.0, 0.0), (n, n, n), dp)
+    walls = box_walls((side, side, side), dp, lid=True)
+    pos = np.concatenate([fl, walls])
+    vel = np.zeros_like(pos)
+    vel[: len(fl)] = np.random.default_rng(1).normal(0.0, 0.01, (len(fl), 3))
+    code = np.concatenate([np.full(len(fl), FLUID), np.full(len(walls), WALL)]).astype(np.int32)
+    parts = ParticleSet(pos, vel, np.full(len(pos), 1000.0), code, pos.min(0) - 2 * dp, pos.max(0) + 2 * dp)
+    for vs in (int(v) for v in a.verlet_steps.split(",")):
+        s = SphSettings(dp=dp, verlet_steps=vs, delta=a.delta, alpha=a.alpha)
+        sol = Solver(parts, replace(physics_from(s, 1000.0, 9.81, 7.5), gravity=(0.0, 0.0, 0.0)))
+        nxt, out = 0.0, []
+        while sol.t < a.t_end:
+            sol.step()
+            if sol.t >= nxt:
+                out.append((sol.t, sol.flow()[0]))
+                nxt += a.t_end / 10
+        print(f"verlet_steps {vs:4d} delta {a.delta:g} alpha {a.alpha:g} ({sol.nstep} steps): fluid KE (J) "
+              + " ".join(f"{t:.1f}s {k:.3g}" for t, k in out), flush=True)
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = ap.add_subparsers(dest="cmd", required=True)
@@ -167,9 +208,15 @@ def main() -> None:
     p = sub.add_parser("profile")
     p.add_argument("--dp", type=float, default=0.02)
     p.add_argument("--steps", type=int, default=20)
+    p = sub.add_parser("acoustic")
+    p.add_argument("--verlet-steps", default="10,40,400")
+    p.add_argument("--delta", type=float, default=0.0)
+    p.add_argument("--alpha", type=float, default=0.01)
+    p.add_argument("--t-end", type=float, default=4.0)
+    p.add_argument("--precision", choices=("f32", "f64"), default="f32")
     a = ap.parse_args()
     print("machine:", machine(), flush=True)
-    {"longrun": cmd_longrun, "switch": cmd_switch, "profile": cmd_profile}[a.cmd](a)
+    {"longrun": cmd_longrun, "switch": cmd_switch, "profile": cmd_profile, "acoustic": cmd_acoustic}[a.cmd](a)
 
 
 if __name__ == "__main__":
