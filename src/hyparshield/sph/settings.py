@@ -6,6 +6,11 @@ CFL = 0.2, Monaghan viscosity α = 0.01 (×fvb for fluid–boundary pairs),
 δΦ = 0 (delta-SPH off), Verlet with a full Euler step every 40 steps,
 t_end = 15 s averaged over the last 7.5 s, the tank 6 × 8 × 10 m with the
 panel at x0 = (0.5, 0, 0). Nothing here imports Taichi.
+
+With δΦ = 0 and α = 0.01 the Euler step every 40 steps feeds sound noise about
+as fast as the viscosity removes it (benchmarks/bench_sph_stability.py
+acoustic); a still tank then grows spurious motion after ~12 s at dp = 0.25 m.
+For long runs set delta = 0.1, or end the run with ``until_converged``.
 """
 
 from __future__ import annotations
