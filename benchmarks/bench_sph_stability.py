@@ -1,12 +1,14 @@
 """SPH long-run stability and the step's profile: the runs behind RESULTS.md "SPH — session 2".
 
     .venv/bin/python benchmarks/bench_sph_stability.py longrun [--dp 0.3] [--t-end 10] [--cells 6]
-        [--pairs once|both] [--delta 0] [--settle 1]   # validation tank, 1 s means of the forces and the flow
+        [--pairs once|both] [--delta 0] [--settle 1] [--verlet-steps 40]   # validation tank, 1 s means
     .venv/bin/python benchmarks/bench_sph_stability.py switch [--dp 0.25] [--cells 7] [--t-switch 6]
         [--span 2.5] [--fastest 0]               # one state at t-switch continued with each pass
     .venv/bin/python benchmarks/bench_sph_stability.py profile [--dp 0.02] [--steps 20]   # ms per kernel
     .venv/bin/python benchmarks/bench_sph_stability.py acoustic [--verlet-steps 10,40,400] [--delta 0]
         [--alpha 0.01] [--t-end 4] [--precision f32]   # sound noise in a closed box: damped or grown?
+    .venv/bin/python benchmarks/bench_sph_stability.py still [--verlet-steps 10,40,200] [--delta 0]
+        [--t-end 4]                              # water at rest in an open box under gravity
 
 ``longrun`` is the validation tank (METHOD §2.5 panel, hw = 7.4 m, settling start of 1 s) run with the
 chosen interaction pass. ``switch`` builds the tank that ``validate --dp 0.25`` runs (the panel binned
@@ -21,6 +23,9 @@ no free surface), no gravity, c0 of the validation tank (coefsound 20, hswl 7.5 
 0.01 m/s at the start. With nothing to feed it the sound should only decay; the fluid's kinetic energy
 every t-end/10 shows whether the Verlet scheme's Euler step every ``verlet_steps`` steps (forward Euler
 amplifies an oscillation of frequency ω by 1 + ω²dt² in energy) outruns the artificial viscosity.
+``still`` is water at rest, 3 m deep in an open box 2 m × 2 m (dp = 0.25 m, hydrostatic start, gravity):
+the same question with a free surface and δ-SPH, whose diffusion the leapfrog (2dt) step cannot integrate
+stably on its own.
 """
 
 from __future__ import annotations
@@ -59,7 +64,7 @@ def cmd_longrun(a) -> None:
 
     _use_pass(a.pairs == "once")
     s = SphSettings(dp=a.dp, t_end=a.t_end, window=a.t_end / 2, settle_time=a.settle, cells=a.cells, delta=a.delta,
-                    arch="cpu", series_every=min(0.1, a.t_end / 10))
+                    verlet_steps=a.verlet_steps, arch="cpu", series_every=min(0.1, a.t_end / 10))
     r = run_tank(Panel(**PANEL), HW, s, quiet=True)
     ser = r.series
     step = min(1.0, r.summary["physical_time"] / 5)  # 1 s means (finer for a short run)
@@ -189,6 +194,29 @@ def cmd_acoustic(a) -> None:
               + " ".join(f"{t:.1f}s {k:.3g}" for t, k in out), flush=True)
 
 
+def cmd_still(a) -> None:
+    from hyparshield.sph import _ti
+    from hyparshield.sph.settings import SphSettings
+    from hyparshield.sph.tank import physics_from, water_box
+
+    _ti.ensure_init("cpu", "f32")
+    from hyparshield.sph.solver import Solver
+
+    dp, side, depth = 0.25, 2.0, 3.0
+    for vs in (int(v) for v in a.verlet_steps.split(",")):
+        s = SphSettings(dp=dp, verlet_steps=vs, delta=a.delta)
+        parts = water_box((side, side, depth + 1.0), (side, side, depth), s)
+        sol = Solver(parts, physics_from(s, 1000.0, 9.81, round(depth / dp) * dp))
+        nxt, out = 0.0, []
+        while sol.t < a.t_end:
+            sol.step()
+            if sol.t >= nxt:
+                out.append((sol.t, sol.flow()[0]))
+                nxt += a.t_end / 8
+        print(f"verlet_steps {vs:4d} delta {a.delta:g} ({sol.nstep} steps, {parts.n_fluid} fluid): fluid KE (J) "
+              + " ".join(f"{t:.1f}s {k:.3g}" for t, k in out), flush=True)
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = ap.add_subparsers(dest="cmd", required=True)
@@ -199,6 +227,7 @@ def main() -> None:
     p.add_argument("--pairs", choices=("once", "both"), default="once")
     p.add_argument("--delta", type=float, default=0.0)
     p.add_argument("--settle", type=float, default=1.0)
+    p.add_argument("--verlet-steps", type=int, default=40)
     p = sub.add_parser("switch")
     p.add_argument("--dp", type=float, default=0.25)
     p.add_argument("--cells", type=int, default=7)
@@ -214,9 +243,14 @@ def main() -> None:
     p.add_argument("--alpha", type=float, default=0.01)
     p.add_argument("--t-end", type=float, default=4.0)
     p.add_argument("--precision", choices=("f32", "f64"), default="f32")
+    p = sub.add_parser("still")
+    p.add_argument("--verlet-steps", default="10,40,200")
+    p.add_argument("--delta", type=float, default=0.0)
+    p.add_argument("--t-end", type=float, default=4.0)
     a = ap.parse_args()
     print("machine:", machine(), flush=True)
-    {"longrun": cmd_longrun, "switch": cmd_switch, "profile": cmd_profile, "acoustic": cmd_acoustic}[a.cmd](a)
+    {"longrun": cmd_longrun, "switch": cmd_switch, "profile": cmd_profile, "acoustic": cmd_acoustic,
+     "still": cmd_still}[a.cmd](a)
 
 
 if __name__ == "__main__":
