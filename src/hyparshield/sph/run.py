@@ -295,9 +295,9 @@ def spurious_flow_warning(summary: dict[str, Any]) -> str | None:
     """The warning for a run flagged ``spurious_flow`` in its summary (None for a calm run)."""
     if not summary.get("spurious_flow"):
         return None
-    hint = "; delta-SPH damps the sound noise that grows it: set delta = 0.1 in [sph]"
+    hint = "; use --settle 1 --until-converged 0.002 to end the run before it grows"
     if float(summary.get("settings", {}).get("delta", 0.0)) > 0:
-        hint = "; try --settle 1 --until-converged 0.002 to end the run before it grows"
+        hint = "; delta-SPH makes water at rest less stable under the Verlet scheme: try delta = 0" + hint
     return (f"the fluid reached {summary['fluid_max_speed_in_window']:.3g} m/s in the averaging window (limit "
             f"{summary['spurious_flow_limit']:.3g} m/s): the SPH run went unstable{hint}")
 

@@ -10,7 +10,10 @@ panel at x0 = (0.5, 0, 0). Nothing here imports Taichi.
 With δΦ = 0 and α = 0.01 the Euler step every 40 steps feeds sound noise about
 as fast as the viscosity removes it (benchmarks/bench_sph_stability.py
 acoustic); a still tank then grows spurious motion after ~12 s at dp = 0.25 m.
-For long runs set delta = 0.1, or end the run with ``until_converged``.
+δ-SPH (delta = 0.1) is no cure under this integrator: its diffusion needs the
+Euler step often (the leapfrog step alone cannot integrate it stably), and the
+still tank blows up sooner with it (bench_sph_stability.py still). End such runs with
+``until_converged``.
 """
 
 from __future__ import annotations
