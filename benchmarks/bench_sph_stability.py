@@ -161,6 +161,17 @@ def cmd_profile(a) -> None:
                       "particle_steps_per_s": parts.n / total}))
 
 
+def _ke_series(sol, t_end: float, samples: int) -> list[tuple[float, float]]:
+    """Step ``sol`` to t_end (s), returning (t, fluid kinetic energy in J) about every t_end/samples."""
+    nxt, out = 0.0, []
+    while sol.t < t_end:
+        sol.step()
+        if sol.t >= nxt:
+            out.append((sol.t, sol.flow()[0]))
+            nxt += t_end / samples
+    return out
+
+
 def cmd_acoustic(a) -> None:
     from dataclasses import replace
 
@@ -184,12 +195,7 @@ def cmd_acoustic(a) -> None:
     for vs in (int(v) for v in a.verlet_steps.split(",")):
         s = SphSettings(dp=dp, verlet_steps=vs, delta=a.delta, alpha=a.alpha)
         sol = Solver(parts, replace(physics_from(s, 1000.0, 9.81, 7.5), gravity=(0.0, 0.0, 0.0)))
-        nxt, out = 0.0, []
-        while sol.t < a.t_end:
-            sol.step()
-            if sol.t >= nxt:
-                out.append((sol.t, sol.flow()[0]))
-                nxt += a.t_end / 10
+        out = _ke_series(sol, a.t_end, 10)
         print(f"verlet_steps {vs:4d} delta {a.delta:g} alpha {a.alpha:g} ({sol.nstep} steps): fluid KE (J) "
               + " ".join(f"{t:.1f}s {k:.3g}" for t, k in out), flush=True)
 
@@ -207,12 +213,7 @@ def cmd_still(a) -> None:
         s = SphSettings(dp=dp, verlet_steps=vs, delta=a.delta)
         parts = water_box((side, side, depth + 1.0), (side, side, depth), s)
         sol = Solver(parts, physics_from(s, 1000.0, 9.81, round(depth / dp) * dp))
-        nxt, out = 0.0, []
-        while sol.t < a.t_end:
-            sol.step()
-            if sol.t >= nxt:
-                out.append((sol.t, sol.flow()[0]))
-                nxt += a.t_end / 8
+        out = _ke_series(sol, a.t_end, 8)
         print(f"verlet_steps {vs:4d} delta {a.delta:g} ({sol.nstep} steps, {parts.n_fluid} fluid): fluid KE (J) "
               + " ".join(f"{t:.1f}s {k:.3g}" for t, k in out), flush=True)
 
