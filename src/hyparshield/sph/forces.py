@@ -88,6 +88,6 @@ def cell_forces(binmap: BinMap, bin_force: np.ndarray, panel: Panel, n: int, x0:
         lp = lp / tot[:, None]
     lp = np.where((tot > 0)[:, None], lp, centre)
     lp = np.clip(lp, np.stack([grid.lam1[:, 0], grid.lam2[:, 0]], 1), np.stack([grid.lam1[:, 1], grid.lam2[:, 1]], 1))
-    return CellForces(grid, binmap.to_cells(bin_force, n), "sph", panel.to_dict(),
+    return CellForces(grid, np.asarray(mat @ np.asarray(bin_force, float)), "sph", panel.to_dict(),
                       tuple(float(v) for v in np.asarray(x0, float)), {**settings, "cells": n},
                       lam_point=lp)
