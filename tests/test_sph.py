@@ -199,6 +199,14 @@ def test_pair_once_pass_matches_gather_pass(ti_cfg, state):
     else:
         parts = _random_state(3, s.dp)
         once, both = Solver(parts, phys, 5, symmetric=True), Solver(parts, phys, 5, symmetric=False)
+        # the cluster gives particles more pairs than one batch of the pair-once pass holds, so the
+        # batch is evaluated and emptied mid-scan there
+        from scipy.spatial import cKDTree
+
+        from hyparshield.sph.symmetric import BATCH
+
+        pairs = cKDTree(parts.pos).query_ball_point(parts.pos, 2 * phys.hs, return_length=True)
+        assert pairs.max() > 2 * BATCH + 1
     state0 = once.get_state()
     both.set_state(state0)
     st1, st2 = once.interact(), both.interact()

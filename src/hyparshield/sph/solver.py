@@ -340,6 +340,10 @@ class Solver:
         self.acerho = ti.Vector.ndarray(4, fp, shape=n)
         self.naux = n if (self.symmetric and phys.delta > 0) else 1
         self.aux = ti.Vector.ndarray(2, fp, shape=self.naux)  # δ-SPH sum and near-boundary flag
+        # the pair-once pass tests candidate distances from one position array per axis
+        self.nxyz = n if self.symmetric else 1
+        self.xyz = tuple(ti.ndarray(fp, shape=self.nxyz) for _ in range(3))
+        self.ity = ti.i32 if self.cfg.precision == "f32" else ti.i64
         self.stats = ti.ndarray(ti.f64, shape=4)
         self.counters = ti.ndarray(ti.i32, shape=2)
         self.flow_buf = ti.ndarray(ti.f64, shape=2)
@@ -410,7 +414,8 @@ class Solver:
         per = 3 * 16 + 2 * 4 if self.cfg.precision == "f32" else 3 * 32 + 2 * 4
         acc = 16 if self.cfg.precision == "f32" else 32
         aux = 8 if self.cfg.precision == "f32" else 16
-        return self.ntot * (2 * per + acc) + self.naux * aux + self.cells.nbytes + 24 * max(1, self.nbins)
+        return (self.ntot * (2 * per + acc) + self.naux * aux + self.nxyz * 3 * (acc // 4) + self.cells.nbytes
+                + 24 * max(1, self.nbins))
 
     # ---- stepping --------------------------------------------------------------
     def sort(self) -> None:
@@ -425,9 +430,10 @@ class Solver:
         if self.symmetric:
             a, st = self.a, self.cells.starts
             symmetric.zero(self.acerho, self.aux, self.stats, st, g.ncells, p.delta > 0)
+            symmetric.positions(a[0], *self.xyz, st, g.ncells)
             for cx, cy, cz in symmetric.colours(g.nd):
-                symmetric.colour_pass(a[0], a[1], st, self.acerho, self.aux, self.stats, self.prm, g.nx, g.ny, g.nz,
-                                      g.ndx, cx, cy, cz, g.nd, p.delta > 0, p.tensile)
+                symmetric.colour_pass(*self.xyz, a[0], a[1], st, self.acerho, self.aux, self.stats, self.prm, g.nx,
+                                      g.ny, g.nz, g.ndx, cx, cy, cz, g.nd, self.ity, p.delta > 0, p.tensile)
             symmetric.finish(self.acerho, self.aux, a[3], st, self.stats, self.prm, g.ncells, p.delta > 0,
                              self.reduce_block)
             return self.stats.to_numpy()

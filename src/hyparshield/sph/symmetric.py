@@ -19,6 +19,16 @@ same particle, so one colour is one parallel loop without atomics, and the
 12 (nd = 1) colours run one after another in a fixed order. Every sum is thus
 accumulated in the same order on every run (bitwise reproducible on the CPU,
 resume included), and the source uses no backend-specific construct.
+
+Inside a unit the work is laid out for the CPU's SIMD lanes, which LLVM
+fills on its own when a loop is simple enough: the candidates' distances
+are tested in a loop that reads one position array per axis and writes
+0/1 flags, the flagged pairs are appended to a batch without a branch, and
+the batch's physics runs in one loop whose only stores are to local arrays
+(then a scalar loop adds each pair's share to its j particle). The largest
+|v·r/(r² + η²)| is kept as integer bits, because a float max reduction
+stops the vectoriser. Measured against the scalar scan-and-evaluate loop it
+replaced: 1.2–1.36× the particle-steps per second (benchmarks/RESULTS.md).
 """
 
 import taichi as ti
@@ -48,18 +58,124 @@ def zero(acerho: ti.types.ndarray(ndim=1), aux: ti.types.ndarray(ndim=1), stats:
             aux[i] = ti.Vector([0.0, 0.0])
 
 
+BATCH = 128  # pairs gathered before their physics is evaluated in one loop
+CHUNK = 64  # candidates whose distances are tested in one loop
+BOUND_BIT = -2147483648  # 1 << 31 as i32: marks a pair index whose pair involves a boundary particle
+
+
+def _row_slot(nd: int, dy: int, dz: int) -> int:
+    """Index of the half stencil's (y, z) row (dy, dz): dz = 0 rows first (dy = 0…nd), then dz = 1…nd."""
+    return dy if dz == 0 else nd + 1 + (dz - 1) * (2 * nd + 1) + dy + nd
+
+
+def n_ranges(nd: int) -> int:
+    """Contiguous candidate ranges of a half stencil with reach nd: 2 key sets × its rows."""
+    return 2 * (nd + 1 + nd * (2 * nd + 1))
+
+
 @ti.kernel
-def colour_pass(posp: ti.types.ndarray(ndim=1), velrho: ti.types.ndarray(ndim=1), starts: ti.types.ndarray(ndim=1),
-                acerho: ti.types.ndarray(ndim=1), aux: ti.types.ndarray(ndim=1), stats: ti.types.ndarray(ndim=1),
-                prm: ti.types.ndarray(ndim=1), nx: ti.i32, ny: ti.i32, nz: ti.i32, ndx: ti.i32, cx: ti.i32,
-                cy: ti.i32, cz: ti.i32, nd: ti.template(), use_delta: ti.template(), use_tensile: ti.template()):
-    """All pairs owned by the units of colour (cx, cy, cz); aux holds (δ-SPH sum, near-boundary flag)."""
+def positions(posp: ti.types.ndarray(ndim=1), xs: ti.types.ndarray(ndim=1), ys: ti.types.ndarray(ndim=1),
+              zs: ti.types.ndarray(ndim=1), starts: ti.types.ndarray(ndim=1), ncells: ti.i32):
+    """Copy the sorted positions into one array per axis (m), which the candidate test reads."""
+    for i in range(starts[2 * ncells]):
+        p = posp[i]
+        xs[i] = p[0]
+        ys[i] = p[1]
+        zs[i] = p[2]
+
+
+@ti.func
+def _batch(jb: ti.template(), cnt, ox: ti.template(), oy: ti.template(), oz: ti.template(), oa: ti.template(),
+           od: ti.template(), posp: ti.template(), velrho: ti.template(), prm: ti.template(), pi, vi,
+           ity: ti.template(), use_tensile: ti.template(), use_delta: ti.template()):
+    """The physics of the first ``cnt`` gathered pairs of particle i (position·pressure pi, velocity·density vi).
+
+    Returns i's sums (ax, ay, az, ar, δ-SPH sum, near-boundary flag, max |v·r/(r² + η²)| as integer bits)
+    and leaves j's share of each pair in ox, oy, oz, oa (and od, j's δ-SPH term). Its only stores go to
+    these local arrays and its maximum is an integer one (a float max reduction keeps LLVM from
+    vectorising), so the loop runs on SIMD lanes with gathered loads.
+    """
     h, mass, c0 = prm[0], prm[1], prm[3]
     alpha, fvb, d2hc0, eta2 = prm[4], prm[5], prm[6], prm[7]
-    awen, bwen, ovwdp = prm[8], prm[9], prm[10]
-    lo0, lo1, lo2 = prm[11], prm[12], prm[13]
-    four_h2, inv_rho0, inv_csx, cs = prm[18], prm[26], prm[27], prm[28]
+    awen, bwen, ovwdp, inv_rho0 = prm[8], prm[9], prm[10], prm[26]
     inv_h = 1.0 / h
+    rhoi = vi[3]
+    prsi = pi[3] / (rhoi * rhoi)
+    tensi = prsi * tensile_coef(pi[3])
+    ri = rhoi * inv_rho0
+    csi = c0 * ri * ri * ri
+    ax = 0.0
+    ay = 0.0
+    az = 0.0
+    ar = 0.0
+    dsum = 0.0
+    nearb = 0.0
+    vdt = ti.cast(0, ity)
+    for k in range(cnt):
+        code = jb[k]
+        j = code & 2147483647
+        withb = code < 0
+        pj = posp[j]
+        vj = velrho[j]
+        drx, dry, drz, r2 = offset(pi, pj)
+        rhoj = vj[3]
+        a_ij = ti.select(withb, alpha * fvb, alpha)
+        mp, arc, frx, fry, frz, dot_rr2 = pair_terms(
+            drx, dry, drz, r2, vi[0] - vj[0], vi[1] - vj[1], vi[2] - vj[2], rhoi, rhoj, prsi, tensi, csi, pj[3],
+            a_ij, inv_h, h, mass, c0, eta2, awen, bwen, ovwdp, inv_rho0, use_tensile)
+        vdt = ti.max(vdt, ti.bit_cast(ti.abs(dot_rr2), ity))
+        ax -= mp * frx
+        ay -= mp * fry
+        az -= mp * frz
+        ar += arc
+        ox[k] = mp * frx
+        oy[k] = mp * fry
+        oz[k] = mp * frz
+        oa[k] = arc
+        if ti.static(use_delta):
+            # fluid–fluid pairs diffuse density both ways; a boundary partner marks the fluid particle
+            # as near a boundary, where the term is left out (DualSPHysics' DDT 1)
+            dsum += ti.select(withb, 0.0, delta_term(drx, dry, drz, frx, fry, frz, r2, rhoi, rhoj, d2hc0, eta2,
+                                                     mass))
+            nearb = ti.max(nearb, ti.select(withb, 1.0, 0.0))
+            od[k] = ti.select(withb, 0.0, delta_term(drx, dry, drz, frx, fry, frz, r2, rhoj, rhoi, d2hc0, eta2,
+                                                     mass))
+    return ax, ay, az, ar, dsum, nearb, vdt
+
+
+@ti.func
+def _flush(jb: ti.template(), cnt, ox: ti.template(), oy: ti.template(), oz: ti.template(), oa: ti.template(),
+           od: ti.template(), posp: ti.template(), velrho: ti.template(), acerho: ti.template(), aux: ti.template(),
+           prm: ti.template(), pi, vi, ity: ti.template(), use_tensile: ti.template(), use_delta: ti.template()):
+    """:func:`_batch`, then each pair's share added to its j particle, in the order the pairs were found."""
+    sums = _batch(jb, cnt, ox, oy, oz, oa, od, posp, velrho, prm, pi, vi, ity, use_tensile, use_delta)
+    for k in range(cnt):
+        j = jb[k] & 2147483647
+        acerho[j] = acerho[j] + ti.Vector([ox[k], oy[k], oz[k], oa[k]])
+        if ti.static(use_delta):
+            aux[j] = aux[j] + ti.Vector([od[k], ti.select(jb[k] < 0, 1.0, 0.0)])
+    return sums
+
+
+@ti.kernel
+def colour_pass(xs: ti.types.ndarray(ndim=1), ys: ti.types.ndarray(ndim=1), zs: ti.types.ndarray(ndim=1),
+                posp: ti.types.ndarray(ndim=1), velrho: ti.types.ndarray(ndim=1), starts: ti.types.ndarray(ndim=1),
+                acerho: ti.types.ndarray(ndim=1), aux: ti.types.ndarray(ndim=1), stats: ti.types.ndarray(ndim=1),
+                prm: ti.types.ndarray(ndim=1), nx: ti.i32, ny: ti.i32, nz: ti.i32, ndx: ti.i32, cx: ti.i32,
+                cy: ti.i32, cz: ti.i32, nd: ti.template(), ity: ti.template(), use_delta: ti.template(),
+                use_tensile: ti.template()):
+    """All pairs owned by the units of colour (cx, cy, cz); aux holds (δ-SPH sum, near-boundary count).
+
+    For each particle i the half stencil's candidate ranges (at most :func:`n_ranges`) are found first.
+    Their candidates are tested for r² < 4hs² a chunk at a time, in a loop that only writes 0/1 flags
+    (it vectorises), and the flagged indices are appended to a batch in a second, branch-free loop
+    (a branch taken about a third of the time mispredicts). The batch's physics is evaluated in one
+    vectorisable loop (:func:`_batch`) when it may overflow and at the end. ``ity`` is the integer
+    type of the float precision (i32 for f32, i64 for f64).
+    """
+    h = prm[0]
+    lo0, lo1, lo2 = prm[11], prm[12], prm[13]
+    four_h2, inv_csx, cs = prm[18], prm[27], prm[28]
     ncells = nx * ny * nz
     sy = 2 * nd + 1
     sz = nd + 1
@@ -81,7 +197,17 @@ def colour_pass(posp: ti.types.ndarray(ndim=1), velrho: ti.types.ndarray(ndim=1)
             iy = cy + sy * ((k // kx) % ky)
             iz = cz + sz * (k // (kx * ky))
             orow = (iz * ny + iy) * nx
-            vdt_unit = 0.0
+            vdt_unit = ti.cast(0, ity)
+            jb = ti.Vector([0] * BATCH, dt=ti.i32)
+            ox = ti.Vector([0.0] * BATCH)
+            oy = ti.Vector([0.0] * BATCH)
+            oz = ti.Vector([0.0] * BATCH)
+            oa = ti.Vector([0.0] * BATCH)
+            od = ti.Vector([0.0] * (BATCH if ti.static(use_delta) else 1))
+            fl = ti.Vector([0] * CHUNK, dt=ti.i32)
+            rl = ti.Vector([0] * ti.static(n_ranges(nd)), dt=ti.i32)
+            rh = ti.Vector([0] * ti.static(n_ranges(nd)), dt=ti.i32)
+            rb = ti.Vector([0] * ti.static(n_ranges(nd)), dt=ti.i32)
             for ix in range(x0, ti.min(x0 + bw, nx)):
                 own = orow + ix
                 # own boundary particles, then own fluid particles: one contiguous range of keys each
@@ -90,78 +216,81 @@ def colour_pass(posp: ti.types.ndarray(ndim=1), velrho: ti.types.ndarray(ndim=1)
                     for i in range(starts[own + kseti * ncells], starts[own + 1 + kseti * ncells]):
                         pi = posp[i]
                         vi = velrho[i]
-                        rhoi = vi[3]
-                        prsi = pi[3] / (rhoi * rhoi)
-                        tensi = prsi * tensile_coef(pi[3])
-                        ri = rhoi * inv_rho0
-                        csi = c0 * ri * ri * ri
-                        ax = 0.0
-                        ay = 0.0
-                        az = 0.0
-                        ar = 0.0
-                        vdt = 0.0
-                        dsum = 0.0
-                        nearb = 0.0
+                        # the candidate ranges: (y, z) rows dz = 1…nd (every dy) and dz = 0, dy = 1…nd, and in
+                        # i's own row the x cells ahead of it; boundary i sees fluid keys only
                         for dz in ti.static(range(0, nd + 1)):
                             for dy in ti.static(range(-nd, nd + 1)):
                                 if ti.static(dz > 0 or dy >= 0):
                                     czz = iz + dz
                                     cyy = iy + dy
-                                    if czz < nz and 0 <= cyy < ny:
-                                        row = (czz * ny + cyy) * nx
-                                        xl, xh = row_range(pi, cyy, czz, dy, dz, ix, lo0, lo1, lo2, cs, inv_csx,
-                                                           four_h2, h, ndx, nx)
-                                        if ti.static(dz == 0 and dy == 0):
-                                            xl = ix + 1  # own row: only the x cells ahead
-                                        c_lo = row + xl
-                                        c_hi = row + ti.max(xh + 1, xl)
-                                        for ksetj in ti.static(range(2)):
-                                            boundj = ti.static(ksetj == 0)
-                                            if ti.static(not (boundi and boundj)):
+                                    for ksetj in ti.static(range(2)):
+                                        boundj = ti.static(ksetj == 0)
+                                        sl = ti.static(2 * _row_slot(nd, dy, dz) + ksetj)
+                                        rl[sl] = 0
+                                        rh[sl] = 0
+                                        if ti.static(not (boundi and boundj)):  # noqa: SIM102 (static branch)
+                                            if czz < nz and 0 <= cyy < ny:
+                                                row = (czz * ny + cyy) * nx
+                                                xl, xh = row_range(pi, cyy, czz, dy, dz, ix, lo0, lo1, lo2, cs,
+                                                                   inv_csx, four_h2, h, ndx, nx)
+                                                if ti.static(dz == 0 and dy == 0):
+                                                    xl = ix + 1  # own row: only the x cells ahead
+                                                c_lo = row + xl
+                                                c_hi = row + ti.max(xh + 1, xl)
                                                 j0 = starts[c_lo + ksetj * ncells]
                                                 if ti.static(dz == 0 and dy == 0 and not boundj):
                                                     # own x cell's fluid: pairs j > i (fluid i), all (boundary i)
                                                     j0 = i + 1
                                                     if ti.static(boundi):
                                                         j0 = starts[own + ncells]
-                                                j1 = starts[c_hi + ksetj * ncells]
-                                                for j in range(j0, j1):
-                                                    pj = posp[j]
-                                                    drx, dry, drz, r2 = offset(pi, pj)
-                                                    if r2 < four_h2 and r2 > 1e-18:
-                                                        vj = velrho[j]
-                                                        rhoj = vj[3]
-                                                        a_ij = alpha
-                                                        if ti.static(boundi or boundj):
-                                                            a_ij = alpha * fvb
-                                                        mp, arc, frx, fry, frz, dot_rr2 = pair_terms(
-                                                            drx, dry, drz, r2, vi[0] - vj[0], vi[1] - vj[1],
-                                                            vi[2] - vj[2], rhoi, rhoj, prsi, tensi, csi, pj[3], a_ij,
-                                                            inv_h, h, mass, c0, eta2, awen, bwen, ovwdp, inv_rho0,
-                                                            use_tensile)
-                                                        vdt = ti.max(vdt, ti.abs(dot_rr2))
-                                                        ax -= mp * frx
-                                                        ay -= mp * fry
-                                                        az -= mp * frz
-                                                        ar += arc
-                                                        acerho[j] = acerho[j] + ti.Vector([mp * frx, mp * fry, mp * frz,
-                                                                                           arc])
-                                                        if ti.static(use_delta):
-                                                            if ti.static(boundj):
-                                                                nearb = 1.0
-                                                            elif ti.static(boundi):
-                                                                aux[j][1] = 1.0
-                                                            else:
-                                                                dsum += delta_term(drx, dry, drz, frx, fry, frz, r2,
-                                                                                   rhoi, rhoj, d2hc0, eta2, mass)
-                                                                aux[j][0] = aux[j][0] + delta_term(
-                                                                    drx, dry, drz, frx, fry, frz, r2, rhoj, rhoi, d2hc0,
-                                                                    eta2, mass)
-                        acerho[i] = acerho[i] + ti.Vector([ax, ay, az, ar])
+                                                rl[sl] = j0
+                                                rh[sl] = starts[c_hi + ksetj * ncells]
+                                        rb[sl] = BOUND_BIT if ti.static(boundi or boundj) else 0
+                        sx = 0.0
+                        sy_ = 0.0
+                        sz_ = 0.0
+                        sr = 0.0
+                        dsum = 0.0
+                        nearb = 0.0
+                        vdt = ti.cast(0, ity)
+                        cnt = 0
+                        for r in range(ti.static(n_ranges(nd))):
+                            c = rl[r]
+                            je = rh[r]
+                            flag = rb[r]
+                            while c < je:
+                                m = ti.min(CHUNK, je - c)
+                                if cnt > BATCH - CHUNK:
+                                    bx, by, bz, br, bd, bn, bv = _flush(jb, cnt, ox, oy, oz, oa, od, posp, velrho,
+                                                                                        acerho, aux, prm, pi, vi, ity,
+                                                                                        use_tensile, use_delta)
+                                    sx += bx
+                                    sy_ += by
+                                    sz_ += bz
+                                    sr += br
+                                    dsum += bd
+                                    nearb = ti.max(nearb, bn)
+                                    vdt = ti.max(vdt, bv)
+                                    cnt = 0
+                                for q in range(m):
+                                    drx = pi[0] - xs[c + q]
+                                    dry = pi[1] - ys[c + q]
+                                    drz = pi[2] - zs[c + q]
+                                    r2 = drx * drx + dry * dry + drz * drz
+                                    fl[q] = ti.select((r2 < four_h2) & (r2 > 1e-18), 1, 0)
+                                for q in range(m):
+                                    jb[cnt] = (c + q) | flag
+                                    cnt += fl[q]
+                                c += m
+                        bx, by, bz, br, bd, bn, bv = _flush(jb, cnt, ox, oy, oz, oa, od, posp, velrho, acerho, aux,
+                                                                    prm, pi, vi, ity, use_tensile, use_delta)
+                        acerho[i] = acerho[i] + ti.Vector([sx + bx, sy_ + by, sz_ + bz, sr + br])
                         if ti.static(use_delta and not boundi):
-                            aux[i] = aux[i] + ti.Vector([dsum, nearb])
-                        vdt_unit = ti.max(vdt_unit, vdt)
-            ti.atomic_max(stats[1], ti.cast(vdt_unit, ti.f64))  # once per unit: one shared cache line
+                            aux[i] = aux[i] + ti.Vector([dsum + bd, ti.max(nearb, bn)])
+                        vdt_unit = ti.max(vdt_unit, ti.max(vdt, bv))
+            # once per unit: one shared cache line
+            ti.atomic_max(stats[1], ti.cast(ti.bit_cast(vdt_unit, ti.f32 if ti.static(ity == ti.i32) else ti.f64),
+                                            ti.f64))
 
 
 @ti.kernel
