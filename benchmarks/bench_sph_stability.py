@@ -1,13 +1,13 @@
 """SPH long-run stability and the step's profile: the runs behind RESULTS.md "SPH — session 2".
 
     .venv/bin/python benchmarks/bench_sph_stability.py longrun [--dp 0.3] [--t-end 10] [--cells 6]
-        [--pairs once|both] [--delta 0] [--settle 1] [--verlet-steps 40]   # validation tank, 1 s means
+        [--pairs once|both] [--delta 0] [--settle 1] [--verlet-steps 40] [--scheme verlet|symplectic]
     .venv/bin/python benchmarks/bench_sph_stability.py switch [--dp 0.25] [--cells 7] [--t-switch 6]
         [--span 2.5] [--fastest 0]               # one state at t-switch continued with each pass
     .venv/bin/python benchmarks/bench_sph_stability.py profile [--dp 0.02] [--steps 20]   # ms per kernel
-    .venv/bin/python benchmarks/bench_sph_stability.py acoustic [--verlet-steps 10,40,400] [--delta 0]
+    .venv/bin/python benchmarks/bench_sph_stability.py acoustic [--verlet-steps 10,40,400,sym] [--delta 0]
         [--alpha 0.01] [--t-end 4] [--precision f32]   # sound noise in a closed box: damped or grown?
-    .venv/bin/python benchmarks/bench_sph_stability.py still [--verlet-steps 10,40,200] [--delta 0]
+    .venv/bin/python benchmarks/bench_sph_stability.py still [--verlet-steps 10,40,200,sym] [--delta 0]
         [--t-end 4]                              # water at rest in an open box under gravity
 
 ``longrun`` is the validation tank (METHOD §2.5 panel, hw = 7.4 m, settling start of 1 s) run with the
@@ -64,7 +64,7 @@ def cmd_longrun(a) -> None:
 
     _use_pass(a.pairs == "once")
     s = SphSettings(dp=a.dp, t_end=a.t_end, window=a.t_end / 2, settle_time=a.settle, cells=a.cells, delta=a.delta,
-                    verlet_steps=a.verlet_steps, arch="cpu", series_every=min(0.1, a.t_end / 10))
+                    verlet_steps=a.verlet_steps, scheme=a.scheme, arch="cpu", series_every=min(0.1, a.t_end / 10))
     r = run_tank(Panel(**PANEL), HW, s, quiet=True)
     ser = r.series
     step = min(1.0, r.summary["physical_time"] / 5)  # 1 s means (finer for a short run)
@@ -173,6 +173,18 @@ def _ke_series(sol, t_end: float, samples: int) -> list[tuple[float, float]]:
     return out
 
 
+def _schemes(arg: str) -> list[tuple[str, dict]]:
+    """``--verlet-steps`` entries: a number is Verlet with an Euler step every that many steps, ``sym``
+    is the symplectic scheme; (label, SphSettings keywords) for each."""
+    out = []
+    for v in arg.split(","):
+        if v.strip() == "sym":
+            out.append(("symplectic      ", {"scheme": "symplectic"}))
+        else:
+            out.append((f"verlet_steps {int(v):4d}", {"verlet_steps": int(v)}))
+    return out
+
+
 def cmd_acoustic(a) -> None:
     from dataclasses import replace
 
@@ -193,11 +205,11 @@ def cmd_acoustic(a) -> None:
     vel[: len(fl)] = np.random.default_rng(1).normal(0.0, 0.01, (len(fl), 3))
     code = np.concatenate([np.full(len(fl), FLUID), np.full(len(walls), WALL)]).astype(np.int32)
     parts = ParticleSet(pos, vel, np.full(len(pos), 1000.0), code, pos.min(0) - 2 * dp, pos.max(0) + 2 * dp)
-    for vs in (int(v) for v in a.verlet_steps.split(",")):
-        s = SphSettings(dp=dp, verlet_steps=vs, delta=a.delta, alpha=a.alpha)
+    for label, kw in _schemes(a.verlet_steps):
+        s = SphSettings(dp=dp, delta=a.delta, alpha=a.alpha, **kw)
         sol = Solver(parts, replace(physics_from(s, 1000.0, 9.81, 7.5), gravity=(0.0, 0.0, 0.0)))
         out = _ke_series(sol, a.t_end, 10)
-        print(f"verlet_steps {vs:4d} delta {a.delta:g} alpha {a.alpha:g} ({sol.nstep} steps): fluid KE (J) "
+        print(f"{label} delta {a.delta:g} alpha {a.alpha:g} ({sol.nstep} steps): fluid KE (J) "
               + " ".join(f"{t:.1f}s {k:.3g}" for t, k in out), flush=True)
 
 
@@ -210,12 +222,12 @@ def cmd_still(a) -> None:
     from hyparshield.sph.solver import Solver
 
     dp, side, depth = 0.25, 2.0, 3.0
-    for vs in (int(v) for v in a.verlet_steps.split(",")):
-        s = SphSettings(dp=dp, verlet_steps=vs, delta=a.delta)
+    for label, kw in _schemes(a.verlet_steps):
+        s = SphSettings(dp=dp, delta=a.delta, **kw)
         parts = water_box((side, side, depth + 1.0), (side, side, depth), s)
         sol = Solver(parts, physics_from(s, 1000.0, 9.81, round(depth / dp) * dp))
         out = _ke_series(sol, a.t_end, 8)
-        print(f"verlet_steps {vs:4d} delta {a.delta:g} ({sol.nstep} steps, {parts.n_fluid} fluid): fluid KE (J) "
+        print(f"{label} delta {a.delta:g} ({sol.nstep} steps, {parts.n_fluid} fluid): fluid KE (J) "
               + " ".join(f"{t:.1f}s {k:.3g}" for t, k in out), flush=True)
 
 
@@ -230,6 +242,7 @@ def main() -> None:
     p.add_argument("--delta", type=float, default=0.0)
     p.add_argument("--settle", type=float, default=1.0)
     p.add_argument("--verlet-steps", type=int, default=40)
+    p.add_argument("--scheme", choices=("verlet", "symplectic"), default="verlet")
     p = sub.add_parser("switch")
     p.add_argument("--dp", type=float, default=0.25)
     p.add_argument("--cells", type=int, default=7)

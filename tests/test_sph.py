@@ -230,13 +230,14 @@ def test_pair_once_pass_matches_gather_pass(ti_cfg, state):
 
 
 # ---- conservation --------------------------------------------------------------------
-def test_closed_box_without_gravity_conserves_mass_and_momentum(ti_cfg):
+@pytest.mark.parametrize("scheme", ["verlet", "symplectic"])
+def test_closed_box_without_gravity_conserves_mass_and_momentum(ti_cfg, scheme):
     from hyparshield.sph.neighbours import FLUID, WALL
     from hyparshield.sph.solver import ParticleSet
     from hyparshield.sph.tank import box_walls, lattice
 
     dp = 0.03
-    s = SphSettings(dp=dp, t_end=1.0, window=0.5)
+    s = SphSettings(dp=dp, t_end=1.0, window=0.5, scheme=scheme)
     # a free blob in the middle of a closed box and one in a corner against the walls; random
     # velocities, no gravity
     mid = lattice((0.12, 0.12, 0.12), (5, 5, 5), dp)
@@ -351,13 +352,13 @@ def test_tank_first_step_forces_match_exact_hydrostatics(ti_cfg):
     assert rel.max() < 0.25
 
 
-@pytest.mark.parametrize("arch", ["cpu", "cuda"])
-def test_resume_equals_uninterrupted(ti_cfg, tmp_path, arch):
+@pytest.mark.parametrize("arch, scheme", [("cpu", "verlet"), ("cpu", "symplectic"), ("cuda", "verlet")])
+def test_resume_equals_uninterrupted(ti_cfg, tmp_path, arch, scheme):
     _arch_param(arch)
     from hyparshield.cells import load_cell_forces
     from hyparshield.sph.run import SphInterrupted, run_tank
 
-    s = _small_settings()
+    s = _small_settings(scheme=scheme)
     full = run_tank(SMALL, 0.6, s, out=tmp_path / "full", quiet=True)
     with pytest.raises(SphInterrupted):
         run_tank(SMALL, 0.6, s, out=tmp_path / "cut", quiet=True, stop_after_steps=full.summary["steps"] // 2)
@@ -411,6 +412,8 @@ def test_bad_settings():
         SphSettings(t_end=5.0, window=7.5)
     with pytest.raises(ValueError, match="arch = 'tpu' is unknown"):
         SphSettings(arch="tpu")
+    with pytest.raises(ValueError, match="scheme = 'euler' is unknown; allowed: verlet, symplectic"):
+        parse_sph({"scheme": "euler"})
     with pytest.raises(ValueError, match=r"\[sph\] has unknown key"):
         parse_sph({"dq": 0.1})
     assert parse_sph({"dp": 0.2, "box": [6, 8, 10]}).box == (6.0, 8.0, 10.0)

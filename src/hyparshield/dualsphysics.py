@@ -305,7 +305,7 @@ def case_xml(panel: Panel, hw: float, n: int, settings: SphSettings | None = Non
 def _parameters(s: SphSettings) -> dict[str, tuple[str, str]]:
     """<execution><parameters> keys (DualSPHysics names) → (value, comment)."""
     return {
-        "StepAlgorithm": ("1", "1:Verlet"),
+        "StepAlgorithm": ("2" if s.scheme == "symplectic" else "1", "1:Verlet, 2:Symplectic"),
         "VerletSteps": (str(s.verlet_steps), "Euler step every VerletSteps steps"),
         "Kernel": ("2", "2:Wendland"),
         "Boundary": ("1", "1:DBC (dynamic boundary conditions)"),

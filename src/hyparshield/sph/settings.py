@@ -27,6 +27,7 @@ from .._validate import check_int, check_range
 
 ARCHES = ("cpu", "cuda", "auto")
 PRECISIONS = ("f32", "f64")
+SCHEMES = ("verlet", "symplectic")
 
 
 @dataclass(frozen=True)
@@ -53,6 +54,7 @@ class SphSettings:
     tensile: bool = True
     gamma: float = 7.0
     verlet_steps: int = 40
+    scheme: str = "verlet"
     rho_min: float = 700.0
     rho_max: float = 1300.0
     t_end: float = 15.0
@@ -86,6 +88,8 @@ class SphSettings:
         check_range("[sph] delta", self.delta, lo=0.0, hi=1.0)
         check_range("[sph] gamma", self.gamma, lo=1.0, hi=20.0)
         check_int("[sph] verlet_steps", self.verlet_steps, lo=1, hi=10_000)
+        if self.scheme not in SCHEMES:
+            raise ValueError(f"[sph] scheme = {self.scheme!r} is unknown; allowed: {', '.join(SCHEMES)}")
         check_range("[sph] rho_min", self.rho_min, lo=0.0, hi=1000.0, unit="kg/m³")
         check_range("[sph] rho_max", self.rho_max, lo=1000.0, unit="kg/m³")
         check_range("[sph] t_end", self.t_end, lo=0.0, lo_inclusive=False, unit="s")
@@ -150,7 +154,8 @@ class SphSettings:
 _SPEC: dict[str, tuple[type, Any]] = {
     "dp": (float, 0.1), "coefh": (float, 0.866025), "coefsound": (float, 20.0), "cfl": (float, 0.2),
     "alpha": (float, 0.01), "fvb": (float, 1.0), "delta": (float, 0.0), "tensile": (bool, True),
-    "gamma": (float, 7.0), "verlet_steps": (int, 40), "rho_min": (float, 700.0), "rho_max": (float, 1300.0),
+    "gamma": (float, 7.0), "verlet_steps": (int, 40), "scheme": (str, "verlet"),
+    "rho_min": (float, 700.0), "rho_max": (float, 1300.0),
     "t_end": (float, 15.0), "window": (float, 7.5), "box": (list, [6.0, None, 10.0]),
     "x0": (list, [0.5, 0.0, 0.0]), "cells": (int, 6), "force_every": (int, 1), "series_every": (float, 0.02),
     "settle_time": (float, 0.0), "settle_damping": (float, 5.0), "until_converged": (float, None),

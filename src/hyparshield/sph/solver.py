@@ -16,8 +16,10 @@ of state but never move; a boundary density below ρ0 is raised to ρ0, as
 DualSPHysics does. Their dv/dt from the fluid is kept: mb·dv/dt is the force
 on the wall, the quantity the cell forces are made of.
 
-Time stepping: Verlet, with a full Euler step every ``verlet_steps`` steps,
-and dt = CFL·min(sqrt(hs/max|ai|), hs/(c0 + hs·max|vij·rij/(rij² + η²)|))
+Time stepping: Verlet, with a full Euler step every ``verlet_steps`` steps
+(METHOD's scheme, the default), or DualSPHysics' symplectic predictor–corrector
+(``scheme = "symplectic"``: two interactions a step, second order, no Euler
+step), and dt = CFL·min(sqrt(hs/max|ai|), hs/(c0 + hs·max|vij·rij/(rij² + η²)|))
 (Monaghan & Kos 1999 in DualSPHysics' form; METHOD §4.1 writes one more hs
 inside the max, which is not a velocity: we follow DualSPHysics).
 Runaway fluid particles (ρ outside [rho_min, rho_max] or out of the domain)
@@ -58,6 +60,7 @@ class Physics:
     tensile: bool = True
     cfl: float = 0.2
     verlet_steps: int = 40
+    scheme: str = "verlet"
     rho_min: float = 700.0
     rho_max: float = 1300.0
     cell_mode: int = 1
@@ -204,6 +207,18 @@ def _interact(posp: ti.types.ndarray(ndim=1), velrho: ti.types.ndarray(ndim=1), 
         acerho[i] = ti.Vector([ax, ay, az, ar])
 
 
+@ti.func
+def _check_fluid(i, rho_new, px, py, pz, prm: ti.template(), counters: ti.template(), code: ti.template()):
+    """Exclude fluid particle i if its new state is NaN (counters[1]) or a runaway (counters[0])."""
+    if rho_new != rho_new or px != px or py != py or pz != pz:
+        ti.atomic_add(counters[1], 1)
+        code[i] = DEAD
+    elif (rho_new < prm[21] or rho_new > prm[22] or px < prm[11] or px > prm[23] or py < prm[12]
+          or py > prm[24] or pz < prm[13] or pz > prm[25]):
+        ti.atomic_add(counters[0], 1)
+        code[i] = DEAD
+
+
 @ti.kernel
 def _update(posp: ti.types.ndarray(ndim=1), velrho: ti.types.ndarray(ndim=1),
             velrhom1: ti.types.ndarray(ndim=1), acerho: ti.types.ndarray(ndim=1), code: ti.types.ndarray(ndim=1),
@@ -232,18 +247,82 @@ def _update(posp: ti.types.ndarray(ndim=1), velrho: ti.types.ndarray(ndim=1),
             velrhom1[i] = ti.Vector([v[0] * damp, v[1] * damp, v[2] * damp, v[3]])
             velrho[i] = ti.Vector([vn[0] * damp, vn[1] * damp, vn[2] * damp, rho_new])
             posp[i] = ti.Vector([px, py, pz, _press(rho_new, prm)])
-            if rho_new != rho_new or px != px or py != py or pz != pz:
-                ti.atomic_add(counters[1], 1)
-                code[i] = DEAD
-            elif (rho_new < prm[21] or rho_new > prm[22] or px < prm[11] or px > prm[23] or py < prm[12]
-                  or py > prm[24] or pz < prm[13] or pz > prm[25]):
-                ti.atomic_add(counters[0], 1)
-                code[i] = DEAD
+            _check_fluid(i, rho_new, px, py, pz, prm, counters, code)
         else:
             if rho_new != rho_new:
                 ti.atomic_add(counters[1], 1)
             rho_new = ti.max(rho_new, prm[2])
             velrhom1[i][3] = v[3]
+            velrho[i][3] = rho_new
+            posp[i][3] = _press(rho_new, prm)
+
+
+@ti.kernel
+def _sym_predict(posp: ti.types.ndarray(ndim=1), velrho: ti.types.ndarray(ndim=1),
+                 velrhom1: ti.types.ndarray(ndim=1), acerho: ti.types.ndarray(ndim=1),
+                 code: ti.types.ndarray(ndim=1), starts: ti.types.ndarray(ndim=1), prm: ti.types.ndarray(ndim=1),
+                 counters: ti.types.ndarray(ndim=1), ncells: ti.i32, dt: float):
+    """Symplectic half step: keep (vⁿ, ρⁿ) in velrhom1, advance v, ρ and r by dt/2 with the forces at n."""
+    for _ in range(1):
+        counters[0] = 0
+        counters[1] = 0
+    n = starts[2 * ncells]
+    for i in range(n):
+        a = acerho[i]
+        v = velrho[i]
+        velrhom1[i] = v
+        rho_h = v[3] + 0.5 * dt * a[3]
+        if code[i] == FLUID:
+            p = posp[i]
+            px = p[0] + 0.5 * dt * v[0]
+            py = p[1] + 0.5 * dt * v[1]
+            pz = p[2] + 0.5 * dt * v[2]
+            velrho[i] = ti.Vector([v[0] + 0.5 * dt * a[0], v[1] + 0.5 * dt * a[1], v[2] + 0.5 * dt * a[2], rho_h])
+            posp[i] = ti.Vector([px, py, pz, _press(rho_h, prm)])
+            _check_fluid(i, rho_h, px, py, pz, prm, counters, code)
+        else:
+            if rho_h != rho_h:
+                ti.atomic_add(counters[1], 1)
+            rho_h = ti.max(rho_h, prm[2])
+            velrho[i][3] = rho_h
+            posp[i][3] = _press(rho_h, prm)
+
+
+@ti.kernel
+def _sym_correct(posp: ti.types.ndarray(ndim=1), velrho: ti.types.ndarray(ndim=1),
+                 velrhom1: ti.types.ndarray(ndim=1), acerho: ti.types.ndarray(ndim=1),
+                 code: ti.types.ndarray(ndim=1), starts: ti.types.ndarray(ndim=1), prm: ti.types.ndarray(ndim=1),
+                 counters: ti.types.ndarray(ndim=1), ncells: ti.i32, dt: float, damp: float):
+    """Symplectic full step with the forces at n + 1/2 (DualSPHysics' corrector).
+
+    vⁿ⁺¹ = vⁿ + dt a, r from n + 1/2 on by dt/2 vⁿ⁺¹ (so rⁿ⁺¹ = rⁿ + dt (vⁿ + vⁿ⁺¹)/2), and
+    ρⁿ⁺¹ = ρⁿ (2 − ε)/(2 + ε) with ε = −(dρ/dt) dt / ρⁿ⁺¹ᐟ².
+    """
+    for _ in range(1):
+        counters[0] = 0
+        counters[1] = 0
+    n = starts[2 * ncells]
+    for i in range(n):
+        a = acerho[i]
+        vh = velrho[i]
+        vm = velrhom1[i]
+        eps = -a[3] / vh[3] * dt
+        rho_new = vm[3] * (2.0 - eps) / (2.0 + eps)
+        if code[i] == FLUID:
+            vx = (vm[0] + dt * a[0]) * damp
+            vy = (vm[1] + dt * a[1]) * damp
+            vz = (vm[2] + dt * a[2]) * damp
+            p = posp[i]
+            px = p[0] + 0.5 * dt * vx
+            py = p[1] + 0.5 * dt * vy
+            pz = p[2] + 0.5 * dt * vz
+            velrho[i] = ti.Vector([vx, vy, vz, rho_new])
+            posp[i] = ti.Vector([px, py, pz, _press(rho_new, prm)])
+            _check_fluid(i, rho_new, px, py, pz, prm, counters, code)
+        else:
+            if rho_new != rho_new:
+                ti.atomic_add(counters[1], 1)
+            rho_new = ti.max(rho_new, prm[2])
             velrho[i][3] = rho_new
             posp[i][3] = _press(rho_new, prm)
 
@@ -354,6 +433,7 @@ class Solver:
         self.t = 0.0
         self.nstep = 0
         self.verlet_count = 0
+        self.dt_pre = 0.0
         self.runaway = 0
         self._load_particles(parts)
 
@@ -392,7 +472,8 @@ class Solver:
         """Everything needed to continue the run exactly (numpy arrays and counters)."""
         names = ("posp", "velrho", "velrhom1", "code", "idp")
         out: dict = {k: arr.to_numpy() for k, arr in zip(names, self.a, strict=True)}
-        out.update(t=self.t, nstep=self.nstep, verlet_count=self.verlet_count, runaway=self.runaway)
+        out.update(t=self.t, nstep=self.nstep, verlet_count=self.verlet_count, runaway=self.runaway,
+                   dt_pre=self.dt_pre)
         return out
 
     def set_state(self, s: dict) -> None:
@@ -406,6 +487,7 @@ class Solver:
         self.t = float(s["t"])
         self.nstep = int(s["nstep"])
         self.verlet_count = int(s["verlet_count"])
+        self.dt_pre = float(s.get("dt_pre", 0.0))
         self.runaway = int(s["runaway"])
 
     @property
@@ -450,27 +532,64 @@ class Solver:
         return p.cfl * min(dt1, dt2)
 
     def step(self, damping: float = 0.0) -> StepInfo:
-        """One step: sort, interact, dt, Verlet (or Euler every verlet_steps) update.
+        """One time step of the chosen scheme (``phys.scheme``): Verlet or symplectic.
 
         ``damping`` (1/s) multiplies the fluid velocities by exp(−damping·dt) (settling start).
         """
+        if self.phys.scheme == "symplectic":
+            return self._step_symplectic(damping)
+        return self._step_verlet(damping)
+
+    def _interact_checked(self) -> np.ndarray:
         stats = self.interact()
         if not np.all(np.isfinite(stats[:2])):
             raise SphBlowUpError(f"SPH blew up at step {self.nstep} (t = {self.t:.6g} s): the accelerations are not "
-                            "finite")
+                                 "finite")
+        return stats
+
+    def _counted(self) -> int:
+        """Runaways of the update just run; raise on NaN."""
+        cnt = self.counters.to_numpy()
+        if cnt[1]:
+            raise SphBlowUpError(f"SPH produced NaN at step {self.nstep} (t = {self.t:.6g} s) in {int(cnt[1])} "
+                                 "particles")
+        return int(cnt[0])
+
+    def _step_verlet(self, damping: float) -> StepInfo:
+        """Sort, interact, dt, Verlet (or Euler every verlet_steps) update."""
+        stats = self._interact_checked()
         dt = self.time_step(stats)
         euler = self.verlet_count >= self.phys.verlet_steps
         self.verlet_count = 0 if euler else self.verlet_count + 1
         _update(self.a[0], self.a[1], self.a[2], self.acerho, self.a[3], self.cells.starts, self.prm,
                 self.counters, self.grid.ncells, dt, int(euler), math.exp(-damping * dt))
-        cnt = self.counters.to_numpy()
-        if cnt[1]:
-            raise SphBlowUpError(f"SPH produced NaN at step {self.nstep} (t = {self.t:.6g} s) in {int(cnt[1])} "
-                            "particles")
+        run = self._counted()
         self.t += dt
         self.nstep += 1
-        self.runaway += int(cnt[0])
-        return StepInfo(dt, self.t, int(stats[2]), int(cnt[0]))
+        self.runaway += run
+        return StepInfo(dt, self.t, int(stats[2]), run)
+
+    def _step_symplectic(self, damping: float) -> StepInfo:
+        """DualSPHysics' symplectic scheme: a half step with the forces at n, the forces at n + 1/2, the
+        full step with them. dt is the smaller of this step's predictor dt and the corrector dt of the
+        step before (DualSPHysics uses the latter alone; the first step has only the former)."""
+        g = self.grid
+        stats = self._interact_checked()
+        dt = self.time_step(stats)
+        if self.dt_pre > 0:
+            dt = min(dt, self.dt_pre)
+        _sym_predict(self.a[0], self.a[1], self.a[2], self.acerho, self.a[3], self.cells.starts, self.prm,
+                     self.counters, g.ncells, dt)
+        run = self._counted()
+        stats = self._interact_checked()
+        _sym_correct(self.a[0], self.a[1], self.a[2], self.acerho, self.a[3], self.cells.starts, self.prm,
+                     self.counters, g.ncells, dt, math.exp(-damping * dt))
+        run += self._counted()
+        self.dt_pre = self.time_step(stats)
+        self.t += dt
+        self.nstep += 1
+        self.runaway += run
+        return StepInfo(dt, self.t, int(stats[2]), run)
 
     def panel_forces(self) -> np.ndarray:
         """Force (N) of the fluid on each panel bin at the last interaction, (nbins, 3) float64."""

@@ -103,7 +103,8 @@ def physics_from(settings: SphSettings, rho0: float, g: float, hswl: float) -> P
     return Physics(dp=settings.dp, hs=settings.hs, mass=rho0 * settings.dp**3, rho0=rho0,
                    c0=settings.coefsound * math.sqrt(g * hswl), gravity=(0.0, 0.0, -g), gamma=settings.gamma,
                    alpha=settings.alpha, fvb=settings.fvb, delta=settings.delta, tensile=settings.tensile,
-                   cfl=settings.cfl, verlet_steps=settings.verlet_steps, rho_min=settings.rho_min,
+                   cfl=settings.cfl, verlet_steps=settings.verlet_steps, scheme=settings.scheme,
+                   rho_min=settings.rho_min,
                    rho_max=settings.rho_max, cell_mode=settings.cell_mode)
 
 
