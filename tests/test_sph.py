@@ -73,6 +73,32 @@ def test_wendland_normalisation_and_gradient(ti_cfg):
     assert w_out[0] == 0 and not g_out.any()
 
 
+def test_cell_sort_is_a_stable_sort_by_cell(ti_cfg):
+    """The counting sort puts the particles in the order of numpy's stable argsort of their cell keys
+    (boundary keys before fluid keys), from a shuffled start; on the CPU, with the blocked scatter,
+    exactly that order (the ground of the bitwise reproducibility)."""
+    from hyparshield.sph.solver import ParticleSet, Solver
+    from hyparshield.sph.tank import physics_from, water_box
+
+    s = SphSettings(dp=0.05, t_end=1.0, window=0.5)
+    base = water_box((0.6, 0.3, 0.5), (0.3, 0.3, 0.4), s)
+    perm = np.random.default_rng(3).permutation(base.n)
+    parts = ParticleSet(base.pos[perm], base.vel[perm], base.rho[perm], base.code[perm], base.lo, base.hi)
+    solver = Solver(parts, physics_from(s, 1000.0, 9.81, 0.4))
+    before = solver.get_state()
+    solver.sort()
+    keys = solver.cells.hashes.to_numpy()
+    after = solver.get_state()
+    st = solver.cells.starts.to_numpy()
+    assert np.array_equal(np.sort(keys), np.repeat(np.arange(len(st) - 1), np.diff(st)))
+    if ti_cfg.arch == "cpu":
+        order = np.argsort(keys, kind="stable")
+        assert np.array_equal(after["idp"], before["idp"][order])
+        assert np.array_equal(after["posp"], before["posp"][order])
+    else:
+        assert np.array_equal(np.sort(after["idp"]), np.sort(before["idp"]))
+
+
 # ---- still water -------------------------------------------------------------------
 @pytest.mark.parametrize("arch", ["cpu", "cuda"])
 def test_still_water_column_is_hydrostatic(ti_cfg, arch):
