@@ -75,8 +75,8 @@ def test_wendland_normalisation_and_gradient(ti_cfg):
 
 def test_cell_sort_is_a_stable_sort_by_cell(ti_cfg):
     """The counting sort puts the particles in the order of numpy's stable argsort of their cell keys
-    (boundary keys before fluid keys), from a shuffled start; on the CPU, with the blocked scatter,
-    exactly that order (the ground of the bitwise reproducibility)."""
+    (boundary keys before fluid keys), from a shuffled start; on the CPU exactly that order (the ground
+    of the bitwise reproducibility), on CUDA the same particles in each cell."""
     from hyparshield.sph.solver import ParticleSet, Solver
     from hyparshield.sph.tank import physics_from, water_box
 

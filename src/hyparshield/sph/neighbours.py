@@ -14,13 +14,10 @@ hold the boundary particles of each cell, ncells…2·ncells−1 the fluid ones,
 so a boundary particle scans only fluid ranges. Excluded (dead) particles get
 the key 2·ncells and end up last.
 
-On the CPU the scatter is stable, so the order inside each cell, and hence
-every floating-point sum over neighbours, is the same from run to run
-(bitwise reproducible, including after a resume): the particles are cut
-into SORT_BLOCKS blocks, each block's keys counted, and each block scattered
-in order by one thread from its own offsets, which gives the order of a
-serial stable sort whatever the thread count. On CUDA the scatter uses
-atomics: fast, but the order inside a cell may vary between runs.
+On the CPU the scatter is serial and stable, so the order inside each cell,
+and hence every floating-point sum over neighbours, is the same from run to
+run (bitwise reproducible, including after a resume). On CUDA the scatter
+uses atomics: fast, but the order inside a cell may vary between runs.
 """
 
 
@@ -35,7 +32,6 @@ FLUID = -1
 WALL = -2
 DEAD = -3
 SCAN_BLOCK = 1024
-SORT_BLOCKS = 4  # stable scatter on the CPU: the particles in this many blocks, one thread each
 
 
 @dataclass(frozen=True)
@@ -174,62 +170,25 @@ def _copy(i, d, posp: ti.template(), velrho: ti.template(), velrhom1: ti.templat
 
 
 @ti.kernel
-def _block_offsets(hashes: ti.types.ndarray(ndim=1), starts: ti.types.ndarray(ndim=1),
-                   boffs: ti.types.ndarray(ndim=2), ntot: ti.i32, ncells1: ti.i32):
-    """boffs[b, k]: where block b's first particle of key k goes (stable: blocks in order)."""
-    for b, c in boffs:
-        boffs[b, c] = 0
-    stride = 2048 // SORT_BLOCKS
-    for kk in range(SORT_BLOCKS * stride):
-        if kk % stride == 0:
-            b = kk // stride
-            for i in range(_block_start(b, ntot), _block_start(b + 1, ntot)):
-                boffs[b, hashes[i]] += 1
-    for c in range(ncells1):
-        run = starts[c]
-        for b in ti.static(range(SORT_BLOCKS)):
-            t = boffs[b, c]
-            boffs[b, c] = run
-            run += t
-
-
-@ti.func
-def _block_start(b, ntot):
-    return ti.cast(ti.cast(b, ti.i64) * ntot // SORT_BLOCKS, ti.i32)
-
-
-@ti.kernel
-def _scatter_blocks(hashes: ti.types.ndarray(ndim=1), boffs: ti.types.ndarray(ndim=2),
-                    posp: ti.types.ndarray(ndim=1), velrho: ti.types.ndarray(ndim=1),
-                    velrhom1: ti.types.ndarray(ndim=1), code: ti.types.ndarray(ndim=1), idp: ti.types.ndarray(ndim=1),
-                    posp2: ti.types.ndarray(ndim=1), velrho2: ti.types.ndarray(ndim=1),
-                    velrhom12: ti.types.ndarray(ndim=1), code2: ti.types.ndarray(ndim=1),
-                    idp2: ti.types.ndarray(ndim=1), ntot: ti.i32):
-    """The stable scatter, one block of particles per thread, each in order from its own offsets."""
-    stride = 2048 // SORT_BLOCKS
-    for kk in range(SORT_BLOCKS * stride):
-        if kk % stride == 0:
-            b = kk // stride
-            for i in range(_block_start(b, ntot), _block_start(b + 1, ntot)):
-                h = hashes[i]
-                d = boffs[b, h]
-                boffs[b, h] = d + 1
-                _copy(i, d, posp, velrho, velrhom1, code, idp, posp2, velrho2, velrhom12, code2, idp2)
-
-
-@ti.kernel
 def _scatter(hashes: ti.types.ndarray(ndim=1), starts: ti.types.ndarray(ndim=1), offs: ti.types.ndarray(ndim=1),
              posp: ti.types.ndarray(ndim=1), velrho: ti.types.ndarray(ndim=1),
              velrhom1: ti.types.ndarray(ndim=1), code: ti.types.ndarray(ndim=1), idp: ti.types.ndarray(ndim=1),
              posp2: ti.types.ndarray(ndim=1), velrho2: ti.types.ndarray(ndim=1),
              velrhom12: ti.types.ndarray(ndim=1), code2: ti.types.ndarray(ndim=1), idp2: ti.types.ndarray(ndim=1),
-             ntot: ti.i32, ncells1: ti.i32):
-    """The scatter with one atomic per particle (CUDA): fast, the order inside a cell not fixed."""
+             ntot: ti.i32, ncells1: ti.i32, stable: ti.template()):
     for c in range(ncells1):
         offs[c] = starts[c]
-    for i in range(ntot):
-        d = ti.atomic_add(offs[hashes[i]], 1)
-        _copy(i, d, posp, velrho, velrhom1, code, idp, posp2, velrho2, velrhom12, code2, idp2)
+    if ti.static(stable):
+        for _ in range(1):
+            for i in range(ntot):
+                h = hashes[i]
+                d = offs[h]
+                offs[h] = d + 1
+                _copy(i, d, posp, velrho, velrhom1, code, idp, posp2, velrho2, velrhom12, code2, idp2)
+    else:
+        for i in range(ntot):
+            d = ti.atomic_add(offs[hashes[i]], 1)
+            _copy(i, d, posp, velrho, velrhom1, code, idp, posp2, velrho2, velrhom12, code2, idp2)
 
 
 class CellList:
@@ -246,13 +205,11 @@ class CellList:
         self.starts = ti.ndarray(ti.i32, shape=nc1 + 1)
         self.offs = ti.ndarray(ti.i32, shape=nc1)
         self.blocks = ti.ndarray(ti.i32, shape=self.nblocks)
-        self.boffs = ti.ndarray(ti.i32, shape=(SORT_BLOCKS if stable else 1, nc1))
 
     @property
     def nbytes(self) -> int:
         """Bytes held by the grid and sort buffers."""
-        nc1 = 2 * self.grid.ncells + 1
-        return 4 * (self.ntot + 3 * nc1 + 1 + self.nblocks + self.boffs.shape[0] * nc1)
+        return 4 * (self.ntot + 3 * (2 * self.grid.ncells + 1) + 1 + self.nblocks)
 
     def sort(self, a: tuple, b: tuple) -> None:
         """Sort the particle arrays ``a`` = (posp, velrho, velrhom1, code, idp) by cell into ``b``."""
@@ -260,8 +217,4 @@ class CellList:
         _hash(a[0], a[3], self.hashes, self.counts, self.ntot, g.lo[0], g.lo[1], g.lo[2], 1.0 / g.csx, 1.0 / g.cs,
               g.nx, g.ny, g.nz)
         _scan(self.counts, self.starts, self.blocks, 2 * g.ncells + 1, self.nblocks)
-        if self.stable:
-            _block_offsets(self.hashes, self.starts, self.boffs, self.ntot, 2 * g.ncells + 1)
-            _scatter_blocks(self.hashes, self.boffs, *a, *b, self.ntot)
-        else:
-            _scatter(self.hashes, self.starts, self.offs, *a, *b, self.ntot, 2 * g.ncells + 1)
+        _scatter(self.hashes, self.starts, self.offs, *a, *b, self.ntot, 2 * g.ncells + 1, self.stable)
