@@ -477,7 +477,7 @@ def test_spurious_flow_warning_names_the_speed_and_the_limit():
     assert spurious_flow_warning(calm) is None and spurious_flow_warning({}) is None
     msg = spurious_flow_warning({**calm, "spurious_flow": True, "fluid_max_speed_in_window": 40.1})
     assert "40.1 m/s" in msg and "limit 4.3 m/s" in msg and "unstable" in msg and "until-converged" in msg
-    assert "verlet_steps = 200" in msg
+    assert "verlet_steps = 200" in msg and 'scheme = "symplectic"' in msg
     assert "delta = 0" not in msg
     msg = spurious_flow_warning({**calm, "spurious_flow": True, "settings": {"delta": 0.1}})
     assert "until-converged" in msg and "try delta = 0" in msg

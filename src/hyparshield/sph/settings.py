@@ -13,8 +13,9 @@ acoustic); a still tank then grows spurious motion after ~12 s at dp = 0.25 m.
 δ-SPH (delta = 0.1) is no cure under this integrator: its diffusion needs the
 Euler step often (the leapfrog step alone cannot integrate it stably), and the
 still tank blows up sooner with it (bench_sph_stability.py still). For long runs
-of water at rest set verlet_steps = 200 (the validation tank then stays calm to
-15 s), or end them with ``until_converged``.
+of water at rest set scheme = "symplectic" (DualSPHysics' predictor–corrector,
+two interactions a step, no Euler step) or verlet_steps = 200: either keeps the
+validation tank calm to 15 s. Or end the run with ``until_converged``.
 """
 
 from __future__ import annotations
