@@ -90,7 +90,7 @@ def _batch(jb: ti.template(), cnt, ox: ti.template(), oy: ti.template(), oz: ti.
            ity: ti.template(), use_tensile: ti.template(), use_delta: ti.template()):
     """The physics of the first ``cnt`` gathered pairs of particle i (position·pressure pi, velocity·density vi).
 
-    Returns i's sums (ax, ay, az, ar, δ-SPH sum, near-boundary flag, max |v·r/(r² + η²)| as integer bits)
+    Returns i's sums (ax, ay, az, ar, δ-SPH sum, boundary partners, max |v·r/(r² + η²)| as integer bits)
     and leaves j's share of each pair in ox, oy, oz, oa (and od, j's δ-SPH term). Its only stores go to
     these local arrays and its maximum is an integer one (a float max reduction keeps LLVM from
     vectorising), so the loop runs on SIMD lanes with gathered loads.
@@ -137,7 +137,7 @@ def _batch(jb: ti.template(), cnt, ox: ti.template(), oy: ti.template(), oz: ti.
             # as near a boundary, where the term is left out (DualSPHysics' DDT 1)
             dsum += ti.select(withb, 0.0, delta_term(drx, dry, drz, frx, fry, frz, r2, rhoi, rhoj, d2hc0, eta2,
                                                      mass))
-            nearb = ti.max(nearb, ti.select(withb, 1.0, 0.0))
+            nearb += ti.select(withb, 1.0, 0.0)  # a count, not a max: a float max stops the vectoriser
             od[k] = ti.select(withb, 0.0, delta_term(drx, dry, drz, frx, fry, frz, r2, rhoj, rhoi, d2hc0, eta2,
                                                      mass))
     return ax, ay, az, ar, dsum, nearb, vdt
@@ -269,7 +269,7 @@ def colour_pass(xs: ti.types.ndarray(ndim=1), ys: ti.types.ndarray(ndim=1), zs: 
                                     sz_ += bz
                                     sr += br
                                     dsum += bd
-                                    nearb = ti.max(nearb, bn)
+                                    nearb += bn
                                     vdt = ti.max(vdt, bv)
                                     cnt = 0
                                 for q in range(m):
@@ -286,7 +286,7 @@ def colour_pass(xs: ti.types.ndarray(ndim=1), ys: ti.types.ndarray(ndim=1), zs: 
                                                                     prm, pi, vi, ity, use_tensile, use_delta)
                         acerho[i] = acerho[i] + ti.Vector([sx + bx, sy_ + by, sz_ + bz, sr + br])
                         if ti.static(use_delta and not boundi):
-                            aux[i] = aux[i] + ti.Vector([dsum + bd, ti.max(nearb, bn)])
+                            aux[i] = aux[i] + ti.Vector([dsum + bd, nearb + bn])
                         vdt_unit = ti.max(vdt_unit, ti.max(vdt, bv))
             # once per unit: one shared cache line
             ti.atomic_max(stats[1], ti.cast(ti.bit_cast(vdt_unit, ti.f32 if ti.static(ity == ti.i32) else ti.f64),
