@@ -1,6 +1,6 @@
 """SPH benchmarks: throughput and memory, a PySPH peer, the validation tank against exact forces.
 
-    .venv/bin/python benchmarks/bench_sph.py throughput [--arch cpu|cuda] [--dp 0.02] [--steps 10]
+    .venv/bin/python benchmarks/bench_sph.py throughput [--arch cpu|cuda] [--dp 0.02] [--steps 10] [--n-side 48]
         [--pairs once,both] [--xsplit 4] [--cell-mode 1]   # several values: compared in the same run
     .venv/bin/python benchmarks/bench_sph.py pysph [--dp 0.02] [--steps 10]     # ours and PySPH, same run
     .venv/bin/python benchmarks/bench_sph.py tank [--dps 0.3,0.25,0.2] [--t-end 0.4]
@@ -34,13 +34,13 @@ def machine() -> str:
     return f"{model}, nproc = {os.cpu_count()}, load average {os.getloadavg()[0]:.2f}"
 
 
-def still_water(dp: float, arch: str):
+def still_water(dp: float, arch: str, n_side: int = 48):
     from hyparshield.sph import _ti
     from hyparshield.sph.settings import SphSettings
     from hyparshield.sph.tank import physics_from, water_box
 
     s = SphSettings(dp=dp, arch=arch, t_end=1.0, window=0.5)
-    side = 48 * dp  # 48³ ≈ 1.1e5 fluid particles plus the walls
+    side = n_side * dp  # 48³ ≈ 1.1e5 fluid particles plus the walls (the default)
     parts = water_box((side, side, side * 1.1), (side, side, side), s)
     _ti.ensure_init(arch, "f32")
     return parts, physics_from(s, 1000.0, 9.81, side)
@@ -70,7 +70,7 @@ def cmd_throughput(a) -> dict:
     """Every combination of --pairs, --xsplit and --cell-mode, one after another in this process."""
     from dataclasses import replace
 
-    parts, phys = still_water(a.dp, a.arch)
+    parts, phys = still_water(a.dp, a.arch, a.n_side)
     rows = []
     for pairs in a.pairs.split(","):
         for xs in (int(v) for v in a.xsplit.split(",")):
@@ -173,6 +173,7 @@ def main() -> None:
     p.add_argument("--arch", default="cpu")
     p.add_argument("--dp", type=float, default=0.02)
     p.add_argument("--steps", type=int, default=10)
+    p.add_argument("--n-side", type=int, default=48, help="fluid cube side in particles (48: 1.5e5 in all)")
     p.add_argument("--pairs", default="auto", help="once (pair-once pass), both (gather pass), auto; comma list")
     p.add_argument("--xsplit", default="4", help="x cells per y/z cell size; comma list")
     p.add_argument("--cell-mode", default="1", help="1 (cells of 2hs) or 2 (hs); comma list")

@@ -18,9 +18,10 @@ PY
 # the GPU-parametrised tests (ti.init is per process: this run initialises Taichi on CUDA)
 HYPARSHIELD_TEST_SPH_ARCH=cuda timeout 600 "$PY" -m pytest tests/test_sph.py -q -rs \
   > "$OUT/pytest_cuda.txt" 2>&1 || echo "pytest exit $?" >> "$OUT/pytest_cuda.txt"
-# throughput: 1.5e5 particles, then about 1.2e6 (dp halved)
-for dp in 0.02 0.01; do
-  timeout 300 "$PY" benchmarks/bench_sph.py throughput --arch cuda --dp "$dp" --steps 200 \
-    >> "$OUT/throughput_cuda.jsonl" 2>&1 || echo "throughput dp=$dp exit $?" >> "$OUT/throughput_cuda.jsonl"
+# throughput: 1.5e5 particles (the CPU benchmark's size), then about 1.1e6 and 8.5e6 (a fluid cube of
+# 96 and 192 particles a side; a GPU needs millions of particles to fill)
+for n in 48 96 192; do
+  timeout 300 "$PY" benchmarks/bench_sph.py throughput --arch cuda --n-side "$n" --steps 200 \
+    >> "$OUT/throughput_cuda.jsonl" 2>&1 || echo "throughput n_side=$n exit $?" >> "$OUT/throughput_cuda.jsonl"
 done
 cat "$OUT/throughput_cuda.jsonl"
