@@ -18,7 +18,7 @@ PY
 # the GPU-parametrised tests (ti.init is per process: this run initialises Taichi on CUDA)
 HYPARSHIELD_TEST_SPH_ARCH=cuda timeout 600 "$PY" -m pytest tests/test_sph.py -q -rs \
   > "$OUT/pytest_cuda.txt" 2>&1 || echo "pytest exit $?" >> "$OUT/pytest_cuda.txt"
-# throughput: 1.5e5 particles (the CPU benchmark's size), then about 1.1e6 and 8.5e6 (a fluid cube of
+# throughput: 1.5e5 particles (the CPU benchmark's size), then 1.04e6 and 7.7e6 (a fluid cube of
 # 96 and 192 particles a side; a GPU needs millions of particles to fill)
 for n in 48 96 192; do
   timeout 300 "$PY" benchmarks/bench_sph.py throughput --arch cuda --n-side "$n" --steps 200 \
