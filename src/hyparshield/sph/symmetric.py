@@ -28,7 +28,8 @@ the batch's physics runs in one loop whose only stores are to local arrays
 (then a scalar loop adds each pair's share to its j particle). The largest
 |v·r/(r² + η²)| is kept as integer bits, because a float max reduction
 stops the vectoriser. Measured against the scalar scan-and-evaluate loop it
-replaced: 1.2–1.36× the particle-steps per second (benchmarks/RESULTS.md).
+replaced, in the same run: 1.3–1.6× the particle-steps per second
+(benchmarks/RESULTS.md, "SPH — session 4").
 """
 
 import taichi as ti
@@ -261,9 +262,9 @@ def colour_pass(xs: ti.types.ndarray(ndim=1), ys: ti.types.ndarray(ndim=1), zs: 
                             while c < je:
                                 m = ti.min(CHUNK, je - c)
                                 if cnt > BATCH - CHUNK:
-                                    bx, by, bz, br, bd, bn, bv = _flush(jb, cnt, ox, oy, oz, oa, od, posp, velrho,
-                                                                                        acerho, aux, prm, pi, vi, ity,
-                                                                                        use_tensile, use_delta)
+                                    bx, by, bz, br, bd, bn, bv = _flush(
+                                        jb, cnt, ox, oy, oz, oa, od, posp, velrho, acerho, aux, prm, pi, vi, ity,
+                                        use_tensile, use_delta)
                                     sx += bx
                                     sy_ += by
                                     sz_ += bz
@@ -283,7 +284,7 @@ def colour_pass(xs: ti.types.ndarray(ndim=1), ys: ti.types.ndarray(ndim=1), zs: 
                                     cnt += fl[q]
                                 c += m
                         bx, by, bz, br, bd, bn, bv = _flush(jb, cnt, ox, oy, oz, oa, od, posp, velrho, acerho, aux,
-                                                                    prm, pi, vi, ity, use_tensile, use_delta)
+                                                            prm, pi, vi, ity, use_tensile, use_delta)
                         acerho[i] = acerho[i] + ti.Vector([sx + bx, sy_ + by, sz_ + bz, sr + br])
                         if ti.static(use_delta and not boundi):
                             aux[i] = aux[i] + ti.Vector([dsum + bd, nearb + bn])
