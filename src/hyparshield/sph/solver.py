@@ -37,6 +37,7 @@ import taichi as ti
 from . import _ti, symmetric
 from .neighbours import DEAD, FLUID, CellGrid3, CellList, cell_of, make_grid, row_range
 from .pair import delta_term, offset, pair_terms, tensile_coef
+from .symmetric import PAD
 
 
 class SphBlowUpError(RuntimeError):
@@ -419,9 +420,12 @@ class Solver:
         self.acerho = ti.Vector.ndarray(4, fp, shape=n)
         self.naux = n if (self.symmetric and phys.delta > 0) else 1
         self.aux = ti.Vector.ndarray(2, fp, shape=self.naux)  # δ-SPH sum and near-boundary flag
-        # the pair-once pass tests candidate distances from one position array per axis
-        self.nxyz = n if self.symmetric else 1
+        # the pair-once pass tests candidate distances from one position array per axis, read up to
+        # PAD − 1 entries past the last particle (finite values, masked off)
+        self.nxyz = n + PAD if self.symmetric else 1
         self.xyz = tuple(ti.ndarray(fp, shape=self.nxyz) for _ in range(3))
+        for arr in self.xyz:
+            arr.fill(0.0)
         self.ity = ti.i32 if self.cfg.precision == "f32" else ti.i64
         self.stats = ti.ndarray(ti.f64, shape=4)
         self.counters = ti.ndarray(ti.i32, shape=2)
