@@ -220,6 +220,17 @@ def _check_fluid(i, rho_new, px, py, pz, prm: ti.template(), counters: ti.templa
         code[i] = DEAD
 
 
+@ti.func
+def _set_boundary_density(i, rho_new, velrho: ti.template(), posp: ti.template(), prm: ti.template(),
+                          counters: ti.template()):
+    """A boundary particle's new density, raised to ρ0 (DualSPHysics), and its pressure; NaN counted."""
+    if rho_new != rho_new:
+        ti.atomic_add(counters[1], 1)
+    rho_b = ti.max(rho_new, prm[2])
+    velrho[i][3] = rho_b
+    posp[i][3] = _press(rho_b, prm)
+
+
 @ti.kernel
 def _update(posp: ti.types.ndarray(ndim=1), velrho: ti.types.ndarray(ndim=1),
             velrhom1: ti.types.ndarray(ndim=1), acerho: ti.types.ndarray(ndim=1), code: ti.types.ndarray(ndim=1),
@@ -250,12 +261,8 @@ def _update(posp: ti.types.ndarray(ndim=1), velrho: ti.types.ndarray(ndim=1),
             posp[i] = ti.Vector([px, py, pz, _press(rho_new, prm)])
             _check_fluid(i, rho_new, px, py, pz, prm, counters, code)
         else:
-            if rho_new != rho_new:
-                ti.atomic_add(counters[1], 1)
-            rho_new = ti.max(rho_new, prm[2])
             velrhom1[i][3] = v[3]
-            velrho[i][3] = rho_new
-            posp[i][3] = _press(rho_new, prm)
+            _set_boundary_density(i, rho_new, velrho, posp, prm, counters)
 
 
 @ti.kernel
@@ -282,11 +289,7 @@ def _sym_predict(posp: ti.types.ndarray(ndim=1), velrho: ti.types.ndarray(ndim=1
             posp[i] = ti.Vector([px, py, pz, _press(rho_h, prm)])
             _check_fluid(i, rho_h, px, py, pz, prm, counters, code)
         else:
-            if rho_h != rho_h:
-                ti.atomic_add(counters[1], 1)
-            rho_h = ti.max(rho_h, prm[2])
-            velrho[i][3] = rho_h
-            posp[i][3] = _press(rho_h, prm)
+            _set_boundary_density(i, rho_h, velrho, posp, prm, counters)
 
 
 @ti.kernel
@@ -321,11 +324,7 @@ def _sym_correct(posp: ti.types.ndarray(ndim=1), velrho: ti.types.ndarray(ndim=1
             posp[i] = ti.Vector([px, py, pz, _press(rho_new, prm)])
             _check_fluid(i, rho_new, px, py, pz, prm, counters, code)
         else:
-            if rho_new != rho_new:
-                ti.atomic_add(counters[1], 1)
-            rho_new = ti.max(rho_new, prm[2])
-            velrho[i][3] = rho_new
-            posp[i][3] = _press(rho_new, prm)
+            _set_boundary_density(i, rho_new, velrho, posp, prm, counters)
 
 
 @ti.kernel
