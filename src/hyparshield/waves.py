@@ -2,10 +2,11 @@
 
 Goda (2000), *Random Seas and Design of Maritime Structures*, §4.2, as
 extended by Takahashi, Tanimoto & Shimosako (1994) and written out in the
-Coastal Engineering Manual (EM 1110-2-1100, Part VI-5, Table VI-5-53):
+Coastal Engineering Manual (EM 1110-2-1100, Part VI-5, Tables VI-5-53 and VI-5-54):
 
-- L: wavelength at the wall's depth h from the linear dispersion relation
-  ω² = g k tanh(k h), L = 2π / k.
+- L: wavelength of period T from the linear dispersion relation
+  ω² = g k tanh(k hL), L = 2π / k, at the depth hL chosen by ``wavelength_depth``
+  (see *Wavelength depth* below); the same L enters α1, α3 and αI (BM/L).
 - α1 = 0.6 + ½ [(4πh/L) / sinh(4πh/L)]²
 - α2 = min{ (hb − d)/(3 hb) (H/d)², 2d/H }
 - α3 = 1 − (h'/h) [1 − 1/cosh(2πh/L)]
@@ -27,6 +28,25 @@ still-water level, hc the crest height above it, BM the berm width, β the
 wave angle to the wall's normal. A plain wall on a flat bed: d = h' = h = hb
 (then α2 = 0 and αI is negligible).
 
+Wavelength depth. The two sources differ on the depth at which L is taken:
+
+- ``wavelength_depth="h"`` (default): L at the depth h in front of the wall,
+  Goda's own definition (Goda 2000, §4.2).
+- ``wavelength_depth="hb"``: L at hb, the depth 5 H1/3 seaward of the wall,
+  as the Coastal Engineering Manual defines it (EM 1110-2-1100, Part VI,
+  Table VI-5-53: "L  Wavelength at water depth h_b ...") and uses in Part VI,
+  Chapter 7, Example Problem VI-7-16 (L = 439.1 ft for T = 14 s, h_b = 32.8 ft).
+
+In both, the depth in the α1 and α3 formulas stays h (the manual's h_s); only
+L changes. They agree where hb = h (a flat bed, as on the shield). The
+choice is recorded in :attr:`GodaResult.wavelength_depth` and its ``to_dict``.
+
+Resultants. :attr:`GodaResult.force` and :attr:`GodaResult.moment` are the
+manual's F_H (eq. VI-5-152) and M_H of Table VI-5-55 without its
+bias factors U_FH, U_MH, with hc replaced by hc* = min(η*, hc); the moment is
+about the base of the wall (depth h'), which for the horizontal force is the
+manual's moment "at the heel of the caisson".
+
 The pressures are the wave part only (hydrostatic pressure comes on top of
 them where there is water on one side only, as on the shield).
 :func:`goda_cell_forces` applies the profile normal to the true shield of a
@@ -45,6 +65,9 @@ import numpy as np
 from ._validate import check_int, check_range
 from .cells import QUADRANTS, CellForces, cell_grid
 from .geometry import Panel, bilinear_patch
+
+#: Allowed values of ``wavelength_depth``: the depth at which Goda's wavelength L is evaluated.
+WAVELENGTH_DEPTHS = ("h", "hb")
 
 
 def wave_number(T: float, h: float, g: float = 9.81) -> float:
@@ -71,7 +94,11 @@ def wavelength(T: float, h: float, g: float = 9.81) -> float:
 
 @dataclass(frozen=True)
 class GodaResult:
-    """Goda's coefficients, pressures (Pa), elevations (m) and per-metre resultants (N/m, N·m/m)."""
+    """Goda's coefficients, pressures (Pa), elevations (m) and per-metre resultants (N/m, N·m/m).
+
+    ``wavelength_depth`` records the depth at which L was evaluated: "h" (Goda's
+    convention) or "hb" (the Coastal Engineering Manual's); see the module docstring.
+    """
 
     H: float
     T: float
@@ -96,6 +123,7 @@ class GodaResult:
     p3: float
     p4: float
     pu: float
+    wavelength_depth: str = "h"  # "h": L at h (Goda 2000); "hb": L at hb (CEM Table VI-5-53)
 
     @property
     def hc_star(self) -> float:
@@ -142,7 +170,7 @@ class GodaResult:
     def to_dict(self) -> dict[str, Any]:
         """Every input, coefficient and resultant (SI units)."""
         keys = ("H", "T", "h", "d", "h_prime", "hc", "hb", "berm", "beta", "rho", "g", "L", "alpha1", "alpha2",
-                "alpha3", "alpha_i", "alpha_star", "eta_star", "p1", "p2", "p3", "p4", "pu")
+                "alpha3", "alpha_i", "alpha_star", "eta_star", "p1", "p2", "p3", "p4", "pu", "wavelength_depth")
         d = {k: getattr(self, k) for k in keys}
         d.update(hc_star=self.hc_star, impulsive=self.impulsive, force=self.force, moment=self.moment,
                  lever_arm=self.lever_arm)
@@ -173,12 +201,18 @@ class GodaResult:
 
 def goda(H: float, T: float, h: float, d: float | None = None, h_prime: float | None = None,
          hc: float = math.inf, hb: float | None = None, berm: float = 0.0, beta_deg: float = 0.0,
-         lambdas: tuple[float, float, float] = (1.0, 1.0, 1.0), rho: float = 1025.0, g: float = 9.81) -> GodaResult:
-    """Goda's wave pressures on a vertical wall (see the module docstring for the symbols; m, s, °, kg/m³).
+         lambdas: tuple[float, float, float] = (1.0, 1.0, 1.0), rho: float = 1025.0, g: float = 9.81,
+         wavelength_depth: str = "h") -> GodaResult:
+    """Goda's wave pressures on a vertical wall (see the module docstring for the symbols; m, s, °, kg/m³, m/s²).
 
     Defaults describe a plain wall on a flat bed: d = h' = hb = h, no berm,
-    head-on waves, a crest above η* (hc = ∞).
+    head-on waves, a crest above η* (hc = ∞). ``wavelength_depth`` picks the
+    depth of the wavelength L: "h" (Goda 2000, the default) or "hb" (Coastal
+    Engineering Manual, Table VI-5-53); any other value raises ``ValueError``.
     """
+    if wavelength_depth not in WAVELENGTH_DEPTHS:
+        raise ValueError(f"waves.wavelength_depth = {wavelength_depth!r}: allowed values are "
+                         f"{', '.join(WAVELENGTH_DEPTHS)}")
     check_range("waves.H", H, lo=0.0, lo_inclusive=False, unit="m")
     check_range("waves.h", h, lo=0.0, lo_inclusive=False, unit="m")
     d = h if d is None else d
@@ -194,8 +228,8 @@ def goda(H: float, T: float, h: float, d: float | None = None, h_prime: float | 
     for i, lam in enumerate(lambdas, 1):
         check_range(f"waves.lambda{i}", lam, lo=0.0, hi=5.0)
     check_range("waves.rho", rho, lo=0.0, lo_inclusive=False, unit="kg/m³")
-    L = wavelength(T, h, g)
-    kh = 2.0 * math.pi * h / L
+    L = wavelength(T, hb if wavelength_depth == "hb" else h, g)
+    kh = 2.0 * math.pi * h / L  # the depth here is h in both conventions; only L changes
     a1 = 0.6 + 0.5 * (2 * kh / math.sinh(2 * kh)) ** 2
     a2 = min((hb - d) / (3.0 * hb) * (H / d) ** 2, 2.0 * d / H)
     a3 = 1.0 - h_prime / h * (1.0 - 1.0 / math.cosh(kh))
@@ -209,7 +243,7 @@ def goda(H: float, T: float, h: float, d: float | None = None, h_prime: float | 
     p4 = p1 * (1.0 - hc / eta) if eta > hc else 0.0
     pu = 0.5 * (1.0 + math.cos(b)) * l3 * a1 * a3 * w0H
     return GodaResult(H, T, h, d, h_prime, float(hc), hb, berm, b, rho, g, L, a1, a2, a3, aI, a_star, eta,
-                      p1, p1 / math.cosh(kh), a3 * p1, p4, pu)
+                      p1, p1 / math.cosh(kh), a3 * p1, p4, pu, str(wavelength_depth))
 
 
 def _alpha_impulsive(H: float, h: float, d: float, berm: float, L: float) -> float:
@@ -277,6 +311,8 @@ def goda_for_panel(panel: Panel, hw: float, H: float, T: float, rho_w: float = 1
 
     (The shield base sits tpe·cos θ1* above the ground; that small step is
     ignored, so the wall's depth is the water height above the shield base.)
+    ``kwargs`` go to :func:`goda`, ``wavelength_depth`` among them; on the flat
+    bed hb = h, so "h" and "hb" agree unless ``hb`` is given too.
     """
     check_range("water.hw", hw, lo=0.0, lo_inclusive=False, unit="m")
     kwargs.setdefault("hc", max(panel.h_star - hw, 0.0))
@@ -290,7 +326,7 @@ def goda_cell_forces(panel: Panel, hw: float, H: float, T: float, n: int, rho_w:
 
     The still-water level is hw (m) above the shield base; the wall's depth is
     hw and its crest the top of the shield (override with ``goda_kwargs``,
-    e.g. ``beta_deg``, ``hb``). With ``include_hydrostatic`` the exact
+    e.g. ``beta_deg``, ``hb``, ``wavelength_depth``). With ``include_hydrostatic`` the exact
     hydrostatic cell forces are added, so the value holds the total load.
     """
     n = check_int("cells", n, lo=1, hi=200)
