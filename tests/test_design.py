@@ -1,7 +1,7 @@
 """Member design (hyparshield.design), its HTML report (hyparshield.report) and the ``design`` command.
 
 The end-to-end runs use the proof-of-concept geometry with a coarser FEM
-([design] cells = 3, layers = 4) to keep the suite fast; the command's
+([design] cells = 4, layers = 4) to keep the suite fast; the command's
 default (6 cells, 10 layers) is timed in benchmarks, not here. The surge
 record is built by the test.
 """
@@ -24,7 +24,7 @@ from hyparshield.design import DesignSettings, parse_design_section, parse_waves
 from hyparshield.report import SECTIONS, expected_figures, render_report, write_report
 
 POC = Path(__file__).resolve().parents[1] / "examples" / "proof_of_concept.toml"
-FAST = "\n[design]\ncells = 3\nlayers = 4\n"
+FAST = "\n[design]\ncells = 4\nlayers = 4\n"
 
 
 def _surge_csv(path: Path) -> Path:

@@ -5,7 +5,13 @@
 1. exact hydrostatic cell forces → the FEM brick model (10 layers, the
    column as a vertex spring, 6 cells per quadrant by default);
 2. demands: column Nc (compression), Vc, Mc = Vc·H, the largest panel
-   moment per metre averaged over 1 m (vertex elements left out);
+   moment per metre averaged over 1 m outside the support zones (a band
+   ``base_zone`` m wide along the base, a square of side ``vertex_zone`` m
+   around the vertex; :mod:`hyparshield.fem.zones`), under the design's support
+   models (``base = "hinge"``: a hinge on the section's centre line, the
+   structure's hinge by design; ``vertex = "head"``: the column head of the
+   column's size), and again under every other support model, so that the
+   report says how much the verdict rides on the supports;
 3. capacities by moment–curvature analysis (:mod:`hyparshield.section`): the
    column under Nc and the 1 m panel strip (the panel's true thickness);
    the capacity is the first-yield moment (``capacity = "yield"``, the default
@@ -42,7 +48,10 @@ class DesignSettings:
 
     cells: int = 6
     layers: int = 10
-    base: str = "all"
+    base: str = "hinge"
+    vertex: str = "head"
+    base_zone: float = 0.3
+    vertex_zone: float | None = None
     capacity: str = "yield"
     fc: float = 40e6
     ultimate_strain: float = 0.0035
@@ -76,7 +85,9 @@ class DesignSettings:
     def __post_init__(self) -> None:
         check_int("[design] cells", self.cells, lo=1, hi=60)
         check_int("[design] layers", self.layers, lo=2, hi=40)
-        for key, allowed in (("base", ("all", "pin")), ("capacity", ("yield", "peak")),
+        from .fem.supports import BASES, VERTICES
+
+        for key, allowed in (("base", BASES), ("vertex", VERTICES), ("capacity", ("yield", "peak")),
                              ("tension", ("brittle", "stiffening", "none")),
                              ("surge_distribution", ("gumbel", "gev"))):
             if getattr(self, key) not in allowed:
@@ -95,9 +106,28 @@ class DesignSettings:
             check_range("[design] design_heights", v, lo=0.0, lo_inclusive=False, hi=10.0)
         for v in self.return_periods:
             check_range("[design] return_periods", v, lo=1.0, lo_inclusive=False, unit="years")
+        if self.base == "hinge" and self.layers % 2:
+            raise ValueError(f"[design] layers = {self.layers}: base = 'hinge' needs an even number of layers "
+                             "(the hinge is the mid-thickness node line)")
+        check_range("[design] base_zone", self.base_zone, lo=0.0, hi=5.0, unit="m")
+        if self.vertex_zone is not None:
+            check_range("[design] vertex_zone", self.vertex_zone, lo=self.column_size, hi=10.0, unit="m")
         if (self.wave_height is None) != (self.wave_period is None):
             raise ValueError("[design] give both wave_height (m) and wave_period (s), or neither")
         self.materials()  # validates the material values with their own messages
+
+    def zones(self) -> Any:
+        """The support zones left out of the design moment (:class:`~hyparshield.fem.zones.SupportZones`, m).
+
+        ``base_zone`` (default 0.3 m, about three panel thicknesses: a line reaction
+        spreads over one to three thicknesses) along the base support line, and a
+        square of side ``vertex_zone`` (default twice the column size: the head's
+        footprint and half its size again on every side) around the vertex hinge.
+        """
+        from .fem.zones import SupportZones
+
+        side = self.vertex_zone if self.vertex_zone is not None else 2.0 * self.column_size
+        return SupportZones(base=self.base_zone, vertex=side)
 
     def materials(self) -> tuple[Any, Any]:
         """(Concrete, Steel) of :mod:`hyparshield.section`."""
@@ -131,13 +161,14 @@ class DesignSettings:
                             spacing=self.strip_spacing, depth=self.strip_depth, concrete=conc, steel=steel)
 
 
-_FLOATS = ("fc", "ultimate_strain", "fy", "fu", "Es", "esh", "eu", "column_size", "column_height",
+_FLOATS = ("base_zone", "vertex_zone", "fc", "ultimate_strain", "fy", "fu", "Es", "esh", "eu", "column_size",
+           "column_height",
            "column_bar_area", "tie_spacing", "cover", "strip_width", "strip_thickness", "strip_bar_area",
            "strip_spacing", "strip_depth", "surge_period_years", "wave_height", "wave_period")
 _SPEC: dict[str, tuple[type, Any]] = {
     **{k: (float, getattr(DesignSettings, k)) for k in _FLOATS},
     **{k: (int, getattr(DesignSettings, k)) for k in ("cells", "layers", "column_bars")},
-    **{k: (str, getattr(DesignSettings, k)) for k in ("base", "capacity", "tension", "column_bar", "tie_bar",
+    **{k: (str, getattr(DesignSettings, k)) for k in ("base", "vertex", "capacity", "tension", "column_bar", "tie_bar",
                                                        "strip_bar", "surge_distribution")},
     "design_heights": (list, list(DEFAULT_DESIGN_HEIGHTS)),
     "return_periods": (list, [10.0, 25.0, 50.0, 100.0, 500.0]),
@@ -242,11 +273,60 @@ class DesignResult:
     waves: LoadCase | None = None
     stages_s: dict[str, float] = field(default_factory=dict)
     notes: tuple[str, ...] = ()
+    variants: tuple[LoadCase, ...] = ()  # the hydrostatic case under the other support models
 
     @property
     def passes(self) -> bool:
-        """All checks pass under every load case."""
+        """All checks pass under every load case (under the default support models)."""
         return self.hydrostatic.passes and (self.waves is None or self.waves.passes)
+
+    @property
+    def verdict(self) -> str:
+        """"PASS" or "FAIL"."""
+        return "PASS" if self.passes else "FAIL"
+
+    def hold_down(self) -> dict[str, Any]:
+        """The base hold-down force for uplift (N, full panel) with its route and the reason for it.
+
+        The closed form carries the vertex on a roller (no horizontal force); the FEM
+        adds the column as a spring, whose shear Vc tilts the moment balance about the
+        base and lowers the uplift. A softer (cracked) column gives back up to the
+        closed form's value, the limit of a column that gives no horizontal support, so
+        the larger of the two hold-downs is the design value.
+        """
+        closed = max(-float(self.closed_form.base_z), 0.0)
+        fem = max(-float(self.hydrostatic.fem.base_z), 0.0)
+        route = "closed form" if closed >= fem else "FEM"
+        force = max(closed, fem)
+        if force == 0.0:
+            why = "no uplift by either route: the base is in compression"
+        elif route == "closed form":
+            why = (f"the closed form's roller at the vertex is the limit of a column that gives no horizontal "
+                   f"support; the FEM's column spring (Vc = {abs(self.hydrostatic.fem.vc) / 1e3:,.1f} kN) lowers "
+                   f"the uplift to {fem / 1e3:,.1f} kN, which a cracked or softer column would give back")
+        else:
+            why = "the FEM, with the column spring and the supports as modelled, needs the larger hold-down"
+        return {"force": force, "per_metre": force / (2.0 * self.panel.c), "route": route, "why": why,
+                "closed_form": closed, "fem": fem}
+
+    def support_sentence(self) -> str:
+        """One sentence on how much the verdict rides on the support models, for the detailing of the base."""
+        if not self.variants:
+            return ""
+        d = self.hydrostatic
+        worst = {v.fem.base + "/" + v.fem.vertex: max(c.ratio for c in v.checks) for v in self.variants}
+        flips = [k for k, v in zip(worst, self.variants, strict=True) if v.passes != d.passes]
+        own = f"base = {d.fem.base}, vertex = {d.fem.vertex}"
+        if not flips:
+            return (f"The verdict ({self.verdict}, {own}) holds under every other support model (largest "
+                    f"demand/capacity {max(worst.values()):.2f}): it does not ride on how the base is detailed.")
+        others = ", ".join(f"{k} (largest ratio {worst[k]:.2f})" for k in flips)
+        if d.passes:
+            return (f"The verdict rides on the supports: the panel passes as designed ({own}) but fails under "
+                    f"{others}; detail the base as a hinge on the section's centre line, free to rotate, and "
+                    "the column head to spread its reaction over its footprint.")
+        return (f"The panel fails as designed ({own}) but would pass under {others}; a different base detail "
+                "could be considered, with the FEM run under that support model.")
 
     def design_heights(self) -> dict[str, float]:
         """Candidate design heights (m) labelled by their fraction of h*."""
@@ -265,7 +345,14 @@ class DesignResult:
                        "uplift": bool(self.closed_form.base_z < 0), "force_polygon": self.polygon.to_dict(),
                        "query": self.query.to_dict()},
             "reactions_closed_form": self.closed_form.to_dict(),
-            "stages_s": self.stages_s, "notes": list(self.notes),
+            "stages_s": self.stages_s, "notes": list(self.notes), "verdict": self.verdict,
+            "hold_down": self.hold_down(), "support_models": {
+                "default": {"base": self.hydrostatic.fem.base, "vertex": self.hydrostatic.fem.vertex},
+                "zones": self.settings.zones().to_dict(),
+                "variants": [{"base": v.fem.base, "vertex": v.fem.vertex, "passes": v.passes,
+                              "demands": v.demands, "checks": [c.to_dict() for c in v.checks]}
+                             for v in self.variants],
+                "sentence": self.support_sentence()},
         }
         if self.surge is not None:
             d["surge"] = {"source": self.surge.source, "stats": self.surge.stats(),
@@ -292,11 +379,12 @@ def _checks(fem: Any, column_mc: Any, strip_mc: Any, capacity: str) -> tuple[Che
 
 
 def _load_case(name: str, case: Case, s: DesignSettings, loads: Any, strip_mc: Any, column: Any,
-               column_section: Any) -> LoadCase:
+               column_section: Any, base: str | None = None, vertex: str | None = None) -> LoadCase:
     from .fem import run_fem
     from .section import moment_curvature
 
-    fem = run_fem(case.panel, loads, case.material, cells=s.cells, layers=s.layers, base=s.base, column=column,
+    fem = run_fem(case.panel, loads, case.material, cells=s.cells, layers=s.layers, base=base or s.base,
+                  vertex=vertex or s.vertex, head_size=s.column_size, zones=s.zones(), column=column,
                   rho_g=case.material.rho * case.water.g)
     nc = float(fem.nc)
     col_mc = moment_curvature(column_section, nc, label="column")
@@ -304,11 +392,13 @@ def _load_case(name: str, case: Case, s: DesignSettings, loads: Any, strip_mc: A
 
 
 def run_design(case: Case, surge: str | Path | None = None, waves: tuple[float, float] | None = None,
-               quiet: bool = False) -> DesignResult:
+               quiet: bool = False, variants: bool = True) -> DesignResult:
     """Run the member design of ``case`` (see the module docstring); ``surge`` a CSV path, ``waves`` (H m, T s).
 
     Every input (case, surge file, wave values, sections, the column's axial
-    load against its squash load) is checked before the long steps.
+    load against its squash load) is checked before the long steps. With
+    ``variants`` the hydrostatic case is also run under every other support
+    model (:attr:`DesignResult.variants`); the optimiser leaves them out.
     """
     from rich.console import Console
 
@@ -355,13 +445,10 @@ def run_design(case: Case, surge: str | Path | None = None, waves: tuple[float, 
     if hydro.fem.nc > 0.5 * n0:
         notes.append(f"column axial load Nc = {hydro.fem.nc / 1e3:,.0f} kN exceeds half the squash load "
                      f"({n0 / 1e3:,.0f} kN)")
-    pk = hydro.fem.moments.peaks() if hydro.fem.moments is not None else {}
-    edge = 1.0 / (2 * s.cells)  # s2 of the first row of bricks at the base edge
-    for comp in ("mu", "mv"):
-        big = pk.get(f"max_{comp}", 0.0) >= 0.5 * hydro.demands["max_panel_moment"]
-        if pk and pk.get(f"max_{comp}_s2", 1.0) <= edge and big:
-            notes.append(f"the largest 1 m-averaged M{comp[1]} lies in the first row of bricks at the base edge "
-                         f"(s2 = {pk[f'max_{comp}_s2']:.3f}): with base = {s.base!r} the support clamps the edge")
+    t = time.perf_counter()
+    others = tuple(_load_case(f"hydrostatic, base = {b}, vertex = {v}", case, s, hydro_loads, strip_mc, column,
+                              column_section, base=b, vertex=v) for b, v in (_variants(s) if variants else ()))
+    stage(f"FEM under the other support models ({len(others)})", t)
     fit = None
     if record is not None:
         if record.skipped:
@@ -383,7 +470,16 @@ def run_design(case: Case, surge: str | Path | None = None, waves: tuple[float, 
                                loads, strip_mc, column, column_section)
         stage("Goda wave loads + FEM", t)
     return DesignResult(case.name, p, hw, s, hydro, strip_mc, ana, poly, query, record, fit, goda_res, goda_r,
-                        wave_case, stages, tuple(notes))
+                        wave_case, stages, tuple(notes), others)
+
+
+def _variants(s: DesignSettings) -> list[tuple[str, str]]:
+    """(base, vertex) of the other support models: every other base with the design's vertex, then the other
+    vertex with the design's base (a hinge needs an even layer count)."""
+    from .fem.supports import BASES, VERTICES
+
+    out = [(b, s.vertex) for b in BASES if b != s.base and not (b == "hinge" and s.layers % 2)]
+    return out + [(s.base, v) for v in VERTICES if v != s.vertex]
 
 
 def summary_rows(result: DesignResult) -> list[tuple[str, str, str]]:
@@ -403,5 +499,14 @@ def summary_rows(result: DesignResult) -> list[tuple[str, str, str]]:
             unit = "kN·m/m" if c.unit == "N·m/m" else "kN·m"
             rows.append((f"[{lc.name}] {c.name} ({unit})", f"{abs(c.demand) / 1e3:,.2f} / {c.capacity / 1e3:,.2f} "
                          f"= {c.ratio:.2f}", "PASS" if c.passes else "FAIL"))
-    rows.append(("overall", "", "PASS" if result.passes else "FAIL"))
+    hd = result.hold_down()
+    if hd["force"] > 0:
+        rows.append(("base hold-down (kN; kN/m)", f"{hd['force'] / 1e3:,.1f}; {hd['per_metre'] / 1e3:,.2f}",
+                     f"from the {hd['route']}"))
+    for v in result.variants:
+        worst = max(v.checks, key=lambda c: c.ratio)
+        rows.append((f"[other supports: base = {v.fem.base}, vertex = {v.fem.vertex}] {worst.name}",
+                     f"ratio {worst.ratio:.2f}", "(pass)" if v.passes else "(fail)"))
+    rows.append(("overall", f"base = {result.hydrostatic.fem.base}, vertex = {result.hydrostatic.fem.vertex}",
+                 "PASS" if result.passes else "FAIL"))
     return rows

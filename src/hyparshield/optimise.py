@@ -160,7 +160,8 @@ def _design(case: Case, cand: Candidate, space: SearchSpace, run_design: Any) ->
     result, spacing = cand, spacings[0]
     while True:
         settings = replace(base, strip_spacing=spacing)
-        res = run_design(replace(case, panel=cand.panel, sections={**case.sections, "design": settings}), quiet=True)
+        res = run_design(replace(case, panel=cand.panel, sections={**case.sections, "design": settings}), quiet=True,
+                         variants=False)
         result = replace(cand, designed=True, passes=res.passes, strip_spacing=spacing,
                          ratios=tuple((c.name, float(c.ratio)) for c in res.hydrostatic.checks))
         ratios = dict(result.ratios)

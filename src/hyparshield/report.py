@@ -97,11 +97,46 @@ def _section(sid: str, title: str, body: str) -> str:
 def _summary(result: Any) -> str:
     from .design import summary_rows
 
-    verdict = "PASS" if result.passes else "FAIL"
+    verdict = result.verdict
     notes = "".join(f'<p class="note">{html.escape(n)}</p>' for n in result.notes)
-    return (f'<p>Overall: <span class="{verdict.lower()}">{verdict}</span> — every capacity must exceed its '
-            f"demand (capacity = {html.escape(result.settings.capacity)} moment).</p>"
-            + _table(summary_rows(result), ("quantity", "value (demand / capacity = ratio)", "verdict")) + notes)
+    f = result.hydrostatic.fem
+    crit = max(result.hydrostatic.checks, key=lambda c: c.ratio)
+    where = _where(f, "mu" if f.max_mu >= f.max_mv else "mv") if "panel" in crit.name else "at the column"
+    hd = result.hold_down()
+    hold = (f"<p>Base hold-down: <b>{hd['force'] / 1e3:,.1f} kN</b> for the full panel "
+            f"({hd['per_metre'] / 1e3:,.2f} kN/m along the base), from the {html.escape(hd['route'])}: "
+            f"{html.escape(hd['why'])}.</p>") if hd["force"] > 0 else \
+        f"<p>Base hold-down: none ({html.escape(hd['why'])}).</p>"
+    return (f'<p style="font-size:1.3em">Overall: <span class="{verdict.lower()}">{verdict}</span> — critical: '
+            f"{html.escape(crit.name)}, demand/capacity = <b>{crit.ratio:.2f}</b> {html.escape(where)} "
+            f"(capacity = {html.escape(result.settings.capacity)} moment; supports: base = {html.escape(f.base)}, "
+            f"vertex = {html.escape(f.vertex)}).</p>"
+            + _table(summary_rows(result), ("quantity", "value (demand / capacity = ratio)", "verdict")) + hold
+            + _supports_table(result) + notes)
+
+
+def _supports_table(result: Any) -> str:
+    """Demand/capacity of each check under the default and the other support models, and what it means."""
+    if not result.variants:
+        return ""
+    from .fem.supports import BASE_MODELS, VERTEX_MODELS
+
+    cases = (result.hydrostatic, *result.variants)
+    header = ("support model", *(c.name for c in result.hydrostatic.checks), "Vc (kN)", "verdict")
+    rows = []
+    for i, lc in enumerate(cases):
+        label = f"base = {lc.fem.base}, vertex = {lc.fem.vertex}" + (" (design)" if i == 0 else "")
+        rows.append((label, *(f"{c.ratio:.2f}" for c in lc.checks), _kn(lc.demands["Vc"]),
+                     "PASS" if lc.passes else "FAIL"))
+    z = result.settings.zones()
+    legend = "; ".join(f"{k}: {v}" for k, v in {**{f"base {k}": v for k, v in BASE_MODELS.items()},
+                                                **{f"vertex {k}": v for k, v in VERTEX_MODELS.items()}}.items())
+    return ("<h3>How much rides on the supports</h3>"
+            + _table(rows, header)
+            + f"<p>{html.escape(result.support_sentence())}</p>"
+            + f'<p class="note">Support models — {html.escape(legend)}. Design moments are taken outside the '
+              f"support zones: a band {z.base:g} m wide along the base and a {z.vertex:g} m square around the "
+              "vertex (hatched on the moment maps).</p>")
 
 
 def _panel(result: Any) -> str:
@@ -146,17 +181,22 @@ def _demands(result: Any) -> str:
 
     lc = result.hydrostatic
     f = lc.fem
+    z = result.settings.zones()
     rows = [("FEM mesh", f"{f.cells} × {f.cells} cells per quadrant, {f.layers} layers, "
                          f"{f.to_dict()['n_bricks']} bricks (half model), {f.runtime_s:.1f} s"),
+            ("supports", f"base = {f.base}, vertex = {f.vertex}"
+                         + (f" ({f.head_size * 1e3:.0f} mm column head)" if f.head_size else "")),
+            ("support zones left out (m)", f"{z.base:g} along the base, {z.vertex:g} square at the vertex"),
             ("column spring kv (half model, kN/m)", f"{f.spring_k / 1e3:,.0f}"),
             ("Nc, column axial (kN)", _kn(lc.demands["Nc"])), ("Vc, column shear (kN)", _kn(lc.demands["Vc"])),
             ("Mc = Vc·H, column moment (kN·m)", _kn(lc.demands["Mc"])),
             ("max |Mu|, 1 m average (kN·m/m)", f"{_kn(f.max_mu)} {_where(f, 'mu')}"),
             ("max |Mv|, 1 m average (kN·m/m)", f"{_kn(f.max_mv)} {_where(f, 'mv')}")]
     return (_table(rows, ("demand (hydrostatic)", "value"))
-            + _figure("moments_mu", "Mu (across the panel), kN·m/m; hatched: vertex elements left out",
-                      lambda: plot_moments(f, "mu"))
-            + _figure("moments_mv", "Mv (up the panel), kN·m/m", lambda: plot_moments(f, "mv")))
+            + _figure("moments_mu", "Mu (across the panel), kN·m/m; hatched: the support zones left out of the "
+                      "design moment; ×: the 1 m-averaged peak", lambda: plot_moments(f, "mu"))
+            + _figure("moments_mv", "Mv (up the panel), kN·m/m; hatched: support zones; ×: peak",
+                      lambda: plot_moments(f, "mv")))
 
 
 def _capacities(result: Any) -> str:

@@ -22,7 +22,11 @@ def design(case: Annotated[Path, typer.Argument(help="case file (TOML); its [des
            optimise: Annotated[bool, typer.Option("--optimise", help="search r/A, b1/b2, thickness and strip bars "
                                                   "for the lightest panel without uplift that passes")] = False,
            ) -> None:
-    """Member design (METHOD §5): FEM demands, RC capacities, checks, uplift, surge and waves; HTML report."""
+    """Member design (METHOD §5): FEM demands, RC capacities, checks, uplift, surge and waves; HTML report.
+
+    Exit codes: 0 when every check passes, 1 when any check fails (the report and
+    summary are written either way), 2 on bad input.
+    """
     from rich.console import Console
 
     from ..config import load_case
@@ -47,7 +51,7 @@ def design(case: Annotated[Path, typer.Argument(help="case file (TOML); its [des
         paths = write_report(result, out)
     if json_out:
         print_json(result.to_dict())
-        return
+        raise typer.Exit(code=0 if result.passes else 1)
     from rich.markup import escape
     from rich.table import Table
 
@@ -59,6 +63,10 @@ def design(case: Annotated[Path, typer.Argument(help="case file (TOML); its [des
     con = Console(quiet=quiet)
     con.print(t)
     con.print(f"report: {paths['report']}; summary: {paths['summary']}")
+    if result.support_sentence():
+        con.print(result.support_sentence())
+    if not result.passes:
+        raise typer.Exit(code=1)
 
 
 def _optimise(case: Path, json_out: bool, quiet: bool) -> None:

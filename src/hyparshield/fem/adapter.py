@@ -47,6 +47,7 @@ class BrickModel:
     nu: float
     rho: float = 0.0
     springs: tuple[tuple[int, int, float], ...] = field(default_factory=tuple)
+    brick_modulus: np.ndarray | None = None  # (E,) Pa, per-brick modulus overriding E (e.g. a stiff column head)
 
 
 @dataclass(frozen=True)
@@ -71,9 +72,12 @@ def _build(ops, model: BrickModel) -> None:
     ops.model("basic", "-ndm", 3, "-ndf", 3)
     for tag, (x, y, z) in enumerate(model.nodes.tolist(), start=1):
         ops.node(tag, x, y, z)
-    ops.nDMaterial("ElasticIsotropic", 1, float(model.E), float(model.nu), float(model.rho))
-    for tag, conn in enumerate((model.bricks + 1).tolist(), start=1):
-        ops.element("SSPbrick", tag, *conn, 1)
+    moduli = np.full(len(model.bricks), float(model.E)) if model.brick_modulus is None else np.asarray(model.brick_modulus, float)
+    values, mat = np.unique(moduli, return_inverse=True)
+    for m, e in enumerate(values.tolist(), start=1):
+        ops.nDMaterial("ElasticIsotropic", m, e, float(model.nu), float(model.rho))
+    for tag, (conn, m) in enumerate(zip((model.bricks + 1).tolist(), (mat + 1).tolist(), strict=True), start=1):
+        ops.element("SSPbrick", tag, *conn, m)
     for idx in np.flatnonzero(model.fixity.any(axis=1)):
         ops.fix(int(idx) + 1, *(int(v) for v in model.fixity[idx]))
     n_nodes, n_el = len(model.nodes), len(model.bricks)

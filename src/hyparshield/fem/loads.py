@@ -41,14 +41,11 @@ def check_loads(loads: CellForces | None, panel: Panel, cells: int) -> None:
 LOAD_POINTS = ("centre", "pressure")
 
 
-def _hat(t: np.ndarray) -> np.ndarray:
-    """Weights (…, 3) of the nodes at t = 0, ½, 1 for a point at t ∈ [0, 1] (linear between nodes)."""
-    t = np.clip(t, 0.0, 1.0)
-    lo = t <= 0.5
-    w0 = np.where(lo, 1.0 - 2.0 * t, 0.0)
-    w1 = np.where(lo, 2.0 * t, 2.0 - 2.0 * t)
-    w2 = np.where(lo, 0.0, 2.0 * t - 1.0)
-    return np.stack([w0, w1, w2], axis=-1)
+def _bracket(lines: np.ndarray, lo: np.ndarray, hi: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Index a of the node line below ``v`` within [lo, hi] (line indices) and the fraction t ∈ [0, 1] to a + 1."""
+    v = np.clip(v, lines[lo], lines[hi])
+    a = np.clip(np.searchsorted(lines, v, side="right") - 1, lo, hi - 1)
+    return a, (v - lines[a]) / (lines[a + 1] - lines[a])
 
 
 def nodal_cell_loads(mesh: BrickMesh, loads: CellForces | None, load_point: str = "centre") -> np.ndarray:
@@ -56,8 +53,8 @@ def nodal_cell_loads(mesh: BrickMesh, loads: CellForces | None, load_point: str 
 
     ``load_point = "centre"`` (the paper's choice) puts each cell force on the
     shield node at the centre of its 2 × 2 brick group; ``"pressure"`` shares it
-    among the 3 × 3 shield nodes of the group with the weights of the
-    (piecewise-linear) shape functions at the cell's centre of pressure
+    among the four shield nodes around the cell's centre of pressure with the
+    weights of the (piecewise-bilinear) shape functions there,
     ``loads.lam_point``, so that the resultant acts where the fluid load does
     (the quadrants are bilinear in λ, so the node-weighted position is exactly
     Π(λ_point)). Falls back to "centre" for loads without a centre of pressure.
@@ -75,11 +72,10 @@ def nodal_cell_loads(mesh: BrickMesh, loads: CellForces | None, load_point: str 
         return f
     n = g.n
     q, i1, i2 = g.quadrant[half], g.i1[half], g.i2[half]
-    t1 = loads.lam_point[half, 0] * n - i1
-    t2 = loads.lam_point[half, 1] * n - i2
-    w1, w2 = _hat(t1), _hat(t2)
-    for a in range(3):
-        for b in range(3):
-            nodes = mesh.node(2 * i1 + a, 2 * i2 + b + 2 * mesh.cells * q, 0)
-            np.add.at(f, nodes, loads.force[half] * (w1[:, a] * w2[:, b])[:, None])
+    i, t1 = _bracket(mesh.l1, mesh.line_i(i1 / n), mesh.line_i((i1 + 1) / n), loads.lam_point[half, 0])
+    j, t2 = _bracket(mesh.s2, mesh.line_j(q + i2 / n), mesh.line_j(q + (i2 + 1) / n),
+                     q + loads.lam_point[half, 1])
+    for a, wa in ((0, 1.0 - t1), (1, t1)):
+        for b, wb in ((0, 1.0 - t2), (1, t2)):
+            np.add.at(f, mesh.node(i + a, j + b, 0), loads.force[half] * (wa * wb)[:, None])
     return f

@@ -10,8 +10,9 @@ gives (1 − 1/L²) of the exact moment (1 % low with L = 10). The local frame o
 stack: û along λ1 (transverse), n̂ the mid-surface normal toward the shield,
 v̂ = n̂ × û (longitudinal, up the panel); ts the true thickness along n̂.
 
-Design values: the elements next to the vertex node are flagged and left out
-(the point support over-estimates them); the moments are averaged over a 1 m
+Design values: the stacks in the support zones (:mod:`.zones`; at least those
+touching the vertex node, which the point support over-estimates) are flagged
+and left out; the moments are averaged over a 1 m
 wide strip — Mu (which spans across the panel) over 1 m along v, Mv (which
 spans up the panel) over 1 m along u, mirrored across the symmetry plane —
 and the largest |average| is reported with its location.
@@ -103,8 +104,14 @@ def strip_average(values: np.ndarray, edges: np.ndarray, excluded: np.ndarray, w
     return np.where(excluded, np.nan, mean)
 
 
-def moment_field(mesh: BrickMesh, stress: np.ndarray, width: float = 1.0) -> MomentField:
-    """Mu, Mv (N·m/m) from brick stresses (E, 6) [σxx, σyy, σzz, σxy, σyz, σxz] in Pa (P12, P13)."""
+def moment_field(mesh: BrickMesh, stress: np.ndarray, width: float = 1.0,
+                 excluded: np.ndarray | None = None) -> MomentField:
+    """Mu, Mv (N·m/m) from brick stresses (E, 6) [σxx, σyy, σzz, σxy, σyz, σxz] in Pa (P12, P13).
+
+    ``width`` (m): the averaging strip; ``excluded`` (ni − 1, nj − 1) bool: stacks left
+    out of the averages and the peaks (default: those touching the vertex node;
+    :func:`~.zones.zone_mask` gives the support zones).
+    """
     if mesh.layers < 2:
         raise ValueError(f"layers = {mesh.layers}: bending moments need at least 2 brick layers through the "
                          "thickness (the paper uses 10)")
@@ -133,11 +140,10 @@ def moment_field(mesh: BrickMesh, stress: np.ndarray, width: float = 1.0) -> Mom
     dz = (ts / mesh.layers)[..., None]
     mu = (su * w * dz).sum(axis=2)
     mv = (sv * w * dz).sum(axis=2)
-    flagged = mesh.vertex_bricks()
+    flagged = mesh.vertex_bricks() if excluded is None else np.asarray(excluded, bool)
     col = 0.5 * (mid[1:] + mid[:-1])  # (2n, nj, 3): lines along v at the column centres
     row = 0.5 * (mid[:, 1:] + mid[:, :-1])  # (ni, 4n, 3): lines along u at the row centres
     mu_avg = strip_average(mu, _cumlen(col), flagged, width)
     mv_avg = strip_average(mv.T, _cumlen(row.transpose(1, 0, 2)), flagged.T, width, mirror=True).T
-    m = 2 * mesh.cells
-    return MomentField(mu, mv, flagged, (np.arange(m) + 0.5) / m, (np.arange(2 * m) + 0.5) / m, ts,
-                       mu_avg, mv_avg, float(width))
+    lam1, s2 = mesh.stack_centres()
+    return MomentField(mu, mv, flagged, lam1, s2, ts, mu_avg, mv_avg, float(width))

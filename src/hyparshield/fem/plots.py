@@ -57,7 +57,9 @@ def plot_moments(result: FemResult, component: str = "mu", ax: Axes | None = Non
     """Contour map of Mu or Mv (kN·m/m) over the full panel in (y, s2) coordinates.
 
     s2 runs from the base edge (0) over the transverse spine (1) to the top edge
-    (2); the flagged vertex elements are hatched out. Needs layers > 1.
+    (2); the support zones left out of the design moment are hatched (the colour
+    scale is set by the field outside them) and the 1 m-averaged peak is marked
+    ×. Needs a moment field (layers > 1).
     """
     import matplotlib.pyplot as plt
 
@@ -73,16 +75,20 @@ def plot_moments(result: FemResult, component: str = "mu", ax: Axes | None = Non
     y = np.concatenate([-mf.lam1[::-1], mf.lam1]) * _half_width(c)
     F = np.concatenate([field[::-1], field], axis=0)  # (4n, 4n) over (y, s2)
     flag = np.concatenate([mf.flagged[::-1], mf.flagged], axis=0)
-    lim = float(np.nanmax(np.abs(np.where(flag, np.nan, F)))) or 1.0
-    cs = ax.contourf(y, mf.s2, np.where(flag, np.nan, F).T, levels=np.linspace(-lim, lim, levels),
-                     cmap="RdBu_r", extend="both")
+    lim = float(np.nanmax(np.abs(np.where(flag, np.nan, F)))) or 1.0  # colour scale from outside the zones
+    cs = ax.contourf(y, mf.s2, F.T, levels=np.linspace(-lim, lim, levels), cmap="RdBu_r", extend="both")
     ax.figure.colorbar(cs, ax=ax, label=f"M{component[1]} (kN·m/m, + = shield in tension)")
     ax.contourf(y, mf.s2, flag.T.astype(float), levels=[0.5, 1.5], colors="none", hatches=["///"])
+    ax.contour(y, mf.s2, flag.T.astype(float), levels=[0.5], colors="k", linewidths=0.6)
+    pk = mf.peaks()
+    py = pk[f"max_{component}_lam1"] * _half_width(c)
+    ax.plot([-py, py], [pk[f"max_{component}_s2"]] * 2, "kx", ms=9, mew=2, label="1 m-averaged peak")
     ax.axhline(1.0, color="k", lw=0.6, ls="--")
     ax.set_xlabel("y (m)")
     ax.set_ylabel("s2 (0 base edge, 1 spine, 2 top edge)")
     name = "Mu (across)" if component == "mu" else "Mv (up the panel)"
-    ax.set_title(f"{name}: max 1 m avg {getattr(result, 'max_' + component) / 1e3:.2f} kN·m/m", fontsize="medium")
+    ax.set_title(f"{name}: max 1 m avg {getattr(result, 'max_' + component) / 1e3:.2f} kN·m/m\n"
+                 f"(hatched: support zones, left out)", fontsize="medium")
     return ax
 
 

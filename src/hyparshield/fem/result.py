@@ -10,6 +10,7 @@ import numpy as np
 from .mesh import BrickMesh
 from .moments import MomentField
 from .supports import ColumnSpring
+from .zones import SupportZones
 
 _REACTIONS = ("base_x", "base_z", "vertex_z", "vertex_x", "half_y")
 _LABELS = {"base_x": "Base-X", "base_z": "Base-Z", "vertex_z": "Vertex-Z", "vertex_x": "Vertex-X (column)",
@@ -34,6 +35,9 @@ class FemResult:
     cells: int
     layers: int
     base: str
+    vertex: str  # vertex support model: "point" or "head"
+    head_size: float | None  # m, side of the column head (vertex = "head")
+    zones: SupportZones | None  # support zones left out of the design moments
     column: ColumnSpring | None
     spring_k: float  # N/m of the half model's vertex spring (0 without a column)
     self_weight: bool
@@ -86,7 +90,9 @@ class FemResult:
 
     def to_dict(self) -> dict[str, Any]:
         """The scalar fields in SI units (N, m, m³, N·m/m, s)."""
-        d: dict[str, Any] = {"cells": self.cells, "layers": self.layers, "base": self.base,
+        d: dict[str, Any] = {"cells": self.cells, "layers": self.layers, "base": self.base, "vertex": self.vertex,
+                             "head_size": self.head_size,
+                             "zones": self.zones.to_dict() if self.zones is not None else None,
                              "column": self.column.to_dict() if self.column else None,
                              "spring_k": self.spring_k, "self_weight": self.self_weight,
                              "loads_model": self.loads_model, "system": self.system}
@@ -108,8 +114,10 @@ class FemResult:
     def table(self) -> str:
         """A readable table (kN, mm, kN·m/m)."""
         col = "none" if self.column is None else f"{self.column.width * 1e3:.0f} × {self.column.depth * 1e3:.0f} mm"
+        head = f" {self.head_size * 1e3:.0f} mm" if self.head_size is not None else ""
         lines = [f"FEM: {self.cells} × {self.cells} cells per quadrant, {self.layers} layer(s), base = {self.base}, "
-                 f"column = {col}, {len(self.mesh.bricks)} bricks (half model), {self.runtime_s:.2f} s",
+                 f"vertex = {self.vertex}{head}, column = {col}, {len(self.mesh.bricks)} bricks (half model), "
+                 f"{self.runtime_s:.2f} s",
                  f"{'quantity':<26}{'value':>16}"]
         for k in _REACTIONS:
             lines.append(f"{_LABELS[k] + ' (kN)':<26}{getattr(self, k) / 1e3:>16,.2f}")

@@ -19,11 +19,12 @@ from ..cells import CellForces
 from ..geometry import Panel
 from .adapter import NUMBERERS, SYSTEMS, BrickModel, solve
 from .loads import check_loads, nodal_cell_loads
-from .mesh import BrickMesh, build_mesh
+from .mesh import BrickMesh, build_mesh, footprint_bounds
 from .moments import moment_field
 from .result import FemResult
 from .selfweight import self_weight as sector_self_weight
-from .supports import BASES, ColumnSpring, supports
+from .supports import HEAD_STIFFNESS, ColumnSpring, check_base, check_vertex, head_bricks, supports
+from .zones import SupportZones, check_resolution, zone_mask
 
 
 def check_material(material: Any) -> tuple[float, float, float]:
@@ -40,14 +41,17 @@ def check_material(material: Any) -> tuple[float, float, float]:
 
 def check_inputs(panel: Panel, loads: CellForces | None, material: Any, cells: int, layers: int, base: str,
                  column: ColumnSpring | None, rho_g: float | None, system: str = "BandSPD",
-                 numberer: str = "Plain") -> tuple[int, int]:
+                 numberer: str = "Plain", vertex: str = "point", head_size: float | None = None,
+                 zones: SupportZones | None = None) -> tuple[int, int]:
     """Validate everything ``run_fem`` takes; returns (cells, layers) as ints. Raises ValueError/TypeError."""
     if not isinstance(panel, Panel):
         raise TypeError(f"panel must be a hyparshield.geometry.Panel, got {type(panel).__name__}")
     cells = check_int("cells", cells, lo=1, hi=100)
     layers = check_int("layers", layers, lo=1, hi=100)
-    if base not in BASES:
-        raise ValueError(f"base = {base!r}: allowed values are {', '.join(BASES)}")
+    check_base(base, layers)
+    check_vertex(vertex)
+    if zones is not None and not isinstance(zones, SupportZones):
+        raise TypeError(f"zones must be a SupportZones or None, got {type(zones).__name__}")
     if system not in SYSTEMS:
         raise ValueError(f"system = {system!r}: allowed values are {', '.join(SYSTEMS)}")
     if numberer not in NUMBERERS:
@@ -60,8 +64,17 @@ def check_inputs(panel: Panel, loads: CellForces | None, material: Any, cells: i
     if panel.tpv <= 0.0 or panel.tpe <= 0.0:
         raise ValueError(f"panel thickness tpv = {panel.tpv:g} m, tpe = {panel.tpe:g} m: the brick model "
                          "needs both > 0")
+    if vertex == "head":
+        footprint_bounds(panel, _head_size(head_size, column))
     check_loads(loads, panel, cells)
     return cells, layers
+
+
+def _head_size(head_size: float | None, column: ColumnSpring | None) -> float:
+    """The column head's side (m): given, else the column's width, else 0.5 m (METHOD §5)."""
+    if head_size is not None:
+        return float(head_size)
+    return float(column.width) if column is not None else 0.5
 
 
 def _monitor(mesh: BrickMesh, disp: np.ndarray) -> dict[str, tuple[float, float, float]]:
@@ -71,15 +84,21 @@ def _monitor(mesh: BrickMesh, disp: np.ndarray) -> dict[str, tuple[float, float,
 def run_fem(panel: Panel, loads: CellForces | None, material: Any, cells: int = 6, layers: int = 1,
             base: str = "all", column: ColumnSpring | None = None, self_weight: bool = True,
             rho_g: float | None = None, system: str = "BandSPD", numberer: str = "Plain",
-            load_point: str = "centre") -> FemResult:
+            load_point: str = "centre", vertex: str = "point", head_size: float | None = None,
+            zones: SupportZones | None = None) -> FemResult:
     """Half-panel SSPbrick model under cell forces and self-weight; returns the full-panel results.
 
     ``panel``: the geometry (m); ``loads``: a :class:`CellForces` with ``cells``
     per side per quadrant made for this panel (None: self-weight only);
     ``material``: :class:`hyparshield.config.Material` (E Pa, nu, rho kg/m³);
-    ``layers``: bricks through the thickness (moments need ≥ 2); ``base``:
-    "all" (every base-edge node fixed, the paper's choice) or "pin" (the soffit
-    base line only, the closed form's hinge); ``column``: a vertex spring in x;
+    ``layers``: bricks through the thickness (moments need ≥ 2); ``base``: the
+    base support model (:data:`~.supports.BASE_MODELS`: "hinge" the mid-thickness
+    line, even layers; "pin" the soffit line; "all" the clamped edge, the paper's
+    words); ``vertex``: "point" (the soffit vertex node, the paper's) or "head"
+    (a column head of side ``head_size`` m, default the column's width or
+    0.5 m; :data:`~.supports.VERTEX_MODELS`); ``zones``: the support zones
+    (m) left out of the design moments (None: only the stacks touching the
+    vertex node); ``column``: a vertex spring in x;
     ``rho_g``: unit weight ρs g (N/m³), default material.rho × 9.81; ``system``,
     ``numberer``: the OpenSees linear solver and DOF numberer; ``load_point``:
     "centre" (each cell force at its centre node, the paper's choice) or
@@ -88,11 +107,15 @@ def run_fem(panel: Panel, loads: CellForces | None, material: Any, cells: int = 
     before OpenSees starts and :class:`~.adapter.AnalysisError` if it fails.
     """
     t0 = time.perf_counter()
-    cells, layers = check_inputs(panel, loads, material, cells, layers, base, column, rho_g, system, numberer)
+    cells, layers = check_inputs(panel, loads, material, cells, layers, base, column, rho_g, system, numberer,
+                                 vertex, head_size, zones)
     E, nu, rho = check_material(material)
     unit_weight = rho * 9.81 if rho_g is None else float(rho_g)
     x0 = loads.x0 if loads is not None else (0.0, 0.0, 0.0)
-    mesh = build_mesh(panel, cells, layers, x0)
+    head = _head_size(head_size, column) if vertex == "head" else None
+    mesh = build_mesh(panel, cells, layers, x0, head=head)
+    if zones is not None and layers > 1:
+        check_resolution(mesh, zones)
     f = nodal_cell_loads(mesh, loads, load_point)
     sw = sector_self_weight(mesh, panel, unit_weight)
     if self_weight:
@@ -100,7 +123,10 @@ def run_fem(panel: Panel, loads: CellForces | None, material: Any, cells: int = 
     k = column.stiffness(panel.h) if column is not None else 0.0
     sup = supports(mesh, base, k)
     springs = ((sup.vertex, 0, k),) if k > 0.0 else ()
-    model = BrickModel(mesh.nodes, mesh.bricks, sup.fixity, f, E, nu, rho, springs)
+    brick_modulus = None
+    if head is not None:
+        brick_modulus = np.where(head_bricks(mesh, footprint_bounds(panel, head)), HEAD_STIFFNESS * E, E)
+    model = BrickModel(mesh.nodes, mesh.bricks, sup.fixity, f, E, nu, rho, springs, brick_modulus)
     sol = solve(model, system=system, numberer=numberer)
     R = sol.reaction
     base_x, base_z = 2.0 * float(R[sup.base, 0].sum()), 2.0 * float(R[sup.base, 2].sum())
@@ -108,10 +134,11 @@ def run_fem(panel: Panel, loads: CellForces | None, material: Any, cells: int = 
     vertex_x = 2.0 * float(sol.spring_force[0]) if springs else 0.0
     half_y = float(loads.half_total(1)[1]) if loads is not None else 0.0
     applied = (2.0 * float(f[:, 0].sum()), 0.0, 2.0 * float(f[:, 2].sum()))
-    mf = moment_field(mesh, sol.stress) if layers > 1 else None
+    mf = moment_field(mesh, sol.stress, excluded=zone_mask(mesh, zones)) if layers > 1 else None
     height = (column.height or panel.h) if column is not None else panel.h
     return FemResult(
-        cells=cells, layers=layers, base=base, column=column, spring_k=k, self_weight=bool(self_weight),
+        cells=cells, layers=layers, base=base, vertex=vertex, head_size=head, zones=zones, column=column,
+        spring_k=k, self_weight=bool(self_weight),
         base_x=base_x, base_z=base_z, vertex_z=vertex_z, vertex_x=vertex_x, half_y=half_y, applied=applied,
         volume_raw=sw.volume_raw, volume=sw.volume, gamma_c=sw.gamma_c, monitor=_monitor(mesh, sol.displacement),
         runtime_s=time.perf_counter() - t0, build_s=sol.build_s, solve_s=sol.solve_s, moments=mf,

@@ -5,9 +5,34 @@
   a :class:`ColumnSpring`, held in x by a linear spring kv = 3 E Ic / h³ (the
   column as a cantilever of height h; Ic is half the section's second moment of
   area because the model is half the panel).
-* Base hinge: ``base="all"`` fixes every base-edge node in x, y, z (the paper's
-  choice, which also clamps the edge against rotation); ``base="pin"`` fixes only
-  the soffit base line (the closed form's hinge).
+* Base support, three named models (:data:`BASE_MODELS`):
+
+  - ``"hinge"`` (the design default): the mid-thickness node line of the base
+    edge is fixed in x, y, z, so the section is free to rotate about its own
+    centre line and no support line lies off the mid-surface. It needs an even
+    number of brick layers (the mid-thickness must be a node line). The
+    structure is a hinge along the base by design (METHOD §1–2) and a hinge
+    bearing is detailed on the section's centre line, so this is the model the
+    design uses.
+  - ``"pin"``: only the soffit base line is fixed: the closed form's hinge line
+    (P32 measures db from it) but an eccentric line support, which bends the
+    base rows by about N·t/2.
+  - ``"all"``: every base-edge node through the thickness is fixed (the paper's
+    words): a clamped edge, a different structure from the closed form's.
+
+* Vertex support, two named models (:data:`VERTEX_MODELS`):
+
+  - ``"point"``: the soffit vertex node alone (the paper's). A point support on
+    a 3-D solid has no finite displacement limit: the node sinks further, and
+    the column shear grows, as the mesh refines.
+  - ``"head"``: the column head of side a (the column size): the bricks over
+    its a × a footprint on the soffit (through the thickness; the footprint's
+    edges are node lines, :func:`~.mesh.mesh_lines`) are given
+    :data:`HEAD_STIFFNESS` times the panel's modulus, and the support (y, z and
+    the column spring in x) acts at the soffit vertex at the footprint's
+    centre. The stiff block spreads the reaction over the footprint as a rigid
+    head plate would, and, carried at one point, it is free to rotate: a hinge
+    of the column head's real size.
 Pure numpy: the adapter turns the fixity table into OpenSees ``fix`` commands.
 """
 
@@ -20,7 +45,23 @@ import numpy as np
 from .._validate import check_range
 from .mesh import BrickMesh
 
-BASES = ("all", "pin")
+#: the base support models and what each one is
+BASE_MODELS: dict[str, str] = {
+    "hinge": "mid-thickness line fixed: a hinge on the section's centre line (design default)",
+    "pin": "soffit base line fixed: the closed form's hinge line, an eccentric line support",
+    "all": "every base-edge node fixed: a clamped edge (the paper's words)",
+}
+BASES = tuple(BASE_MODELS)
+#: the vertex support models
+VERTEX_MODELS: dict[str, str] = {
+    "head": "column head: a stiff block over the head's footprint, carried at the soffit vertex (design default)",
+    "point": "the soffit vertex node alone (the paper's point support)",
+}
+VERTICES = tuple(VERTEX_MODELS)
+#: modulus of the column-head block relative to the panel's: stiff enough to act as a rigid plate (the
+#: vertex displacement changes by < 0.1 % from 1e3 to 1e4, benchmarks/RESULTS.md), soft enough to keep the
+#: banded Cholesky solve well conditioned
+HEAD_STIFFNESS = 1000.0
 
 
 @dataclass(frozen=True)
@@ -80,16 +121,46 @@ class Supports:
     spring_k: float  # N/m of the x spring at the vertex (0: none)
 
 
-def supports(mesh: BrickMesh, base: str = "all", spring_k: float = 0.0) -> Supports:
-    """Fixities for ``base`` = "all" | "pin" and an optional vertex spring kv (N/m, 0 for none)."""
+def check_base(base: str, layers: int) -> None:
+    """Raise ``ValueError`` for an unknown base model, or "hinge" with an odd layer count."""
     if base not in BASES:
         raise ValueError(f"base = {base!r}: allowed values are {', '.join(BASES)}")
+    if base == "hinge" and layers % 2:
+        raise ValueError(f"base = 'hinge' needs an even number of brick layers (the hinge is the mid-thickness "
+                         f"node line); layers = {layers}")
+
+
+def check_vertex(vertex: str) -> None:
+    """Raise ``ValueError`` for an unknown vertex support model."""
+    if vertex not in VERTICES:
+        raise ValueError(f"vertex = {vertex!r}: allowed values are {', '.join(VERTICES)}")
+
+
+def base_support_nodes(mesh: BrickMesh, base: str) -> np.ndarray:
+    """Node indices fixed by the base model ``base`` (see :data:`BASE_MODELS`)."""
+    check_base(base, mesh.layers)
+    if base == "all":
+        return mesh.base_nodes()
+    k = mesh.layers if base == "pin" else mesh.layers // 2
+    return mesh.node(np.arange(mesh.ni), 0, k)
+
+
+def head_bricks(mesh: BrickMesh, bounds: tuple[float, float, float]) -> np.ndarray:
+    """Bool (E,): the bricks over the column head's footprint (λ1 edge, s2 low, s2 high), all layers."""
+    e1, lo, hi = bounds
+    c1, c2 = mesh.stack_centres()
+    stack = (c1 < e1)[:, None] & ((c2 > lo) & (c2 < hi))[None, :]
+    return np.repeat(stack.ravel(), mesh.layers)  # bricks are ordered (i, j, k), k fastest
+
+
+def supports(mesh: BrickMesh, base: str = "all", spring_k: float = 0.0) -> Supports:
+    """Fixities for the base model ``base`` (:data:`BASES`) and an optional vertex spring kv (N/m, 0 for none)."""
     check_range("spring_k", spring_k, lo=0.0, unit="N/m")
+    b = base_support_nodes(mesh, base)
     fix = np.zeros((len(mesh.nodes), 3), bool)
     fix[mesh.spine_nodes(), 1] = True
     v = mesh.vertex_node()
     fix[v, 1:] = True
-    b = mesh.base_nodes(soffit_only=(base == "pin"))
     fix[b] = True
     return Supports(fix, b, v, float(spring_k))
 

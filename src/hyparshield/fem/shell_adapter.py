@@ -1,0 +1,177 @@
+"""The OpenSees adapter of the shell model: the only module of :mod:`.shell` that calls OpenSeesPy.
+
+:func:`solve_shell` takes a plain :class:`ShellModel` (numpy arrays, SI units),
+builds the OpenSees model (``basic``, 6 DOF per node, ASDShellQ4 elements with
+one ElasticMembranePlateSection each, fixities, ``rigidLink 'beam'``
+constraints, zeroLength springs to fixed ground nodes, nodal forces and
+moments), runs a linear static analysis with the ``Transformation``
+constraints handler (the one that suits rigid links), reads displacements,
+reactions, spring forces and section forces, and always ``wipe()``s the model
+in ``finally``.
+
+Conventions of ASDShellQ4 in OpenSeesPy 3.7.1, as measured by the cantilever
+tests of tests/test_fem_shell.py (not assumed):
+
+* the element normal e3 is (P3 − P1) × (P4 − P2) (counter-clockwise node order
+  about e3); with ``-local x1 x2 x3`` the section's axis e1 is that vector
+  projected on the element plane and e2 = e3 × e1. Without ``-local`` the
+  section axes of 3.7.1 are *not* along side 1–2 (a strip along side 1–2 shows
+  its bending in m22), so the adapter always passes ``-local``;
+* ``eleResponse(tag, "stresses")`` gives, at each of the 4 Gauss points,
+  [p11, p22, p12, m11, m22, m12, q1, q2] in the section axes; m11 is the moment
+  of σ11, ∫ σ11 z dz per unit width (not the moment *about* axis 1), with z
+  along e3: m11 > 0 puts the e3 face in tension;
+* ``nodeReaction`` of a node retained by a rigid link with no element of its
+  own is zero (the link's force is not added to it); the force a support
+  exerts through a link is read at the constrained node, where it is the
+  reaction (element forces minus applied loads). :func:`solve_shell` reports
+  both; :mod:`.shell` sums the constrained nodes of each support.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import tempfile
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .adapter import AnalysisError
+
+#: linear-equation solvers that run with the Transformation handler (measured: all give the same answer)
+SHELL_SYSTEMS = ("UmfPack", "BandGeneral", "ProfileSPD", "BandSPD", "SparseSYM")
+#: DOF numberers
+SHELL_NUMBERERS = ("RCM", "Plain", "AMD")
+#: the shell element used by :func:`solve_shell`
+ELEMENT = "ASDShellQ4"
+
+
+@dataclass(frozen=True)
+class ShellModel:
+    """A linear-elastic shell model, ready for OpenSees (SI units).
+
+    ``nodes`` (N, 3) m; ``quads`` (E, 4) 0-based node indices, counter-clockwise
+    about the element normal wanted as e3; ``thickness`` (E,) m and ``modulus``
+    (E,) Pa per element; ``nu`` Poisson's ratio; ``local_x`` (E, 3) the section
+    axis e1 of each element (projected on its plane by the element);
+    ``fixity`` (N, 6) bool (ux, uy, uz, rx, ry, rz); ``loads`` (N, 6) N and N·m;
+    ``links`` rows of (retained, constrained) node indices joined by a
+    ``rigidLink 'beam'``; ``springs`` rows of (node, dof 0…5, k in N/m or
+    N·m/rad) to a fixed ground node at the node's position.
+    """
+
+    nodes: np.ndarray
+    quads: np.ndarray
+    thickness: np.ndarray
+    modulus: np.ndarray
+    nu: float
+    local_x: np.ndarray
+    fixity: np.ndarray
+    loads: np.ndarray
+    links: tuple[tuple[int, int], ...] = field(default_factory=tuple)
+    springs: tuple[tuple[int, int, float], ...] = field(default_factory=tuple)
+
+
+@dataclass(frozen=True)
+class ShellSolution:
+    """What OpenSees returned (SI units)."""
+
+    displacement: np.ndarray  # (N, 6) m and rad
+    reaction: np.ndarray  # (N, 6) N, N·m: force of the supports (or of a link) on each node
+    spring_force: np.ndarray  # (S,) N: force each spring exerts on its node (along its dof)
+    section: np.ndarray  # (E, 4, 8) [p11, p22, p12, m11, m22, m12, q1, q2] at the Gauss points, N/m, N·m/m
+    build_s: float
+    solve_s: float
+
+
+def _log_tail(path: str, n: int = 600) -> str:
+    with contextlib.suppress(OSError), open(path, encoding="utf-8", errors="replace") as fh:
+        return fh.read()[-n:].strip()
+    return ""
+
+
+def _build(ops, model: ShellModel) -> None:
+    ops.model("basic", "-ndm", 3, "-ndf", 6)
+    for tag, xyz in enumerate(model.nodes.tolist(), start=1):
+        ops.node(tag, *xyz)
+    # one section per distinct (E, t): every element still gets its own thickness
+    props = np.stack([np.asarray(model.modulus, float), np.asarray(model.thickness, float)], axis=1)
+    values, sec = np.unique(props, axis=0, return_inverse=True)
+    for s, (e, t) in enumerate(values.tolist(), start=1):
+        ops.section("ElasticMembranePlateSection", s, e, float(model.nu), t, 0.0)
+    for tag, (conn, s, ex) in enumerate(zip((model.quads + 1).tolist(), (sec.ravel() + 1).tolist(),
+                                            np.asarray(model.local_x, float).tolist(), strict=True), start=1):
+        ops.element(ELEMENT, tag, *conn, s, "-local", *ex)
+    for idx in np.flatnonzero(model.fixity.any(axis=1)):
+        ops.fix(int(idx) + 1, *(int(v) for v in model.fixity[idx]))
+    for retained, constrained in model.links:
+        ops.rigidLink("beam", int(retained) + 1, int(constrained) + 1)
+    n_nodes, n_el = len(model.nodes), len(model.quads)
+    for s, (node, dof, k) in enumerate(model.springs):
+        ground = n_nodes + 1 + s
+        ops.node(ground, *model.nodes[node].tolist())
+        ops.fix(ground, 1, 1, 1, 1, 1, 1)
+        ops.uniaxialMaterial("Elastic", 1 + s, float(k))
+        ops.element("zeroLength", n_el + 1 + s, ground, int(node) + 1, "-mat", 1 + s, "-dir", int(dof) + 1)
+    ops.timeSeries("Linear", 1)
+    ops.pattern("Plain", 1, 1)
+    for idx in np.flatnonzero(np.any(model.loads != 0.0, axis=1)):
+        ops.load(int(idx) + 1, *(float(v) for v in model.loads[idx]))
+
+
+def solve_shell(model: ShellModel, system: str = "UmfPack", numberer: str = "RCM") -> ShellSolution:
+    """Build and solve ``model`` (linear static); return displacements, reactions and section forces.
+
+    ``system`` (:data:`SHELL_SYSTEMS`) and ``numberer`` (:data:`SHELL_NUMBERERS`)
+    pick OpenSees' solver and DOF ordering; the constraints handler is
+    ``Transformation`` (rigid links). Raises ``ValueError`` for an unknown
+    system or numberer and :class:`~.adapter.AnalysisError` (chained) when
+    OpenSees fails.
+    """
+    if system not in SHELL_SYSTEMS:
+        raise ValueError(f"system = {system!r}: allowed values are {', '.join(SHELL_SYSTEMS)}")
+    if numberer not in SHELL_NUMBERERS:
+        raise ValueError(f"numberer = {numberer!r}: allowed values are {', '.join(SHELL_NUMBERERS)}")
+    import openseespy.opensees as ops
+
+    fd, log = tempfile.mkstemp(prefix="hyparshield-shell-", suffix=".log")
+    os.close(fd)
+    try:
+        t0 = time.perf_counter()
+        ops.wipe()
+        ops.logFile(log, "-noEcho")
+        _build(ops, model)
+        ops.system(system)
+        ops.numberer(numberer)
+        ops.constraints("Transformation")
+        ops.integrator("LoadControl", 1.0)
+        ops.algorithm("Linear")
+        ops.analysis("Static")
+        t1 = time.perf_counter()
+        if ops.analyze(1) != 0:
+            raise AnalysisError(f"OpenSees static analysis of the shell model failed: {_log_tail(log) or 'no message'}")
+        ops.reactions()
+        n, s0 = len(model.nodes), len(model.nodes) + 1
+        disp = np.array([ops.nodeDisp(t) for t in range(1, n + 1)], float).reshape(n, 6)
+        reac = np.array([ops.nodeReaction(t) for t in range(1, n + 1)], float).reshape(n, 6)
+        spring = np.array([ops.nodeReaction(s0 + s)[dof] for s, (_, dof, _) in enumerate(model.springs)], float)
+        sec = np.array([ops.eleResponse(t, "stresses") for t in range(1, len(model.quads) + 1)], float)
+        t2 = time.perf_counter()
+        if sec.size != 32 * len(model.quads):
+            raise AnalysisError(f"{ELEMENT} returned {sec.size} section values for {len(model.quads)} elements "
+                                "(expected 4 Gauss points × 8)")
+        if not (np.all(np.isfinite(disp)) and np.all(np.isfinite(sec))):
+            raise AnalysisError("OpenSees returned non-finite displacements or section forces (singular model?)")
+        return ShellSolution(disp, reac, spring, sec.reshape(-1, 4, 8), t1 - t0, t2 - t1)
+    except AnalysisError:
+        raise
+    except Exception as exc:  # openseespy raises its own OpenSeesError (a plain Exception)
+        raise AnalysisError(f"OpenSees failed on the shell model: {exc}; {_log_tail(log)}") from exc
+    finally:
+        ops.wipe()
+        with contextlib.suppress(Exception):
+            ops.logFile(os.devnull, "-noEcho")
+        with contextlib.suppress(OSError):
+            os.unlink(log)
