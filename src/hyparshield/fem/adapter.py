@@ -72,7 +72,8 @@ def _build(ops, model: BrickModel) -> None:
     ops.model("basic", "-ndm", 3, "-ndf", 3)
     for tag, (x, y, z) in enumerate(model.nodes.tolist(), start=1):
         ops.node(tag, x, y, z)
-    moduli = np.full(len(model.bricks), float(model.E)) if model.brick_modulus is None else np.asarray(model.brick_modulus, float)
+    moduli = np.full(len(model.bricks), float(model.E)) if model.brick_modulus is None \
+        else np.asarray(model.brick_modulus, float)
     values, mat = np.unique(moduli, return_inverse=True)
     for m, e in enumerate(values.tolist(), start=1):
         ops.nDMaterial("ElasticIsotropic", m, e, float(model.nu), float(model.rho))
