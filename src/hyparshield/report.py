@@ -173,7 +173,9 @@ def _where(fem: Any, comp: str) -> str:
     pk = fem.moments.peaks() if fem.moments is not None else {}
     if f"max_{comp}_lam1" not in pk:
         return ""
-    return f"at λ1 = {pk[f'max_{comp}_lam1']:.2f}, s2 = {pk[f'max_{comp}_s2']:.2f}"
+    c = float(fem.mesh.nodes[:, 1].max() - fem.mesh.nodes[:, 1].min())  # half width (m)
+    return (f"at y = ±{pk[f'max_{comp}_lam1'] * c:.2f} m, s2 = {pk[f'max_{comp}_s2']:.2f} "
+            "(0 base edge, 1 spine, 2 top edge)")
 
 
 def _demands(result: Any) -> str:

@@ -11,14 +11,42 @@ from ._common import guard, print_json, stderr_is_tty
 
 
 def _settings(case: Any, cells: int | None, layers: int | None, base: str | None,
-              column: bool | None) -> dict[str, Any]:
+              column: bool | None, vertex: str | None = None, model: str | None = None,
+              zones: str | None = None) -> dict[str, Any]:
     """Command-line options over the case's [fem] section over the defaults."""
     from ..fem import FemSettings
+    from ..fem.settings import MODELS
+    from ..fem.supports import VERTICES
 
     s = case.sections.get("fem") or FemSettings()
-    return {"cells": s.cells if cells is None else cells, "layers": s.layers if layers is None else layers,
-            "base": s.base if base is None else base, "column": s.column if column is None else column,
-            "column_size": s.column_size}
+    out = {"cells": s.cells if cells is None else cells, "layers": s.layers if layers is None else layers,
+           "base": s.base if base is None else base, "column": s.column if column is None else column,
+           "column_size": s.column_size, "vertex": s.vertex if vertex is None else vertex,
+           "model": s.model if model is None else model, "zones": s.zones()}
+    if out["model"] not in MODELS:
+        raise ValueError(f"--model = {out['model']!r}: allowed values are {', '.join(MODELS)}")
+    if out["vertex"] not in VERTICES:
+        raise ValueError(f"--vertex = {out['vertex']!r}: allowed values are {', '.join(VERTICES)}")
+    if out["model"] == "shell" and layers is not None:
+        raise ValueError(f"--layers = {layers}: the shell model has no layers through the thickness (the brick "
+                         "model has); leave --layers out with --model shell")
+    if zones is not None:
+        out["zones"] = parse_zones(zones)
+    return out
+
+
+def parse_zones(text: str) -> Any:
+    """``"B,V"`` → SupportZones(base = B m, vertex = V m)."""
+    from ..fem.zones import SupportZones
+
+    parts = [p.strip() for p in str(text).split(",")]
+    try:
+        if len(parts) != 2:
+            raise ValueError
+        b, v = float(parts[0]), float(parts[1])
+    except ValueError:
+        raise ValueError(f"--zones {text!r} must be BASE,VERTEX in metres, e.g. 0.3,1.0") from None
+    return SupportZones(base=b, vertex=v)
 
 
 def _loads(case: Any, spec: str, cells: int) -> Any:
@@ -30,7 +58,8 @@ def _loads(case: Any, spec: str, cells: int) -> Any:
 
 
 def _run(case_path: Path, cells: int | None, layers: int | None, base: str | None, column: bool | None,
-         loads: str, quiet: bool, load_point: str = "centre") -> Any:
+         loads: str, quiet: bool, load_point: str = "centre", vertex: str | None = None, model: str | None = None,
+         zones: str | None = None) -> Any:
     """Load the case, resolve the settings, check everything, run the FEM (with a spinner on a TTY)."""
     import contextlib
 
@@ -44,7 +73,7 @@ def _run(case_path: Path, cells: int | None, layers: int | None, base: str | Non
     if load_point not in LOAD_POINTS:
         raise ValueError(f"--load-point = {load_point!r}: allowed values are {', '.join(LOAD_POINTS)}")
     c = load_case(case_path)
-    s = _settings(c, cells, layers, base, column)
+    s = _settings(c, cells, layers, base, column, vertex, model, zones)
     if loads not in ("exact", "none"):
         lf = load_cell_forces(loads)
         if cells is None:  # a loads file sets the mesh unless --cells says otherwise
@@ -54,12 +83,17 @@ def _run(case_path: Path, cells: int | None, layers: int | None, base: str | Non
     check_loads(lf, c.panel, s["cells"])  # clear errors before any long work
     col = ColumnSpring.default(c.material.E, s["column_size"]) if s["column"] else None
     console = Console(stderr=True, quiet=quiet or not stderr_is_tty())
-    status = console.status(f"FEM: {s['cells']} cells, {s['layers']} layer(s), base {s['base']} …") \
+    status = console.status(f"FEM ({s['model']}): {s['cells']} cells, base {s['base']}, vertex {s['vertex']} …") \
         if not console.quiet else contextlib.nullcontext()
+    common = {"cells": s["cells"], "base": s["base"], "vertex": s["vertex"], "column": col,
+              "head_size": s["column_size"], "zones": s["zones"], "rho_g": c.material.rho * c.water.g}
     try:
         with status:
-            return c, run_fem(c.panel, lf, c.material, cells=s["cells"], layers=s["layers"], base=s["base"],
-                              column=col, rho_g=c.material.rho * c.water.g, load_point=load_point)
+            if s["model"] == "shell":
+                from ..fem.shell import run_shell
+
+                return c, run_shell(c.panel, lf, c.material, **common)
+            return c, run_fem(c.panel, lf, c.material, layers=s["layers"], load_point=load_point, **common)
     except AnalysisError as exc:
         typer.echo(f"error: {exc}", err=True)
         raise typer.Exit(code=1) from None
@@ -71,8 +105,15 @@ def fem(case: Annotated[Path, typer.Argument(help="case file (TOML)")],
         layers: Annotated[int | None, typer.Option("--layers", help="brick layers through the thickness")] = None,
         loads: Annotated[str, typer.Option("--loads", help="'exact' (exact hydrostatic cells at the case's hw), "
                                            "'none' (self-weight only) or a CellForces file (.csv/.json)")] = "exact",
-        base: Annotated[str | None, typer.Option("--base", help="all (every base-edge node fixed, the paper) or "
-                                                 "pin (soffit base line only)")] = None,
+        base: Annotated[str | None, typer.Option("--base", help="hinge (mid-thickness line: a true hinge, even "
+                                                 "layers), pin (soffit base line) or all (every base-edge node "
+                                                 "fixed: a clamp, the paper's words)")] = None,
+        vertex: Annotated[str | None, typer.Option("--vertex", help="point (the soffit vertex node, the paper) or "
+                                                   "head (the column head over its footprint)")] = None,
+        model: Annotated[str | None, typer.Option("--model", help="brick (SSPbrick solid) or shell (the "
+                                                  "mid-surface in shell elements, the independent check)")] = None,
+        zones: Annotated[str | None, typer.Option("--zones", help="support zones left out of the peak moments, "
+                                                  "BASE,VERTEX in m (e.g. 0.3,1.0)")] = None,
         column: Annotated[bool | None, typer.Option("--column/--no-column", help="vertex spring for the column "
                                                     "(kv = 3 E Ic / h³)")] = None,
         json_out: Annotated[bool, typer.Option("--json", help="print the scalar results as JSON (N, m, N·m/m)")]
@@ -88,10 +129,15 @@ def fem(case: Annotated[Path, typer.Argument(help="case file (TOML)")],
     from ..fem import write_vtk
 
     with guard():
+        if vtk is not None and model == "shell":
+            raise ValueError("--vtk writes the brick model's mesh; leave it out with --model shell")
         if vtk is not None and vtk.suffix.lower() != ".vtu":
             raise ValueError(f"--vtk {str(vtk)!r}: the extension must be .vtu")
-        c, r = _run(case, cells, layers, base, column, loads, quiet=json_out, load_point=load_point)
+        c, r = _run(case, cells, layers, base, column, loads, quiet=json_out, load_point=load_point, vertex=vertex,
+                    model=model, zones=zones)
         if vtk is not None:
+            if getattr(r, "model", "brick") == "shell":
+                raise ValueError("--vtk writes the brick model's mesh; leave it out with --model shell")
             write_vtk(r, vtk)
     if json_out:
         print_json(r.to_dict())
@@ -109,9 +155,13 @@ def plot_moments_cmd(case: Annotated[Path, typer.Argument(help="case file (TOML)
                      out: Annotated[Path, typer.Option("--out", help="image file")] = Path("moments.png"),
                      cells: Annotated[int | None, typer.Option("--cells", help="cells per side per quadrant")] = None,
                      layers: Annotated[int, typer.Option("--layers", help="brick layers (≥ 2)")] = 10,
-                     base: Annotated[str | None, typer.Option("--base", help="all or pin")] = None,
+                     base: Annotated[str | None, typer.Option("--base", help="hinge, pin or all")] = None,
                      column: Annotated[bool, typer.Option("--column/--no-column", help="vertex column spring")] = True,
                      loads: Annotated[str, typer.Option("--loads", help="exact, none or a CellForces file")] = "exact",
+                     vertex: Annotated[str | None, typer.Option("--vertex", help="point or head")] = None,
+                     model: Annotated[str | None, typer.Option("--model", help="brick or shell")] = None,
+                     zones: Annotated[str | None, typer.Option("--zones", help="support zones BASE,VERTEX (m)")]
+                     = None,
                      ) -> None:
     """Mu and Mv maps (kN·m/m) over the panel, like the paper's Fig. 12(c)."""
     import matplotlib.pyplot as plt
@@ -123,7 +173,8 @@ def plot_moments_cmd(case: Annotated[Path, typer.Argument(help="case file (TOML)
         if layers < 2:
             raise ValueError(f"--layers = {layers}: moment maps need at least 2 layers")
         use_headless_backend()
-        _, r = _run(case, cells, layers, base, column, loads, quiet=False)
+        _, r = _run(case, cells, None if model == "shell" else layers, base, column, loads, quiet=False,
+                    vertex=vertex, model=model, zones=zones)
         fig, axes = plt.subplots(1, 2, figsize=(11, 5.5), layout="constrained")
         plot_moments(r, "mu", ax=axes[0])
         plot_moments(r, "mv", ax=axes[1])

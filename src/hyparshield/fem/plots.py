@@ -82,7 +82,10 @@ def plot_moments(result: FemResult, component: str = "mu", ax: Axes | None = Non
     ax.contour(y, mf.s2, flag.T.astype(float), levels=[0.5], colors="k", linewidths=0.6)
     pk = mf.peaks()
     py = pk[f"max_{component}_lam1"] * _half_width(c)
-    ax.plot([-py, py], [pk[f"max_{component}_s2"]] * 2, "kx", ms=9, mew=2, label="1 m-averaged peak")
+    ax.plot([-py, py], [pk[f"max_{component}_s2"]] * 2, "kx", ms=9, mew=2, label="1 m-averaged peak",
+            clip_on=False)
+    ax.set_xlim(-_half_width(c), _half_width(c))
+    ax.set_ylim(0.0, 2.0)
     ax.axhline(1.0, color="k", lw=0.6, ls="--")
     ax.set_xlabel("y (m)")
     ax.set_ylabel("s2 (0 base edge, 1 spine, 2 top edge)")
