@@ -15,6 +15,7 @@ import re
 from html.parser import HTMLParser
 from pathlib import Path
 
+import numpy as np
 import pytest
 from typer.testing import CliRunner
 
@@ -126,10 +127,43 @@ def test_report_without_surge_or_waves_says_so(fast_case):
 
 def test_cli_design_json_and_report(fast_case, tmp_path):
     res = CliRunner().invoke(app, ["design", str(fast_case), "--out", str(tmp_path / "o"), "--json"])
-    assert res.exit_code == 0, res.output
     d = json.loads(res.stdout)
-    assert d["case"] == "proof_of_concept" and isinstance(d["passes"], bool)
+    assert res.exit_code == (0 if d["passes"] else 1), res.output
+    assert d["case"] == "proof_of_concept" and d["verdict"] == ("PASS" if d["passes"] else "FAIL")
+    assert d["support_models"]["default"] == {"base": "hinge", "vertex": "head"}
+    assert {(v["base"], v["vertex"]) for v in d["support_models"]["variants"]} == {
+        ("pin", "head"), ("all", "head"), ("hinge", "point")}
+    assert d["hold_down"]["route"] in ("closed form", "FEM") and d["hold_down"]["force"] >= 0
     assert (tmp_path / "o" / "report.html").is_file() and (tmp_path / "o" / "summary.json").is_file()
+
+
+@pytest.mark.parametrize(("extra", "code", "verdict"), [
+    ("", 0, "PASS"),
+    ("strip_bar_area = 1e-6\nstrip_spacing = 0.5\n", 1, "FAIL"),  # a strip with almost no steel fails
+])
+def test_cli_design_exit_code_is_the_verdict(tmp_path, extra, code, verdict):
+    """Exit 0 when every check passes, 1 when any fails (the report is written either way), 2 on bad input."""
+    case = tmp_path / "c.toml"
+    case.write_text(POC.read_text() + FAST + extra)
+    res = CliRunner().invoke(app, ["design", str(case), "--out", str(tmp_path / "o"), "--quiet"])
+    assert res.exit_code == code, res.output
+    assert json.loads((tmp_path / "o" / "summary.json").read_text())["verdict"] == verdict
+
+
+def test_design_moment_lies_outside_the_support_zones(full_run):
+    """The reported panel moment is the largest 1 m-averaged one outside the base band and the vertex square."""
+    from hyparshield.fem.zones import stack_distances
+
+    f = full_run.hydrostatic.fem
+    z = full_run.settings.zones()
+    pk = f.moments.peaks()
+    y, from_base, from_spine = stack_distances(f.mesh)
+    comp = "mv" if f.max_mv >= f.max_mu else "mu"
+    i = int(np.argmin(np.abs(f.moments.lam1 - pk[f"max_{comp}_lam1"])))
+    j = int(np.argmin(np.abs(f.moments.s2 - pk[f"max_{comp}_s2"])))
+    assert from_base[i, j] >= z.base
+    assert abs(y[i, j]) >= z.vertex / 2 or abs(from_spine[i, j]) >= z.vertex / 2
+    assert not f.moments.flagged[i, j]
 
 
 @pytest.mark.parametrize("extra, args, match", [
@@ -141,6 +175,11 @@ def test_cli_design_json_and_report(fast_case, tmp_path):
     ("[design]\ncolum_bars = 8\n", [], "unknown key"),
     ("[design]\nstrip_bar = \"#99\"\n", [], "strip_bar"),
     ("[design]\nwave_height = 2.0\n", [], "wave_period"),
+    ("[design]\nbase = \"fixed\"\n", [], "base = 'fixed': allowed values are hinge, pin, all"),
+    ("[design]\nvertex = \"ring\"\n", [], "vertex = 'ring': allowed values are head, point"),
+    ("[design]\nlayers = 5\n", [], "base = 'hinge' needs an even number of layers"),
+    ("[design]\ncells = 2\n", [], "too coarse for the base support zone"),
+    ("[design]\nvertex_zone = 0.2\n", [], "[design] vertex_zone = 0.2 m is out of range"),
 ])
 def test_cli_bad_input_is_one_line_exit_2(tmp_path, extra, args, match):
     case = tmp_path / "c.toml"
