@@ -164,7 +164,9 @@ def test_main_job_has_a_fem_stage(tmp_path):
 
     summary = run_case(load_case(EXAMPLES / "validation.toml"), tmp_path, quiet=True, cells=3)
     fem = summary["fem"]
-    assert fem["cells"] == 3 and set(fem) >= {"pin", "all"}
+    assert fem["cells"] == 3 and set(fem) >= {"hinge", "pin", "all"}
+    assert abs(fem["hinge"]["rel_to_closed_form"]["vertex_z"]) < 0.02  # the hinge sits t/2 off the soffit line
+    assert (tmp_path / "fem_hinge.json").is_file()
     assert abs(fem["pin"]["rel_to_closed_form"]["base_x"]) < 1e-5
     assert abs(fem["pin"]["rel_to_closed_form"]["vertex_z"]) < 0.02  # 9 cells per quadrant
     assert fem["all"]["reactions"]["vertex_z"] < fem["pin"]["reactions"]["vertex_z"]

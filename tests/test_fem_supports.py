@@ -116,3 +116,16 @@ def test_too_coarse_for_the_zones_is_one_clear_error(poc_panel):
     loads = exact_cell_forces(poc_panel, 5.0, 4)
     with pytest.raises(ValueError, match=r"too coarse for the vertex support zone of 0.2 m"):
         run_fem(poc_panel, loads, MAT, cells=4, layers=2, base="hinge", zones=SupportZones(0.3, 0.2))
+
+
+def test_column_head_keeps_the_reactions_within_todays_bounds(validation_panel):
+    """Issue 20: the validation case (METHOD §2.5, exact loads, 6 × 6 cells) with the column head on the
+    soffit hinge: Vertex-Z within 0.5 %, Base-Z within 1.5 % of the closed form, as with the point support."""
+    from hyparshield.analytic import reactions
+
+    ana = reactions(validation_panel, 7.4)
+    loads = exact_cell_forces(validation_panel, 7.4, 6)
+    r = run_fem(validation_panel, loads, MAT, cells=6, layers=2, base="pin", vertex="head", rho_g=RHO_G)
+    assert abs(r.vertex_z / ana.vertex_z - 1) < 0.005
+    assert abs(r.base_z / ana.base_z - 1) < 0.015
+    assert abs(r.base_x / ana.base_x - 1) < 1e-5
