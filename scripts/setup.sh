@@ -1,11 +1,14 @@
 #!/usr/bin/env bash
 # Set up hyparshield on a fresh Debian machine: system libraries, a virtual
 # environment in .venv and the package with its dependencies. Idempotent.
+# With --browser (scripts/test.sh) also Debian's chromium, which the report test renders in.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 need_apt=()
-for pkg in libblas3 liblapack3; do
+pkgs=(libblas3 liblapack3)
+[ "${1:-}" = "--browser" ] && pkgs+=(chromium)
+for pkg in "${pkgs[@]}"; do
     dpkg -s "$pkg" >/dev/null 2>&1 || need_apt+=("$pkg")
 done
 PY=${PYTHON:-python3}

@@ -11,6 +11,7 @@ from __future__ import annotations
 import base64
 import json
 import math
+import os
 import re
 from html.parser import HTMLParser
 from pathlib import Path
@@ -207,3 +208,51 @@ def test_settings_parse_and_validate():
     with pytest.raises(ValueError, match=r"steel\.fu"):
         DesignSettings(fu=500e6)
     assert parse_waves(" 2.5 , 8 ") == (2.5, 8.0)
+
+
+def _chromium() -> str | None:
+    import shutil
+
+    return next((p for p in (shutil.which("chromium"), shutil.which("chromium-browser"),
+                             shutil.which("google-chrome")) if p), None)
+
+
+def test_report_renders_in_a_real_browser(full_run, tmp_path):
+    """The report is the project's web page: headless Chromium (Debian's package, installed by
+    scripts/test.sh) loads it, every <img> decodes (naturalWidth > 0), every section is laid out with a
+    height, and the verdict is visible; a screenshot is taken as a person would look at it."""
+    import subprocess
+
+    browser = _chromium()
+    if browser is None:
+        if os.environ.get("CI"):
+            pytest.fail("chromium is missing: scripts/test.sh installs Debian's chromium package")
+        pytest.skip("no chromium on this machine (scripts/test.sh installs it)")
+    text = write_report(full_run, tmp_path / "rep")["report"].read_text(encoding="utf-8")
+    probe = """<script>window.addEventListener('load', () => {
+      const imgs = [...document.images].map(i => [i.dataset.figure || i.alt, i.complete && i.naturalWidth > 0]);
+      const secs = [...document.querySelectorAll('section')].map(s => [s.id, s.getBoundingClientRect().height]);
+      const v = document.querySelector('.pass, .fail');
+      const out = document.createElement('pre'); out.id = 'probe';
+      out.textContent = JSON.stringify({imgs, secs, verdict: v ? v.textContent : null,
+                                        verdictVisible: v ? v.getBoundingClientRect().top < innerHeight : false});
+      document.body.appendChild(out); });</script>"""
+    page = tmp_path / "rep" / "probe.html"
+    page.write_text(text.replace("</body>", probe + "</body>"), encoding="utf-8")
+    args = [browser, "--headless", "--no-sandbox", "--disable-gpu", "--window-size=1200,900",
+            "--virtual-time-budget=10000"]
+    dom = subprocess.run([*args, "--dump-dom", page.as_uri()], capture_output=True, text=True, timeout=120,
+                         check=True).stdout
+    m = re.search(r'<pre id="probe">(.*?)</pre>', dom, re.S)
+    assert m, dom[-2000:]
+    import html as _html
+
+    got = json.loads(_html.unescape(m.group(1)))
+    assert {name for name, ok in got["imgs"] if not ok} == set(), got["imgs"]
+    assert {name for name, _ in got["imgs"]} >= set(expected_figures(full_run))
+    assert [sid for sid, _ in got["secs"]] == list(SECTIONS) and all(h > 0 for _, h in got["secs"])
+    assert got["verdict"] in ("PASS", "FAIL") and got["verdictVisible"]
+    shot = tmp_path / "rep" / "shot.png"
+    subprocess.run([*args, f"--screenshot={shot}", (tmp_path / "rep" / "report.html").as_uri()],
+                   capture_output=True, timeout=120, check=True)
+    assert shot.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and shot.stat().st_size > 20_000
