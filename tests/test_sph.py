@@ -360,7 +360,7 @@ def test_tank_bins_cells_and_hydrostatic_start():
         idx, w = t.bins.weights(n)
         np.testing.assert_allclose(w.sum(axis=1), 1.0)
         assert np.all(w >= 0) and set(np.unique(idx[w > 0])) == set(range(4 * n * n))
-    assert abs(t.hw_particles - 0.6) <= s.dp / 2 + 1e-9
+    assert t.hw_particles == pytest.approx(0.6, abs=1e-12)  # the free surface exactly hw above the shield base
     rho = t.parts.rho
     assert rho.min() >= 1000.0 and rho[t.parts.pos[:, 2].argmin()] > 1000.0
 
@@ -386,11 +386,13 @@ def test_tank_side_walls_stand_at_the_panel_edges_whatever_dp():
 
 def test_tank_first_step_forces_match_exact_hydrostatics(ti_cfg):
     """At rest, the first step's panel forces summed per cell follow the exact hydrostatic cell forces
-    (METHOD §2.4) for the particles' water level. Measured on the small panel at dp = 0.05 m (8 spacings
-    per half width): totals −6.6 % (x) and −6.8 % (z), the worst of the loaded cells of 2 × 2 per
-    quadrant 18 % off (dynamic boundaries carry a little less than the hydrostatic force at coarse
-    spacings; the validation panel at dp = 0.25 m gives −2.6 %). The panel laid on the shield with the
-    fluid's mass, as before session 3, gave +56 %."""
+    (METHOD §2.4) for the particles' water level (now hw itself). Measured on the small panel at dp = 0.05 m
+    (8 spacings per half width): totals −7.6 % (x) and −10.2 % (z), the worst of the loaded cells of 2 × 2
+    per quadrant 18 % off. Dynamic boundaries carry a little less than the hydrostatic force at coarse
+    spacings, and which lattice points fall behind the shield matters at this resolution: with the panel
+    standing on the floor and the water 3.3 mm low (before the level fix) the same totals were −6.6 % and
+    −6.8 %. The validation panel at dp = 0.25 m gives −2.6 %. The panel laid on the shield with the fluid's
+    mass, as before session 3, gave +56 %."""
     from hyparshield.exact import exact_cell_forces
     from hyparshield.sph.solver import Solver
     from hyparshield.sph.tank import build_tank
@@ -402,7 +404,7 @@ def test_tank_first_step_forces_match_exact_hydrostatics(ti_cfg):
     fb = solver.panel_forces()
     ex = exact_cell_forces(SMALL, t.hw_particles, 2, x0=s.x0).force
     got = t.bins.to_cells(fb, 2)
-    np.testing.assert_allclose(got.sum(axis=0), ex.sum(axis=0), rtol=0.10, atol=1e-6 * np.abs(ex).max())
+    np.testing.assert_allclose(got.sum(axis=0), ex.sum(axis=0), rtol=0.12, atol=1e-6 * np.abs(ex).max())
     big = np.linalg.norm(ex, axis=1) > 0.2 * np.linalg.norm(ex, axis=1).max()
     rel = np.linalg.norm(got - ex, axis=1)[big] / np.linalg.norm(ex, axis=1)[big]
     print("first step: totals", got.sum(axis=0), "exact", ex.sum(axis=0), "per-cell error max", rel.max())
@@ -555,3 +557,30 @@ def test_float64_runs_both_passes_with_and_without_the_graph():
     assert r["dtype"] == "float64"
     assert r["graph_once"] and r["graph_gather"]
     assert r["once_vs_gather"] < 1e-12
+
+
+@pytest.mark.parametrize("dp", [0.25, 0.2, 0.1])
+def test_free_surface_stands_at_hw_for_every_dp(dp):
+    """Issue 15: the validation tank (METHOD §4.2, hw = 7.4 m) puts its free surface hw above the shield
+    base at every dp (before: rounded to whole layers from the floor, 7.367 m at dp = 0.1 m): the top water
+    layer lies dp/2 below the surface, the panel moved by at most dp/2, and the tank is still one lattice
+    (no two particles closer than dp)."""
+    from scipy.spatial import cKDTree
+
+    from hyparshield.geometry import Panel
+    from hyparshield.sph.neighbours import FLUID
+    from hyparshield.sph.settings import SphSettings
+    from hyparshield.sph.tank import build_tank
+
+    panel = Panel(b1=4.0, b2=4.0, c=4.0, r=1.92, h=3.0, tpv=0.089, tpe=0.089)
+    s = SphSettings(dp=dp)
+    t = build_tank(panel, 7.4, s)
+    assert t.hw_particles == pytest.approx(7.4, abs=1e-9)
+    assert abs(t.panel_shift) <= dp / 2 + 1e-12
+    zf = t.parts.pos[t.parts.code == FLUID, 2]
+    assert zf.max() == pytest.approx(t.z_surface - dp / 2, abs=1e-9)
+    zb = s.x0[2] + t.panel_shift + panel.tpe * math.cos(panel.theta_star)
+    assert t.z_surface - zb == pytest.approx(7.4, abs=1e-9)
+    if dp >= 0.2:  # the lattice test is cheap only at the coarse spacings
+        dist, _ = cKDTree(t.parts.pos).query(t.parts.pos, k=2)
+        assert dist[:, 1].min() == pytest.approx(dp, rel=1e-9)

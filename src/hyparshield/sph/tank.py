@@ -12,6 +12,17 @@ points in front of it up to the still-water level. No two particles start
 closer than dp. Fluid and boundary start from hydrostatic density and
 pressure.
 
+The free surface lies exactly hw above the shield base at every dp: the water
+fills whole lattice layers from the floor (its surface is nz·dp, the top layer
+dp/2 below it), and the panel is set up or down by the remainder
+(``Tank.panel_shift``, at most dp/2) so that the shield base stands nz·dp − hw
+above the floor. Lattice points under the shield base that are neither water
+nor panel become wall particles (a plinth), so no gap opens under the panel.
+The shift moves the panel against the floor only; the loads on the shield
+depend on the depth below the free surface, which is now exact. (Before,
+the panel stood on the floor and the surface was rounded to whole layers:
+at dp = 0.1 m the validation tank's water stood 33 mm low, hw = 7.367 m.)
+
 (Until session 3 the panel's particles lay on the shield itself, on a λ grid
 aligned with the cells and so denser than dp, each with the fluid's mass: the
 validation panel at dp = 0.25 m, 7 cells, then weighed 1.56 times the water it
@@ -45,7 +56,8 @@ class Tank:
     phys: Physics
     bins: BinMap
     z_surface: float  # still-water level of the particles (m above the floor)
-    hw_particles: float  # that level above the shield base (m)
+    hw_particles: float  # that level above the shield base (m): hw, to round-off
+    panel_shift: float  # how far the panel was set up (+) or down (−) from x0 so that it is (m, |·| ≤ dp/2)
     n_fluid: int
     n_wall: int
     n_panel: int
@@ -232,12 +244,26 @@ def _panel_bins(panel: Panel, s: SphSettings, samples: dict[str, np.ndarray], id
     return BinMap(q.astype(np.int64), l1, l2, h1, h2)
 
 
+def level(panel: Panel, hw: float, s: SphSettings) -> tuple[int, float]:
+    """Water layers nz and the panel's vertical shift (m) that put the free surface hw above the shield base.
+
+    The surface is nz·dp above the floor with nz = round((zb + hw)/dp), zb the shield base's nominal
+    height; the panel moves by nz·dp − hw − zb (|shift| ≤ dp/2).
+    """
+    zb = s.x0[2] + panel.tpe * math.cos(panel.theta_star)
+    nz = max(1, round((zb + hw) / s.dp))
+    return nz, nz * s.dp - hw - zb
+
+
 def build_tank(panel: Panel, hw: float, s: SphSettings, rho0: float = 1000.0, g: float = 9.81) -> Tank:
     """The validation tank of METHOD §4.2 for ``panel`` with water ``hw`` (m above the shield base)."""
+    from dataclasses import replace
+
     lx, w, lz = check_tank(panel, hw, s)
     dp = s.dp
+    nz, shift = level(panel, hw, s)
+    s = replace(s, x0=(s.x0[0], s.x0[1], s.x0[2] + shift))  # the panel where the water level wants it
     zb = s.x0[2] + panel.tpe * math.cos(panel.theta_star)
-    nz = max(1, round((zb + hw) / dp))
     z_surface = nz * dp
     layers = math.ceil(2.0 * s.hs / dp) + 1
     thick = layers * dp
@@ -252,10 +278,13 @@ def build_tank(panel: Panel, hw: float, s: SphSettings, rho0: float = 1000.0, g:
     ppos = pts[behind]
     bins = _panel_bins(panel, s, samples, foot.idx[behind])
     pcode = np.arange(len(ppos), dtype=np.int32)
-    fl = pts[(foot.d < 0.0) & (pts[:, 2] < z_surface)]
+    water = (foot.d < 0.0) & (pts[:, 2] < z_surface)
+    fl = pts[water]
     x_max = float(ppos[:, 0].max())
+    plinth = pts[~water & ~behind & (pts[:, 2] < zb) & (pts[:, 0] >= s.x0[0] - 1e-9)
+                 & (pts[:, 0] <= x_max + dp)]
     walls = box_walls((lx, w, lz), dp, WALL_LAYERS, y0=-w / 2)
-    walls = walls[(walls[:, 0] <= x_max + 2.0 * s.hs) & (walls[:, 2] <= lz)]
+    walls = np.concatenate([walls[(walls[:, 0] <= x_max + 2.0 * s.hs) & (walls[:, 2] <= lz)], plinth])
     phys = physics_from(s, rho0, g, z_surface)
     pos = np.concatenate([fl, walls, ppos])
     code = np.concatenate([np.full(len(fl), FLUID), np.full(len(walls), WALL), pcode]).astype(np.int32)
@@ -265,7 +294,7 @@ def build_tank(panel: Panel, hw: float, s: SphSettings, rho0: float = 1000.0, g:
     hi = pos.max(axis=0) + margin
     hi[2] = max(hi[2], lz + margin)
     parts = ParticleSet(pos, np.zeros_like(pos), rho, code, lo, hi)
-    return Tank(parts, phys, bins, z_surface, z_surface - zb, len(fl), len(walls), len(ppos), layers)
+    return Tank(parts, phys, bins, z_surface, z_surface - zb, shift, len(fl), len(walls), len(ppos), layers)
 
 
 # ---- small set-ups for tests and benchmarks ---------------------------------------
