@@ -8,17 +8,21 @@ centres and Mu, Mv compare element by element.
 
 Element: **ASDShellQ4** (OpenSeesPy 3.7.1), because
 
-* the hypar's quads are warped by construction (the surface is ruled and
-  doubly curved; no four mesh nodes are coplanar): ASDShellQ4 projects them on
+* the hypar's quads are warped (each quadrant is a twisted bilinear patch, so
+  the four corners of a quad are in general not coplanar): ASDShellQ4 projects them on
   their mean plane with a warpage correction (rigid offsets of the nodes),
-  while ShellMITC4 and ShellDKGQ simply take the quad as flat;
+  while ShellMITC4 and ShellDKGQ take the quad as flat. Measured on the
+  proof-of-concept panel (base "hinge", vertex "head", column), Vertex-Z at 8
+  cells: ASDShellQ4 1001.4 kN, ShellMITC4 1011.2, ShellDKGQ 1008.3, the
+  10-layer brick model 1001.0 (and 998.8, 1006.5, 1003.9 at 16 cells, the
+  bricks 998.7 at 12): the flat elements converge from further off;
 * it is a Mindlin–Reissner element (MITC4 transverse shear, no shear locking)
   like the paper's check model; with t ≈ 0.105 m on 4 m spans (L/t ≈ 40)
   shear deformation is small but the element keeps it, where the Kirchhoff
   ShellDKGQ drops it;
-* its membrane part (AGQI enhanced strains with a drilling DOF) is accurate
-  on coarse meshes, and this shell carries most of the water load in membrane
-  action;
+* its membrane part (AGQI enhanced strains, on by default, with a drilling
+  DOF) is accurate on coarse meshes, and a hypar carries much of its load in
+  membrane action;
 * it takes the section axis e1 as an argument (``-local``), so its moments
   come out in the brick model's (û, v̂) frame without a rotation.
 
@@ -331,6 +335,47 @@ def shell_moments(geo: ShellGeometry, section: np.ndarray, excluded: np.ndarray,
     mv_avg = strip_average(mv.T, _cumlen(row.transpose(1, 0, 2)), flagged.T, width, mirror=True).T
     lam1, s2 = 0.5 * (geo.l1[1:] + geo.l1[:-1]), 0.5 * (geo.s2[1:] + geo.s2[:-1])
     return MomentField(mu, mv, flagged, lam1, s2, geo.thickness, mu_avg, mv_avg, float(width))
+
+
+def square_plate(a: float, h: float, n: int, q: float, E: float, nu: float) -> tuple[ShellModel, int, np.ndarray]:
+    """A flat simply supported square plate (side ``a``, thickness ``h`` m, n × n elements) under uniform ``q`` (Pa).
+
+    The textbook check of the element and section used by :func:`run_shell`
+    (Timoshenko & Woinowsky-Krieger, Table 8). The plate lies in z = 0 with
+    the load along −z; the edges are "hard" simply supported: w = 0 and the
+    rotation about the edge normal fixed (θx on x = const, θy on y = const),
+    which is the Kirchhoff condition w = ∂w/∂s = 0 along the edge, free to
+    rotate about the edge itself; the in-plane DOFs are fixed (a flat plate
+    has no membrane action). Returns (model, centre node, the 4 elements
+    around the centre); ``n`` must be even.
+    """
+    n = check_int("n", n, lo=2, hi=200)
+    if n % 2:
+        raise ValueError(f"n = {n}: the plate needs an even number of elements per side (a node at the centre)")
+    for name, value in (("a", a), ("h", h), ("E", E)):
+        check_range(name, float(value), lo=0.0, lo_inclusive=False)
+    x = np.linspace(0.0, float(a), n + 1)
+    X, Y = np.meshgrid(x, x, indexing="xy")  # node (i, j) = (x_i, y_j) has index j (n + 1) + i
+    nodes = np.stack([X.ravel(), Y.ravel(), np.zeros(X.size)], axis=1)
+    i, j = (v.ravel() for v in np.meshgrid(np.arange(n), np.arange(n), indexing="ij"))
+    node = lambda ii, jj: jj * (n + 1) + ii  # noqa: E731
+    quads = np.stack([node(i, j), node(i + 1, j), node(i + 1, j + 1), node(i, j + 1)], axis=1)  # e3 = +z
+    fix = np.zeros((len(nodes), 6), bool)
+    fix[:, [0, 1, 5]] = True
+    on_x = np.isclose(nodes[:, 0], 0.0) | np.isclose(nodes[:, 0], a)
+    on_y = np.isclose(nodes[:, 1], 0.0) | np.isclose(nodes[:, 1], a)
+    fix[on_x | on_y, 2] = True
+    fix[on_x, 3] = True  # θx = ∂w/∂y = 0 along x = const
+    fix[on_y, 4] = True
+    loads = np.zeros((len(nodes), 6))
+    _, share = element_areas_and_weights(nodes, quads)
+    np.add.at(loads[:, 2], quads.ravel(), -float(q) * share.ravel())
+    k = len(quads)
+    model = ShellModel(nodes, quads, np.full(k, float(h)), np.full(k, float(E)), float(nu),
+                       np.tile([1.0, 0.0, 0.0], (k, 1)), fix, loads)
+    m = n // 2
+    centre_elements = np.array([(m - 1) * n + m - 1, (m - 1) * n + m, m * n + m - 1, m * n + m])
+    return model, int(node(m, m)), centre_elements
 
 
 # ----------------------------------------------------------------------------

@@ -15,8 +15,10 @@ tests of tests/test_fem_shell.py (not assumed):
 * the element normal e3 is (P3 − P1) × (P4 − P2) (counter-clockwise node order
   about e3); with ``-local x1 x2 x3`` the section's axis e1 is that vector
   projected on the element plane and e2 = e3 × e1. Without ``-local`` the
-  section axes of 3.7.1 are *not* along side 1–2 (a strip along side 1–2 shows
-  its bending in m22), so the adapter always passes ``-local``;
+  section axes of 3.7.1 are turned 90° from side 1–2 (a strip along side 1–2
+  shows its bending in m22: in v3.7.1's ``ASDShellQ4::setDomain`` the default
+  e1 is declared in an inner scope, so the angle is taken from a zero vector),
+  so the adapter always passes ``-local``;
 * ``eleResponse(tag, "stresses")`` gives, at each of the 4 Gauss points,
   [p11, p22, p12, m11, m22, m12, q1, q2] in the section axes; m11 is the moment
   of σ11, ∫ σ11 z dz per unit width (not the moment *about* axis 1), with z
@@ -26,6 +28,12 @@ tests of tests/test_fem_shell.py (not assumed):
   exerts through a link is read at the constrained node, where it is the
   reaction (element forces minus applied loads). :func:`solve_shell` reports
   both; :mod:`.shell` sums the constrained nodes of each support.
+
+Solver, measured here (2-core CPU; half panel, base "pin", vertex "head", Transformation handler;
+time of ``analyze``): 6 cells (2,358 DOF) UmfPack/RCM 0.11 s, SparseSYM/RCM 0.10 s, ProfileSPD/RCM
+0.15 s; 12 cells (8,118 DOF) 0.49, 0.40, 1.28 s, BandGeneral/RCM 81 s; 24 cells (29,406 DOF)
+1.9, 1.7, 14.1 s. The default is UmfPack with RCM: as fast as SparseSYM within 10 %, and an LU with
+pivoting that does not rely on the transformed matrix being positive definite.
 """
 
 from __future__ import annotations
@@ -40,8 +48,12 @@ import numpy as np
 
 from .adapter import AnalysisError
 
-#: linear-equation solvers that run with the Transformation handler (measured: all give the same answer)
-SHELL_SYSTEMS = ("UmfPack", "BandGeneral", "ProfileSPD", "BandSPD", "SparseSYM")
+#: linear-equation solvers offered with the Transformation handler. Measured on the "pin"/"head" panel
+#: (benchmarks in the module docstring): all agree to 1e-11; UmfPack and SparseSYM are the fastest.
+#: BandGeneral and BandSPD are left out: OpenSees' numberers do not see the rigid links, so the retained
+#: support nodes end up far from the nodes they carry and the transformed system is nearly full-band
+#: (57 s at 12 cells where UmfPack takes 0.4 s).
+SHELL_SYSTEMS = ("UmfPack", "SparseSYM", "ProfileSPD")
 #: DOF numberers
 SHELL_NUMBERERS = ("RCM", "Plain", "AMD")
 #: the shell element used by :func:`solve_shell`
@@ -84,6 +96,26 @@ class ShellSolution:
     section: np.ndarray  # (E, 4, 8) [p11, p22, p12, m11, m22, m12, q1, q2] at the Gauss points, N/m, N·m/m
     build_s: float
     solve_s: float
+
+
+#: largest unbalanced force at a free DOF, relative to the largest applied load, of an accepted solution.
+#: OpenSees' solvers return a "solution" of a singular system without an error; measured: 2e-11 (2 cells),
+#: 2e-10 (6), 3e-9 (16) on the panel models (every base, vertex and solver, with the stiff head), 4e-11 on
+#: the plate, and 20 for a free-floating element
+RESIDUAL_TOL = 1e-4
+
+
+def unbalance(model: ShellModel, reaction: np.ndarray) -> float:
+    """Largest |reaction| at the free DOFs of nodes not joined by a link, over the largest load.
+
+    At equilibrium the reaction (element forces minus loads) vanishes at every free DOF; the nodes of a
+    rigid link are left out (OpenSees adds the link's force to neither of them).
+    """
+    free = ~np.asarray(model.fixity, bool).copy()
+    for retained, constrained in model.links:
+        free[int(retained)] = free[int(constrained)] = False
+    scale = float(np.abs(model.loads).max()) or 1.0
+    return float(np.abs(reaction[free]).max(initial=0.0)) / scale
 
 
 def _log_tail(path: str, n: int = 600) -> str:
@@ -164,6 +196,10 @@ def solve_shell(model: ShellModel, system: str = "UmfPack", numberer: str = "RCM
                                 "(expected 4 Gauss points × 8)")
         if not (np.all(np.isfinite(disp)) and np.all(np.isfinite(sec))):
             raise AnalysisError("OpenSees returned non-finite displacements or section forces (singular model?)")
+        residual = unbalance(model, reac)
+        if residual > RESIDUAL_TOL:
+            raise AnalysisError(f"OpenSees' solution leaves an unbalanced force of {residual:.2e} × the largest load "
+                                "at free DOFs: the model is singular (a mechanism, or a missing support)")
         return ShellSolution(disp, reac, spring, sec.reshape(-1, 4, 8), t1 - t0, t2 - t1)
     except AnalysisError:
         raise
