@@ -174,3 +174,33 @@ def test_main_job_has_a_fem_stage(tmp_path):
     assert json.loads((tmp_path / "summary.json").read_text())["fem"]["cells"] == 3
     thin = parse_case({"panel": {"b1": 4.0, "b2": 4.0, "c": 4.0, "r": 1.92, "h": 3.0}, "water": {"hw": 5.0}})
     assert "skipped" in run_case(thin, tmp_path / "thin", quiet=True, cells=2)["fem"]
+
+
+def test_cli_fem_shell_model_and_support_options():
+    """``fem --model shell`` runs the shell model with the brick's support names; its JSON says so."""
+    runner = CliRunner()
+    res = runner.invoke(app, ["fem", str(EXAMPLES / "proof_of_concept.toml"), "--model", "shell", "--cells", "4",
+                              "--base", "hinge", "--vertex", "head", "--zones", "0.3,1.0", "--json"])
+    assert res.exit_code == 0, res.output
+    d = json.loads(res.stdout)
+    assert d["model"] == "shell" and d["base"] == "hinge" and d["vertex"] == "head"
+    brick = runner.invoke(app, ["fem", str(EXAMPLES / "proof_of_concept.toml"), "--cells", "4", "--base", "hinge",
+                                "--vertex", "head", "--zones", "0.3,1.0", "--json"])
+    b = json.loads(brick.stdout)
+    assert abs(d["vertex_z"] / b["vertex_z"] - 1) < 0.01 and abs(d["base_x"] / b["base_x"] - 1) < 0.01
+
+
+@pytest.mark.parametrize(("args", "match"), [
+    (["--model", "cube"], "--model = 'cube': allowed values are brick, shell"),
+    (["--model", "shell", "--layers", "4"], "the shell model has no layers"),
+    (["--base", "hinge", "--layers", "1"], "base = 'hinge' needs an even number of brick layers"),
+    (["--base", "soffit"], "base = 'soffit': allowed values are hinge, pin, all"),
+    (["--vertex", "ring"], "--vertex = 'ring': allowed values are head, point"),
+    (["--zones", "0.3"], "--zones '0.3' must be BASE,VERTEX in metres"),
+    (["--zones", "0.3,1.0", "--cells", "2", "--layers", "2"], "too coarse for the base support zone"),
+    (["--model", "shell", "--vtk", "x.vtu"], "--vtk writes the brick model's mesh"),
+])
+def test_cli_fem_bad_support_or_model_is_one_line(args, match):
+    res = CliRunner().invoke(app, ["fem", str(EXAMPLES / "proof_of_concept.toml"), *args])
+    assert res.exit_code == 2, res.output
+    assert match in res.output and "Traceback" not in res.output

@@ -53,13 +53,15 @@ def plot_deformed(result: FemResult, ax: Axes | None = None, scale: float | None
     return ax
 
 
-def plot_moments(result: FemResult, component: str = "mu", ax: Axes | None = None, levels: int = 15) -> Axes:
+def plot_moments(result: FemResult, component: str = "mu", ax: Axes | None = None, levels: int = 15,
+                 limit: float | None = None) -> Axes:
     """Contour map of Mu or Mv (kN·m/m) over the full panel in (y, s2) coordinates.
 
     s2 runs from the base edge (0) over the transverse spine (1) to the top edge
     (2); the support zones left out of the design moment are hatched (the colour
     scale is set by the field outside them) and the 1 m-averaged peak is marked
-    ×. Needs a moment field (layers > 1).
+    ×. ``limit`` (kN·m/m) fixes the colour scale to ±limit (to compare two maps).
+    Needs a moment field (layers > 1).
     """
     import matplotlib.pyplot as plt
 
@@ -75,7 +77,7 @@ def plot_moments(result: FemResult, component: str = "mu", ax: Axes | None = Non
     y = np.concatenate([-mf.lam1[::-1], mf.lam1]) * _half_width(c)
     F = np.concatenate([field[::-1], field], axis=0)  # (4n, 4n) over (y, s2)
     flag = np.concatenate([mf.flagged[::-1], mf.flagged], axis=0)
-    lim = float(np.nanmax(np.abs(np.where(flag, np.nan, F)))) or 1.0  # colour scale from outside the zones
+    lim = limit or float(np.nanmax(np.abs(np.where(flag, np.nan, F)))) or 1.0  # scale from outside the zones
     cs = ax.contourf(y, mf.s2, F.T, levels=np.linspace(-lim, lim, levels), cmap="RdBu_r", extend="both")
     ax.figure.colorbar(cs, ax=ax, label=f"M{component[1]} (kN·m/m, + = shield in tension)")
     ax.contourf(y, mf.s2, flag.T.astype(float), levels=[0.5, 1.5], colors="none", hatches=["///"])

@@ -1,0 +1,112 @@
+"""Brick against shell (issue 14): the independent check of the design's reactions and moments.
+
+Run:  .venv/bin/python benchmarks/bench_shell.py [--cells 6,8] [--figure docs/brick_vs_shell.png]
+
+The proof of concept (METHOD §5: 116 mm, hw = 0.75 h*, exact hydrostatic cell loads) under the design's
+model (base hinge, vertex column head, the column as a spring, support zones 0.3 m / 1.0 m), solved by
+the 10-layer SSPbrick model and by the ASDShellQ4 shell model on the same node lines. Prints the
+reactions, column demands and peak 1 m-averaged moments of both with their difference, the element-wise
+difference of the Mu and Mv fields outside the support zones, the runtimes (the shell is the peer), and
+draws both fields side by side.
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+from pathlib import Path
+
+import numpy as np
+
+from _bench import cpu_name
+from hyparshield.config import Material
+from hyparshield.exact import exact_cell_forces
+from hyparshield.fem import ColumnSpring, run_fem
+from hyparshield.fem.shell import run_shell
+from hyparshield.fem.zones import SupportZones
+from hyparshield.geometry import Panel
+
+MAT = Material(rho=2400.0, E=30e9, nu=0.15)
+ZONES = SupportZones(base=0.3, vertex=1.0)
+PANEL = Panel(b1=4.0, b2=4.0, c=4.0, r=1.92, h=3.0, tpv=0.116, tpe=0.116)
+
+
+def pair(n: int):
+    hw = 0.75 * PANEL.h_star
+    loads = exact_cell_forces(PANEL, hw, n)
+    common = {"cells": n, "base": "hinge", "vertex": "head", "column": ColumnSpring.default(MAT.E),
+              "rho_g": MAT.rho * 9.81, "zones": ZONES}
+    return run_fem(PANEL, loads, MAT, layers=10, **common), run_shell(PANEL, loads, MAT, **common)
+
+
+def field_stats(b, s) -> dict[str, float]:
+    out: dict[str, float] = {}
+    keep = ~b.moments.flagged
+    for comp in ("mu", "mv"):
+        fb, fs = getattr(b.moments, comp)[keep], getattr(s.moments, comp)[keep]
+        scale = np.abs(fb).max()
+        d = np.abs(fs - fb) / scale
+        out[f"{comp}_median"] = float(np.median(d))
+        out[f"{comp}_p90"] = float(np.quantile(d, 0.9))
+        out[f"{comp}_max"] = float(d.max())
+        out[f"{comp}_corr"] = float(np.corrcoef(fb, fs)[0, 1])
+        ab = np.abs(getattr(b.moments, comp + "_avg")[keep])
+        as_ = np.abs(getattr(s.moments, comp + "_avg")[keep])
+        out[f"{comp}_avg_p90"] = float(np.quantile(np.abs(as_ - ab) / ab.max(), 0.9))
+    out["n"] = int(keep.sum())
+    return out
+
+
+def figure(b, s, path: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from hyparshield.fem import plot_moments
+
+    fig, axes = plt.subplots(2, 2, figsize=(11.5, 11), layout="constrained")
+    for row, comp in enumerate(("mu", "mv")):
+        lim = max(np.abs(getattr(r.moments, comp)[~r.moments.flagged]).max() for r in (b, s)) / 1e3
+        plot_moments(b, comp, ax=axes[row, 0], limit=lim)
+        plot_moments(s, comp, ax=axes[row, 1], limit=lim)
+        axes[row, 0].set_title(f"brick (SSPbrick, 10 layers): {axes[row, 0].get_title()}", fontsize="small")
+        axes[row, 1].set_title(f"shell (ASDShellQ4): {axes[row, 1].get_title()}", fontsize="small")
+    fig.suptitle(f"Proof of concept, {b.cells} × {b.cells} cells per quadrant, base hinge, column head: brick and "
+                 "shell moments (kN·m/m, one colour scale per row)")
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--cells", default="6,8")
+    ap.add_argument("--figure", default="docs/brick_vs_shell.png")
+    a = ap.parse_args()
+    print(f"machine: {cpu_name()}; {time.strftime('%Y-%m-%d')}")
+    print("\n| cells | quantity | brick | shell | shell − brick |\n|---|---|---|---|---|")
+    first = None
+    for n in (int(c) for c in a.cells.split(",")):
+        b, s = pair(n)
+        first = first or (b, s)
+        rows = [("Base-X (kN)", b.base_x, s.base_x, 1e3), ("Base-Z (kN)", b.base_z, s.base_z, 1e3),
+                ("Vertex-Z = Nc (kN)", b.vertex_z, s.vertex_z, 1e3), ("Vc (kN)", abs(b.vc), abs(s.vc), 1e3),
+                ("Mc (kN·m)", abs(b.mc), abs(s.mc), 1e3), ("peak Mu, 1 m avg (kN·m/m)", b.max_mu, s.max_mu, 1e3),
+                ("peak Mv, 1 m avg (kN·m/m)", b.max_mv, s.max_mv, 1e3),
+                ("runtime (s)", b.runtime_s, s.runtime_s, 1.0)]
+        for name, vb, vs, k in rows:
+            print(f"| {n} | {name} | {vb / k:,.3f} | {vs / k:,.3f} | {100 * (vs / vb - 1):+.2f} % |")
+        st = field_stats(b, s)
+        print(f"| {n} | fields outside the zones ({st['n']} stacks): \\|Δ\\| / max\\|brick\\| median, 90th pct, max "
+              f"| Mu {100 * st['mu_median']:.1f}, {100 * st['mu_p90']:.1f}, {100 * st['mu_max']:.1f} % "
+              f"| Mv {100 * st['mv_median']:.1f}, {100 * st['mv_p90']:.1f}, {100 * st['mv_max']:.1f} % "
+              f"| corr {st['mu_corr']:.4f} / {st['mv_corr']:.4f} |")
+        print(f"| {n} | 1 m averages outside the zones: 90th pct of \\|Δ\\| / max | Mu {100 * st['mu_avg_p90']:.1f} % "
+              f"| Mv {100 * st['mv_avg_p90']:.1f} % | |", flush=True)
+    figure(*first, Path(a.figure))
+    print(f"\nfigure: {a.figure}")
+
+
+if __name__ == "__main__":
+    main()
