@@ -135,6 +135,7 @@ def test_cli_design_json_and_report(fast_case, tmp_path):
     assert {(v["base"], v["vertex"]) for v in d["support_models"]["variants"]} == {
         ("pin", "head"), ("all", "head"), ("hinge", "point")}
     assert d["hold_down"]["route"] in ("closed form", "FEM") and d["hold_down"]["force"] >= 0
+    assert abs(d["shell_check"]["rel_Nc"]) < 0.01 and abs(d["shell_check"]["rel_panel_moment"]) < 0.10
     assert (tmp_path / "o" / "report.html").is_file() and (tmp_path / "o" / "summary.json").is_file()
 
 

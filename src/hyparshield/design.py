@@ -274,6 +274,7 @@ class DesignResult:
     stages_s: dict[str, float] = field(default_factory=dict)
     notes: tuple[str, ...] = ()
     variants: tuple[LoadCase, ...] = ()  # the hydrostatic case under the other support models
+    shell: Any = None  # the shell model's check of the hydrostatic demands (hyparshield.fem.shell.ShellResult)
 
     @property
     def passes(self) -> bool:
@@ -354,6 +355,13 @@ class DesignResult:
                              for v in self.variants],
                 "sentence": self.support_sentence()},
         }
+        if self.shell is not None:
+            f = self.hydrostatic.fem
+            d["shell_check"] = {"model": "shell", "element": self.shell.element, "Nc": self.shell.nc,
+                                "Vc": abs(self.shell.vc), "max_Mu": self.shell.max_mu, "max_Mv": self.shell.max_mv,
+                                "rel_Nc": self.shell.nc / f.nc - 1.0,
+                                "rel_panel_moment": max(self.shell.max_mu, self.shell.max_mv)
+                                / max(f.max_mu, f.max_mv) - 1.0}
         if self.surge is not None:
             d["surge"] = {"source": self.surge.source, "stats": self.surge.stats(),
                           "skipped_rows": [list(s) for s in self.surge.skipped],
@@ -449,6 +457,14 @@ def run_design(case: Case, surge: str | Path | None = None, waves: tuple[float, 
     others = tuple(_load_case(f"hydrostatic, base = {b}, vertex = {v}", case, s, hydro_loads, strip_mc, column,
                               column_section, base=b, vertex=v) for b, v in (_variants(s) if variants else ()))
     stage(f"FEM under the other support models ({len(others)})", t)
+    shell = None
+    if variants:
+        from .fem.shell import run_shell
+
+        t = time.perf_counter()
+        shell = run_shell(p, hydro_loads, case.material, cells=s.cells, base=s.base, vertex=s.vertex, column=column,
+                          head_size=s.column_size, rho_g=case.material.rho * w.g, zones=s.zones())
+        stage("shell model check", t)
     fit = None
     if record is not None:
         if record.skipped:
@@ -470,7 +486,7 @@ def run_design(case: Case, surge: str | Path | None = None, waves: tuple[float, 
                                loads, strip_mc, column, column_section)
         stage("Goda wave loads + FEM", t)
     return DesignResult(case.name, p, hw, s, hydro, strip_mc, ana, poly, query, record, fit, goda_res, goda_r,
-                        wave_case, stages, tuple(notes), others)
+                        wave_case, stages, tuple(notes), others, shell)
 
 
 def _variants(s: DesignSettings) -> list[tuple[str, str]]:

@@ -194,7 +194,15 @@ def _demands(result: Any) -> str:
             ("Mc = Vc·H, column moment (kN·m)", _kn(lc.demands["Mc"])),
             ("max |Mu|, 1 m average (kN·m/m)", f"{_kn(f.max_mu)} {_where(f, 'mu')}"),
             ("max |Mv|, 1 m average (kN·m/m)", f"{_kn(f.max_mv)} {_where(f, 'mv')}")]
-    return (_table(rows, ("demand (hydrostatic)", "value"))
+    sh = result.shell
+    check = ""
+    if sh is not None:
+        pm, ps = max(f.max_mu, f.max_mv), max(sh.max_mu, sh.max_mv)
+        check = (f'<p>Independent check (the shell model, {html.escape(sh.element)} on the mid-surface, same loads '
+                 f"and supports): Nc {_kn(sh.nc)} kN ({100 * (sh.nc / f.nc - 1):+.2f} %), Vc {_kn(abs(sh.vc))} kN "
+                 f"({100 * (abs(sh.vc) / abs(f.vc) - 1):+.1f} %), design moment {_kn(ps)} kN·m/m "
+                 f"({100 * (ps / pm - 1):+.1f} % against the brick's {_kn(pm)}).</p>")
+    return (_table(rows, ("demand (hydrostatic)", "value")) + check
             + _figure("moments_mu", "Mu (across the panel), kN·m/m; hatched: the support zones left out of the "
                       "design moment; ×: the 1 m-averaged peak", lambda: plot_moments(f, "mu"))
             + _figure("moments_mv", "Mv (up the panel), kN·m/m; hatched: support zones; ×: peak",
