@@ -8,7 +8,7 @@
     .venv/bin/python benchmarks/bench_sph_stability.py acoustic [--verlet-steps 10,40,400,sym] [--delta 0]
         [--alpha 0.01] [--t-end 4] [--precision f32]   # sound noise in a closed box: damped or grown?
     .venv/bin/python benchmarks/bench_sph_stability.py still [--verlet-steps 10,40,200,sym] [--delta 0]
-        [--t-end 4]                              # water at rest in an open box under gravity
+        [--t-end 4] [--dp 0.25] [--side 2] [--depth 3] [--precision f32]   # water at rest under gravity
 
 ``longrun`` is the validation tank (METHOD §2.5 panel, hw = 7.4 m, settling start of 1 s) run with the
 chosen interaction pass. ``switch`` builds the tank that ``validate --dp 0.25`` runs (the panel binned
@@ -220,10 +220,11 @@ def cmd_still(a) -> None:
     from hyparshield.sph.settings import SphSettings
     from hyparshield.sph.tank import physics_from, water_box
 
-    _ti.ensure_init("cpu", "f32")
+    _ti.ensure_init("cpu", a.precision)
     from hyparshield.sph.solver import Solver
 
-    dp, side, depth = 0.25, 2.0, 3.0
+    dp, side, depth = a.dp, a.side, a.depth
+    print(f"still: dp {dp:g} m, box {side:g} m × {side:g} m, water {depth:g} m deep, {a.precision}")
     for label, kw in _schemes(a.verlet_steps):
         s = SphSettings(dp=dp, delta=a.delta, **kw)
         parts = water_box((side, side, depth + 1.0), (side, side, depth), s)
@@ -264,6 +265,10 @@ def main() -> None:
     p.add_argument("--verlet-steps", default="10,40,200")
     p.add_argument("--delta", type=float, default=0.0)
     p.add_argument("--t-end", type=float, default=4.0)
+    p.add_argument("--dp", type=float, default=0.25)
+    p.add_argument("--side", type=float, default=2.0)
+    p.add_argument("--depth", type=float, default=3.0)
+    p.add_argument("--precision", choices=("f32", "f64"), default="f32")
     a = ap.parse_args()
     print("machine:", machine(), flush=True)
     {"longrun": cmd_longrun, "switch": cmd_switch, "profile": cmd_profile, "acoustic": cmd_acoustic,
