@@ -1,10 +1,15 @@
-"""FEM route: the OpenSees (OpenSeesPy) brick model of the half panel (METHOD §4.4, §5).
+"""FEM route: the OpenSees (OpenSeesPy) brick and shell models of the half panel (METHOD §4.4, §5).
 
-The package is the only place that calls OpenSees (in :mod:`.adapter`).
-Public API::
+The package is the only place that calls OpenSees (in :mod:`.adapter` and
+:mod:`.shell_adapter`). Public API::
 
-    run_fem(panel, loads, material, cells=6, layers=1, base="all"|"pin",
-            column=None, self_weight=True, rho_g=None) -> FemResult
+    run_fem(panel, loads, material, cells=6, layers=1, base="hinge"|"pin"|"all",
+            vertex="point"|"head", column=None, head_size=None, zones=None,
+            self_weight=True, rho_g=None) -> FemResult
+    run_shell(panel, loads, material, cells=6, base=..., vertex=..., ...) -> ShellResult
+                                       # (hyparshield.fem.shell: the independent check)
+    BASE_MODELS, VERTEX_MODELS         # the support models and what each one is
+    SupportZones(base, vertex)         # the zones (m) left out of the design moments
     ColumnSpring.default(E)            # 500 mm square column as a vertex spring
     FemSettings / parse_fem_section    # the [fem] case-file section
     write_vtk(result, path)            # nodes, displacements, stresses for ParaView
@@ -25,13 +30,44 @@ from .result import FemResult
 from .run import check_material, run_fem
 from .selfweight import SectorWeights, sector_volumes, self_weight, trilinear_volumes
 from .settings import FemSettings, parse_fem_section
-from .supports import BASES, ColumnSpring, Supports, supports
+from .supports import BASE_MODELS, BASES, VERTEX_MODELS, VERTICES, ColumnSpring, Supports, supports
 from .vtk import write_vtk
+from .zones import SupportZones, zone_mask
 
 __all__ = [
-    "BASES", "MONITOR_POINTS", "NUMBERERS", "SYSTEMS", "AnalysisError", "BrickMesh", "BrickModel", "ColumnSpring",
-    "FemResult", "FemSettings", "MomentField", "SectorWeights", "Solution", "Supports", "build_mesh",
-    "check_loads", "check_material", "moment_field", "nodal_cell_loads", "parse_fem_section", "plot_deformed",
-    "plot_moments", "run_fem", "sector_volumes", "self_weight", "solve", "strip_average", "supports",
-    "trilinear_volumes", "write_vtk",
+    "BASES",
+    "BASE_MODELS",
+    "MONITOR_POINTS",
+    "NUMBERERS",
+    "SYSTEMS",
+    "VERTEX_MODELS",
+    "VERTICES",
+    "AnalysisError",
+    "BrickMesh",
+    "BrickModel",
+    "ColumnSpring",
+    "FemResult",
+    "FemSettings",
+    "MomentField",
+    "SectorWeights",
+    "Solution",
+    "SupportZones",
+    "Supports",
+    "build_mesh",
+    "check_loads",
+    "check_material",
+    "moment_field",
+    "nodal_cell_loads",
+    "parse_fem_section",
+    "plot_deformed",
+    "plot_moments",
+    "run_fem",
+    "sector_volumes",
+    "self_weight",
+    "solve",
+    "strip_average",
+    "supports",
+    "trilinear_volumes",
+    "write_vtk",
+    "zone_mask",
 ]
