@@ -324,8 +324,7 @@ class DesignResult:
         others = ", ".join(f"{k} (largest ratio {worst[k]:.2f})" for k in flips)
         if d.passes:
             return (f"The verdict rides on the supports: the panel passes as designed ({own}) but fails under "
-                    f"{others}; detail the base as a hinge on the section's centre line, free to rotate, and "
-                    "the column head to spread its reaction over its footprint.")
+                    f"{others}; detail the base as {_DETAIL[d.fem.base]} and the vertex as {_DETAIL[d.fem.vertex]}.")
         return (f"The panel fails as designed ({own}) but would pass under {others}; a different base detail "
                 "could be considered, with the FEM run under that support model.")
 
@@ -376,6 +375,12 @@ class DesignResult:
                           "wave_force_total_x": 2 * self.panel.c * self.goda.force,
                           "load_case": self.waves.to_dict() if self.waves is not None else None}
         return d
+
+
+#: what each support model asks of the detailing, for the report's sentence
+_DETAIL = {"hinge": "a hinge on the section's centre line, free to rotate (a centred bearing or a concrete hinge)",
+           "pin": "a hinge bearing on the soffit line", "all": "a built-in (clamped) edge",
+           "head": "a column head that spreads its reaction over its footprint", "point": "a point bearing"}
 
 
 def _checks(fem: Any, column_mc: Any, strip_mc: Any, capacity: str) -> tuple[Check, ...]:
