@@ -80,8 +80,7 @@ def plot_moments(result: FemResult, component: str = "mu", ax: Axes | None = Non
     lim = limit or float(np.nanmax(np.abs(np.where(flag, np.nan, F)))) or 1.0  # scale from outside the zones
     cs = ax.contourf(y, mf.s2, F.T, levels=np.linspace(-lim, lim, levels), cmap="RdBu_r", extend="both")
     ax.figure.colorbar(cs, ax=ax, label=f"M{component[1]} (kN·m/m, + = shield in tension)")
-    ax.contourf(y, mf.s2, flag.T.astype(float), levels=[0.5, 1.5], colors="none", hatches=["///"])
-    ax.contour(y, mf.s2, flag.T.astype(float), levels=[0.5], colors="k", linewidths=0.6)
+    _hatch_zones(ax, c, mf.flagged)
     pk = mf.peaks()
     py = pk[f"max_{component}_lam1"] * _half_width(c)
     ax.plot([-py, py], [pk[f"max_{component}_s2"]] * 2, "kx", ms=9, mew=2, label="1 m-averaged peak",
@@ -95,6 +94,21 @@ def plot_moments(result: FemResult, component: str = "mu", ax: Axes | None = Non
     ax.set_title(f"{name}: max 1 m avg {getattr(result, 'max_' + component) / 1e3:.2f} kN·m/m\n"
                  f"(hatched: support zones, left out)", fontsize="medium")
     return ax
+
+
+def _hatch_zones(ax: Axes, mesh, flagged: np.ndarray) -> None:
+    """Hatch every excluded stack over its whole extent (both halves), outlined in black."""
+    from matplotlib.collections import PatchCollection
+    from matplotlib.patches import Rectangle
+
+    c = _half_width(mesh)
+    y, s2 = mesh.l1 * c, mesh.s2
+    rects = []
+    for i, j in zip(*np.nonzero(flagged), strict=True):
+        for sign in (1.0, -1.0):
+            y0, y1 = sorted((sign * y[i], sign * y[i + 1]))
+            rects.append(Rectangle((y0, s2[j]), y1 - y0, s2[j + 1] - s2[j]))
+    ax.add_collection(PatchCollection(rects, facecolor="none", edgecolor="k", hatch="///", linewidth=0.0))
 
 
 def _half_width(mesh) -> float:
