@@ -117,7 +117,7 @@ def test_case_tank_water_cells_and_parameters(tmp_path, validation_panel):
     pmin = np.array([float(defn.find("pointmin").get(a)) for a in "xyz"])
     for steps in ((z_w - s.dp / 2 - ref[2]) / s.dp, (pmin - ref) / s.dp):  # pointmin on the same lattice
         np.testing.assert_allclose(steps, np.round(steps), atol=1e-8)
-    assert ref[0] == 0 and ref[1] == 0
+    assert ref[0] == 0 and ref[1] == pytest.approx(s.dp / 2)  # y planes at ±(c − dp/2): centred between the walls
 
     # shield: one mkbound per cell (mkbound = 1 + cell id), one quad per layer with the cell's corners
     grid = cell_grid(panel, n, X0)
@@ -321,3 +321,71 @@ def test_cli_write_and_read(tmp_path, histories):
     r = CliRunner().invoke(app, ["dualsphysics", "write", "examples/validation.toml", "--out", str(tmp_path / "e"),
                                  "--dp", "-1"])
     assert r.exit_code == 2 and "dp" in r.output
+
+
+def test_gencase_replay_edge_cells_width_and_counts(tmp_path, validation_panel):
+    """Issue 19: replay the exported geometry on the dp lattice in GenCase's order (a later command overwrites an
+    earlier one; hyparshield.gencase_model). The tank is drawn after the shield, so no cell keeps a particle
+    outside the tank (before: the 34 edge cells of 144 held 1.3-1.9 thousand floor and wall particles), the water
+    fills the panel's width (8 m, before 7.9 m: the side walls sat on lattice planes), no water lies behind the
+    panel, and the manifest states the counts a user should see after GenCase."""
+    from hyparshield.gencase_model import rasterise
+
+    panel, hw, n = validation_panel, 7.4, 6
+    s = SphSettings(dp=0.2)
+    w = write_case(panel, hw, n, s, tmp_path / "V_Def.xml")
+    model = rasterise(ET.parse(w.xml).getroot())
+    cell = (model.mk >= w.mk_first) & (model.mk < w.mk_first + len(w.mks))
+    pc = model.points[cell]
+    assert np.all(np.abs(pc[:, 1]) < panel.c) and np.all(pc[:, 2] > 0) and np.all(pc[:, 0] > 0)
+    assert set(np.unique(model.mk[cell])) == set(w.mks)  # every cell holds particles
+    fl = model.points[model.fluid]
+    assert fl[:, 1].max() == pytest.approx(panel.c - s.dp / 2) and fl[:, 1].min() == pytest.approx(-panel.c + s.dp / 2)
+    man = json.loads(w.manifest.read_text())["expected"]
+    assert man["effective_width"] == pytest.approx(2 * panel.c)
+    assert man["cell_particles_outside_tank"] == 0 and man["fluid_behind_panel"] == 0
+    assert man["fluid"] == model.n_fluid and sum(man["counts_by_mk"].values()) == len(model.mk)
+    assert man["freeboard"] == pytest.approx(0.02705, abs=1e-4)
+    # the wall layers the XML comment states are what the slabs hold
+    pw = model.points[model.mk == 10]
+    side = pw[(pw[:, 1] > panel.c) & (pw[:, 0] > 0.5) & (pw[:, 0] < 5.5) & (pw[:, 2] > 1) & (pw[:, 2] < 9)]
+    assert len(np.unique(np.round(side[:, 1], 9))) == boundary_layers(s)
+
+
+def _gencase_out(path: Path, fluid: int, fixed: dict[int, int]) -> Path:
+    """A GenCase output XML's <execution><particles> block (DualSPHysics v5 layout: <fixed mkbound mk begin count>
+    and <fluid mkfluid mk begin count>), with the given counts."""
+    path.mkdir(parents=True, exist_ok=True)
+    rows, begin = [], 0
+    for mk, n in sorted(fixed.items()):
+        rows.append(f'<fixed mkbound="{mk - 10}" mk="{mk}" begin="{begin}" count="{n}" />')
+        begin += n
+    rows.append(f'<fluid mkfluid="0" mk="1" begin="{begin}" count="{fluid}" />')
+    (path / "Validation.xml").write_text(f'<?xml version="1.0"?><case><casedef /><execution><particles np='
+                                         f'"{begin + fluid}" nb="{begin}">{"".join(rows)}</particles></execution>'
+                                         "</case>\n")
+    return path
+
+
+def test_cli_read_compares_gencase_counts(tmp_path, histories):
+    """``dualsphysics read --gencase`` compares GenCase's particle counts with the manifest's: silent when they
+    agree, one warning line when the fluid count is off (water behind the panel), exit 2 for a folder without
+    a GenCase output."""
+    folder, _, _, _ = histories
+    runner = CliRunner()
+    r = runner.invoke(app, ["dualsphysics", "write", "examples/validation.toml", "--out", str(tmp_path / "d"),
+                            "--cells", "2"])
+    assert r.exit_code == 0, r.output
+    exp = json.loads((tmp_path / "d" / "Validation_hyparshield.json").read_text())["expected"]
+    fixed = {int(k): v for k, v in exp["counts_by_mk"].items() if int(k) >= 10}
+    base = ["dualsphysics", "read", "examples/validation.toml", str(folder), "--cells", "2", "--out",
+            str(tmp_path / "cf.csv")]
+    ok = _gencase_out(tmp_path / "d" / "Validation_out", exp["fluid"], fixed)
+    r = runner.invoke(app, [*base, "--gencase", str(ok)])
+    assert r.exit_code == 0 and "warning" not in r.output and "freeboard" in r.output, r.output
+    leak = _gencase_out(tmp_path / "d" / "Leak_out", int(exp["fluid"] * 1.05), fixed)
+    r = runner.invoke(app, [*base, "--gencase", str(leak), "--json"])
+    assert r.exit_code == 0
+    assert r.stderr.count("warning:") == 1 and "leaked behind the panel" in r.stderr
+    r = runner.invoke(app, [*base, "--gencase", str(tmp_path / "nothing")])
+    assert r.exit_code == 2 and "does not exist" in r.output

@@ -20,7 +20,15 @@ documented in DualSPHysics' own sources (``doc/xml_format/GenCase_CaseTemplate.x
   between the front wall and the shield base); the particle lattice is placed
   so that the top fluid layer lies at z_w − dp/2 and fills its dp-cell up to
   the free surface z_w (a misplaced surface by δ would change the load by
-  about ρ g δ per unit of wetted area).
+  about ρ g δ per unit of wetted area), and in y so that the water's outer
+  columns lie dp/2 inside the side walls' faces at ±c (the water fills the
+  panel's width). The tank's slabs are drawn **after** the shield: GenCase lets
+  a later command overwrite an earlier one, so a cell's particles that fall in
+  a wall or the floor become wall particles instead of collecting the walls'
+  fluid forces. The manifest states, from a lattice replay of the case
+  (:mod:`hyparshield.gencase_model`), the particles each Mk should hold, the
+  fluid count in front of and behind the panel, the effective width and the
+  freeboard, and ``dualsphysics read --gencase`` compares GenCase's counts.
 * **Mk numbering** — DualSPHysics' post-processing tools use the absolute Mk:
   Mk = mkbound + fluidcount + 1 = mkbound + 10 with the default
   ``<mkconfig fluidcount="9">`` (the DamBreak example: ``setmkbound mk="10"`` →
@@ -229,29 +237,20 @@ def case_xml(panel: Panel, hw: float, n: int, settings: SphSettings | None = Non
     # lattice: planes at x = 0 (front wall) and y = 0, and a z plane at z_w − dp/2 (the centre of the top fluid
     # layer, so the water fills to z_w); pointmin lies on the same lattice (GenCase 5.0 anchors it there)
     zref = z_w - 0.5 * dp - dp * math.floor((z_w - 0.5 * dp) / dp)
-    _xyz(d, "pointref", (0.0, 0.0, zref))
-    _xyz(d, "pointmin", (-dp * math.ceil(pad / dp - 1e-9), -dp * math.ceil((c + pad) / dp - 1e-9),
+    # y: floor(2c/dp) lattice points centred between the side walls (faces at y = ±c), dp/2 or more from them,
+    # so the water fills the panel's width (the walls' first layer lies beyond ±c)
+    ylo = -c + 0.5 * (width - math.floor(width / dp + 1e-9) * dp) + 0.5 * dp
+    yref = ylo - dp * math.floor(ylo / dp)
+    _xyz(d, "pointref", (0.0, yref, zref))
+    _xyz(d, "pointmin", (-dp * math.ceil(pad / dp - 1e-9), yref - dp * math.ceil((yref + c + pad) / dp - 1e-9),
                          zref - dp * math.ceil((zref + pad) / dp - 1e-9)))
     _xyz(d, "pointmax", (length + pad, c + pad, height + dp))
     ml = ET.SubElement(ET.SubElement(geo, "commands"), "mainlist")
     ET.SubElement(ml, "setshapemode").text = "actual | bound"
     ET.SubElement(ml, "setdrawmode", mode="full")
 
-    # the tank: solid slabs of thickness L·dp outside the water region (mkbound 0)
-    ml.append(ET.Comment(f" tank {length:g} x {width:g} x {height:g} m, walls {L + 1} particle layers "))
-    ET.SubElement(ml, "setmkbound", mk=str(MKBOUND_TANK))
-    slabs = {"floor": ((-t, -c - t, -t), (length + 2 * t, width + 2 * t, t)),
-             "front wall (x = 0)": ((-t, -c - t, 0.0), (t, width + 2 * t, height)),
-             "back wall": ((length, -c - t, 0.0), (t, width + 2 * t, height)),
-             "side wall y < 0": ((0.0, -c - t, 0.0), (length, t, height)),
-             "side wall y > 0": ((0.0, c, 0.0), (length, t, height))}
-    for name, (p, size) in slabs.items():
-        ml.append(ET.Comment(f" {name} "))
-        db = ET.SubElement(ml, "drawbox")
-        ET.SubElement(db, "boxfill").text = "solid"
-        _xyz(db, "point", p)
-        _xyz(db, "size", size)
     offsets = dp * np.arange(L + 1)
+    ET.SubElement(ml, "setmkbound", mk=str(MKBOUND_TANK))
     if z_base - x0[2] > 0:  # seal the gap between the floor and the shield's base edge
         ml.append(ET.Comment(" seal under the shield base edge (mkbound 0) "))
         base = np.array([[x0[0], -c, x0[2]], [x0[0], c, x0[2]], [x0[0], c, z_base], [x0[0], -c, z_base]])
@@ -276,6 +275,21 @@ def case_xml(panel: Panel, hw: float, n: int, settings: SphSettings | None = Non
                     _xyz(q, "point", p)
                 n_quads += 1
 
+    # the tank: solid slabs of thickness L·dp outside the water region (mkbound 0)
+    ml.append(ET.Comment(f" tank {length:g} x {width:g} x {height:g} m: solid slabs {t:g} m ({L} dp) thick, drawn "
+                         "after the shield so that they overwrite any cell particle outside the tank "))
+    ET.SubElement(ml, "setmkbound", mk=str(MKBOUND_TANK))
+    slabs = {"floor": ((-t, -c - t, -t), (length + 2 * t, width + 2 * t, t)),
+             "front wall (x = 0)": ((-t, -c - t, 0.0), (t, width + 2 * t, height)),
+             "back wall": ((length, -c - t, 0.0), (t, width + 2 * t, height)),
+             "side wall y < 0": ((0.0, -c - t, 0.0), (length, t, height)),
+             "side wall y > 0": ((0.0, c, 0.0), (length, t, height))}
+    for name, (p, size) in slabs.items():
+        ml.append(ET.Comment(f" {name} "))
+        db = ET.SubElement(ml, "drawbox")
+        ET.SubElement(db, "boxfill").text = "solid"
+        _xyz(db, "point", p)
+        _xyz(db, "size", size)
     # the water: flood fill of the void between the front wall and the shield up to the free surface
     ml.append(ET.Comment(f" water up to z = {z_w:g} m (hw = {float(hw):g} m above the shield base) "))
     ET.SubElement(ml, "setmkfluid", mk="0")
@@ -361,13 +375,25 @@ def write_case(panel: Panel, hw: float, n: int, settings: SphSettings | None, pa
     if path.suffix.lower() != ".xml":
         raise ValueError(f"case path {str(path)!r}: the extension must be .xml (GenCase reads <Name>_Def.xml)")
     tree, info = case_xml(panel, hw, n, settings, rho_w=rho_w, g=g, sub=sub, mkbound_first=mkbound_first)
+    from .gencase_model import expectations
+
+    s0 = settings if settings is not None else SphSettings()
+    expect = expectations(tree.getroot(), panel, tuple(float(v) for v in s0.x0), info["z_free_surface"],
+                          info["mk_first"], info["cells"], MK_OFFSET)
     name = path.stem[:-4] if path.stem.endswith("_Def") else path.stem
     text = '<?xml version="1.0" encoding="UTF-8" ?>\n' + ET.tostring(tree.getroot(), encoding="unicode") + "\n"
     mks = tuple(int(m) for m in info["mk_first"] + np.arange(info["cells"]))
     s = settings if settings is not None else SphSettings()
     manifest = {"tool": "hyparshield.dualsphysics", "case": name, "panel": panel.to_dict(), "settings": s.to_dict(),
                 **{k: v for k, v in info.items() if k != "parameters"}, "parameters": info["parameters"],
-                "force_files": FORCE_FILE + ".csv", "mks": list(mks)}
+                "force_files": FORCE_FILE + ".csv", "mks": list(mks), "expected": expect,
+                "check_after_gencase": (
+                    f"GenCase writes {name}_out/{name}.xml: its <particles> counts per Mk should match "
+                    "expected.counts_by_mk (a lattice model's, to a few per cent along the slanted shield), the "
+                    f"fluid count expected.fluid; `hyparshield dualsphysics read … --gencase {name}_out` compares "
+                    "them. A fluid count well above expected.fluid means water leaked behind the panel; the "
+                    f"freeboard is only {expect['freeboard']:.3f} m ({expect['freeboard_dp']:.2f} dp), so any "
+                    "splash over the crest lands behind it too.")}
     write_text_atomic(path, text)
     script = write_text_atomic(path.with_name("computeforces.sh"), _script(name, mks))
     mode = script.stat().st_mode

@@ -67,9 +67,17 @@ def read(case: Annotated[Path, typer.Argument(help="case file (TOML)")],
          mk_first: Annotated[int | None, typer.Option("--mk-first", help="Mk of cell 0 (default 11)")] = None,
          series: Annotated[Path | None, typer.Option("--series", help="also write the total force against "
                                                      "time to this CSV")] = None,
+         gencase: Annotated[Path | None, typer.Option("--gencase", help="GenCase's output folder (or its <Name>.xml): "
+                                                      "compare its particle counts with the manifest's")] = None,
+         manifest: Annotated[Path | None, typer.Option("--manifest", help="the <Name>_hyparshield.json written "
+                                                       "with the case (default: beside the GenCase folder)")] = None,
          json_out: Annotated[bool, typer.Option("--json", help="print a JSON summary (N)")] = False,
          ) -> None:
-    """Average the ComputeForces histories of the cells over the last WINDOW seconds into a CellForces file."""
+    """Average the ComputeForces histories of the cells over the last WINDOW seconds into a CellForces file.
+
+    With --gencase, GenCase's particle counts are compared with those the manifest expects (a fluid count
+    above it means water behind the panel); one warning line where they differ.
+    """
     from ..config import load_case
     from ..dualsphysics import MK_FIRST, history_cell_forces, read_force_history, save_history_csv
 
@@ -77,6 +85,7 @@ def read(case: Annotated[Path, typer.Argument(help="case file (TOML)")],
         c = load_case(case)
         if out.suffix.lower() not in (".csv", ".json"):
             raise ValueError(f"--out {str(out)!r}: the extension must be .csv or .json")
+        check = _gencase_check(gencase, manifest) if gencase is not None else None
         s = _settings(c, None)
         w = s.window if window is None else window
         first = MK_FIRST if mk_first is None else mk_first
@@ -87,13 +96,44 @@ def read(case: Annotated[Path, typer.Argument(help="case file (TOML)")],
         if series is not None:
             save_history_csv(hist, series)
     tot = cf.total()
+    if check is not None:
+        for line in check["warnings"]:
+            typer.echo(f"warning: {line}", err=True)
     if json_out:
         print_json({"out": str(out), "cells": cf.grid.size, "window": w, "samples": cf.settings["samples"],
-                    "t_last": cf.settings["t_last"], "total": tot, "half_total_y": cf.half_total(1)[1]})
+                    "t_last": cf.settings["t_last"], "total": tot, "half_total_y": cf.half_total(1)[1],
+                    "gencase_check": check})
         return
+    if check is not None:
+        e = check["expected"]
+        typer.echo(f"GenCase: {check['got']['fluid']:,} fluid particles (the model expects {e['fluid']:,}, all in "
+                   f"front of the panel); freeboard {e['freeboard']:.3f} m: any splash over the crest lands behind "
+                   "the panel")
     typer.echo(f"wrote {out}: {cf.grid.size} cells averaged over the last {w:g} s ({cf.settings['samples']} "
                f"samples to t = {cf.settings['t_last']:g} s), total force ({kn(tot[0])}, {kn(tot[1])}, "
                f"{kn(tot[2])}) kN")
+
+
+def _gencase_check(gencase: Path, manifest: Path | None) -> dict[str, Any]:
+    """GenCase's counts against the manifest's expectations (the manifest found beside the GenCase folder)."""
+    import json
+
+    from ..gencase_model import compare_counts, read_gencase_counts
+
+    got = read_gencase_counts(gencase)
+    if manifest is None:
+        base = gencase if gencase.is_dir() else gencase.parent
+        found = sorted(base.parent.glob("*_hyparshield.json")) + sorted(base.glob("*_hyparshield.json"))
+        if not found:
+            raise ValueError(f"--gencase {str(gencase)!r}: no *_hyparshield.json beside it; pass --manifest")
+        manifest = found[0]
+    try:
+        expected = json.loads(Path(manifest).read_text(encoding="utf-8"))["expected"]
+    except (OSError, ValueError, KeyError) as exc:
+        raise ValueError(f"--manifest {str(manifest)!r}: not a hyparshield DualSPHysics manifest ({exc})") from None
+    return {"manifest": str(manifest), "got": got, "expected": {k: expected[k] for k in ("fluid", "freeboard",
+                                                                                        "fluid_behind_panel")},
+            "warnings": compare_counts(expected, got)}
 
 
 def register(app: typer.Typer, plot_app: typer.Typer) -> None:

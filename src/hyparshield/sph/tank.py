@@ -224,9 +224,12 @@ def _shield_foot(panel: Panel, s: SphSettings, pts: np.ndarray) -> tuple[dict[st
     return fine, _Foot(idx, d, tang)
 
 
-def _shield_distance(panel: Panel, s: SphSettings, pts: np.ndarray) -> np.ndarray:
-    """Signed distance (m) of points from the shield, negative on the water side."""
+def shield_distance(panel: Panel, s: SphSettings, pts: np.ndarray) -> np.ndarray:
+    """Signed distance (m) of points (N, 3) from the shield placed at ``s.x0``, negative on the water side."""
     return _shield_foot(panel, s, pts)[1].d
+
+
+_shield_distance = shield_distance  # the name the benchmarks use
 
 
 def _panel_bins(panel: Panel, s: SphSettings, samples: dict[str, np.ndarray], idx: np.ndarray) -> BinMap:
