@@ -15,7 +15,9 @@ import contextlib
 import os
 import tempfile
 import time
+from collections.abc import Iterator
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
@@ -68,6 +70,47 @@ def _log_tail(path: str, n: int = 600) -> str:
     return ""
 
 
+@contextlib.contextmanager
+def opensees_session(what: str = "") -> Iterator[tuple[Any, str]]:
+    """An OpenSees session: a clean model whose messages go to a temporary log; yields (ops, log path).
+
+    Any OpenSees exception becomes an :class:`AnalysisError` (chained) with the
+    log's tail; the model is ``wipe()``d and the log removed in every case.
+    ``what`` names the model in the messages (e.g. " on the shell model").
+    """
+    import openseespy.opensees as ops
+
+    fd, log = tempfile.mkstemp(prefix="hyparshield-opensees-", suffix=".log")
+    os.close(fd)
+    try:
+        ops.wipe()
+        ops.logFile(log, "-noEcho")
+        yield ops, log
+    except AnalysisError:
+        raise
+    except Exception as exc:  # openseespy raises its own OpenSeesError (a plain Exception)
+        raise AnalysisError(f"OpenSees failed{what}: {exc}; {_log_tail(log)}") from exc
+    finally:
+        ops.wipe()
+        with contextlib.suppress(Exception):
+            ops.logFile(os.devnull, "-noEcho")
+        with contextlib.suppress(OSError):
+            os.unlink(log)
+
+
+def analyse_static(ops: Any, log: str, system: str, numberer: str, constraints: str, what: str = "") -> None:
+    """One linear static step with the given solver, numberer and constraints handler; AnalysisError if it fails."""
+    ops.system(system)
+    ops.numberer(numberer)
+    ops.constraints(constraints)
+    ops.integrator("LoadControl", 1.0)
+    ops.algorithm("Linear")
+    ops.analysis("Static")
+    if ops.analyze(1) != 0:
+        raise AnalysisError(f"OpenSees static analysis{what} failed: {_log_tail(log) or 'no message'}")
+    ops.reactions()
+
+
 def _build(ops, model: BrickModel) -> None:
     ops.model("basic", "-ndm", 3, "-ndf", 3)
     for tag, (x, y, z) in enumerate(model.nodes.tolist(), start=1):
@@ -107,25 +150,11 @@ def solve(model: BrickModel, system: str = "BandSPD", numberer: str = "Plain", s
         raise ValueError(f"system = {system!r}: allowed values are {', '.join(SYSTEMS)}")
     if numberer not in NUMBERERS:
         raise ValueError(f"numberer = {numberer!r}: allowed values are {', '.join(NUMBERERS)}")
-    import openseespy.opensees as ops
-
-    fd, log = tempfile.mkstemp(prefix="hyparshield-opensees-", suffix=".log")
-    os.close(fd)
-    try:
+    with opensees_session() as (ops, log):
         t0 = time.perf_counter()
-        ops.wipe()
-        ops.logFile(log, "-noEcho")
         _build(ops, model)
-        ops.system(system)
-        ops.numberer(numberer)
-        ops.constraints("Plain")
-        ops.integrator("LoadControl", 1.0)
-        ops.algorithm("Linear")
-        ops.analysis("Static")
         t1 = time.perf_counter()
-        if ops.analyze(1) != 0:
-            raise AnalysisError(f"OpenSees static analysis failed: {_log_tail(log) or 'no message'}")
-        ops.reactions()
+        analyse_static(ops, log, system, numberer, "Plain")
         n, s0 = len(model.nodes), len(model.nodes) + 1
         disp = np.array([ops.nodeDisp(t) for t in range(1, n + 1)], float).reshape(n, 3)
         reac = np.array([ops.nodeReaction(t) for t in range(1, n + 1)], float).reshape(n, 3)
@@ -139,13 +168,3 @@ def solve(model: BrickModel, system: str = "BandSPD", numberer: str = "Plain", s
         if not (np.all(np.isfinite(disp)) and np.all(np.isfinite(stress))):
             raise AnalysisError("OpenSees returned non-finite displacements or stresses (singular model?)")
         return Solution(disp, reac, spring, stress.reshape(-1, 6), t1 - t0, t2 - t1)
-    except AnalysisError:
-        raise
-    except Exception as exc:  # openseespy raises its own OpenSeesError (a plain Exception)
-        raise AnalysisError(f"OpenSees failed: {exc}; {_log_tail(log)}") from exc
-    finally:
-        ops.wipe()
-        with contextlib.suppress(Exception):
-            ops.logFile(os.devnull, "-noEcho")
-        with contextlib.suppress(OSError):
-            os.unlink(log)

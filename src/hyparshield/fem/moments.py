@@ -141,9 +141,21 @@ def moment_field(mesh: BrickMesh, stress: np.ndarray, width: float = 1.0,
     mu = (su * w * dz).sum(axis=2)
     mv = (sv * w * dz).sum(axis=2)
     flagged = mesh.vertex_bricks() if excluded is None else np.asarray(excluded, bool)
-    col = 0.5 * (mid[1:] + mid[:-1])  # (2n, nj, 3): lines along v at the column centres
-    row = 0.5 * (mid[:, 1:] + mid[:, :-1])  # (ni, 4n, 3): lines along u at the row centres
+    return averaged_field(mu, mv, mid, mesh.l1, mesh.s2, ts, flagged, width)
+
+
+def averaged_field(mu: np.ndarray, mv: np.ndarray, mid: np.ndarray, l1: np.ndarray, s2: np.ndarray,
+                   thickness: np.ndarray, flagged: np.ndarray, width: float = 1.0) -> MomentField:
+    """The :class:`MomentField` of per-stack moments Mu, Mv (N·m/m, (ni − 1, nj − 1)) with their strip averages.
+
+    ``mid`` (ni, nj, 3) m: the mid-surface on the node lines ``l1``, ``s2``; Mu is
+    averaged over ``width`` (m) along v, Mv along u (mirrored about the symmetry
+    plane), leaving the ``flagged`` stacks out. Shared by the brick and the shell
+    models, so that their design moments are the same statistic.
+    """
+    col = 0.5 * (mid[1:] + mid[:-1])  # (ni − 1, nj, 3): lines along v at the column centres
+    row = 0.5 * (mid[:, 1:] + mid[:, :-1])  # (ni, nj − 1, 3): lines along u at the row centres
     mu_avg = strip_average(mu, _cumlen(col), flagged, width)
     mv_avg = strip_average(mv.T, _cumlen(row.transpose(1, 0, 2)), flagged.T, width, mirror=True).T
-    lam1, s2 = mesh.stack_centres()
-    return MomentField(mu, mv, flagged, lam1, s2, ts, mu_avg, mv_avg, float(width))
+    lam1, c2 = 0.5 * (l1[1:] + l1[:-1]), 0.5 * (s2[1:] + s2[:-1])
+    return MomentField(mu, mv, flagged, lam1, c2, thickness, mu_avg, mv_avg, float(width))

@@ -90,49 +90,61 @@ class FemResult:
 
     def to_dict(self) -> dict[str, Any]:
         """The scalar fields in SI units (N, m, m³, N·m/m, s)."""
-        d: dict[str, Any] = {"cells": self.cells, "layers": self.layers, "base": self.base, "vertex": self.vertex,
-                             "head_size": self.head_size,
-                             "zones": self.zones.to_dict() if self.zones is not None else None,
-                             "column": self.column.to_dict() if self.column else None,
-                             "spring_k": self.spring_k, "self_weight": self.self_weight,
-                             "loads_model": self.loads_model, "system": self.system}
-        d.update({k: getattr(self, k) for k in _REACTIONS})
-        d.update({"uplift": self.uplift, "applied_x": self.applied[0], "applied_y": self.applied[1],
-                  "applied_z": self.applied[2],
-                  "volume_raw": self.volume_raw, "volume": self.volume, "gamma_c": self.gamma_c})
-        for name, u in self.monitor.items():
-            d.update({f"{name}_ux": u[0], f"{name}_uy": u[1], f"{name}_uz": u[2],
-                      f"{name}_u": float(np.linalg.norm(u))})
-        if self.moments is not None:
-            d.update(self.moments.peaks())
-            d["moment_strip_width"] = self.moments.width
-        d.update({"nc": self.nc, "vc": self.vc, "mc": self.mc,
-                  "runtime_s": self.runtime_s, "build_s": self.build_s, "solve_s": self.solve_s,
-                  "n_nodes": len(self.mesh.nodes), "n_bricks": len(self.mesh.bricks)})
-        return d
+        return {"model": "brick", "cells": self.cells, "layers": self.layers, **result_dict(self),
+                "n_nodes": len(self.mesh.nodes), "n_bricks": len(self.mesh.bricks)}
 
     def table(self) -> str:
         """A readable table (kN, mm, kN·m/m)."""
-        col = "none" if self.column is None else f"{self.column.width * 1e3:.0f} × {self.column.depth * 1e3:.0f} mm"
-        head = f" {self.head_size * 1e3:.0f} mm" if self.head_size is not None else ""
-        lines = [f"FEM: {self.cells} × {self.cells} cells per quadrant, {self.layers} layer(s), base = {self.base}, "
-                 f"vertex = {self.vertex}{head}, column = {col}, {len(self.mesh.bricks)} bricks (half model), "
-                 f"{self.runtime_s:.2f} s",
-                 f"{'quantity':<26}{'value':>16}"]
-        for k in _REACTIONS:
-            lines.append(f"{_LABELS[k] + ' (kN)':<26}{getattr(self, k) / 1e3:>16,.2f}")
-        lines.append(f"{'uplift (Base-Z < 0)':<26}{'YES' if self.uplift else 'no':>16}")
-        lines.append(f"{'volume raw / Vp (m³)':<26}{self.volume_raw:>8.4f} /{self.volume:>7.4f}")
-        lines.append(f"{'γc':<26}{self.gamma_c:>16.6f}")
-        for name, u in self.monitor.items():
-            lines.append(f"{name + ' |u| (mm)':<26}{np.linalg.norm(u) * 1e3:>16.3f}")
-        if self.moments is not None:
-            lines.append(f"{'max |Mu|, 1 m avg (kN·m/m)':<26}{self.max_mu / 1e3:>16.3f}")
-            lines.append(f"{'max |Mv|, 1 m avg (kN·m/m)':<26}{self.max_mv / 1e3:>16.3f}")
-        lines.append(f"{'column Nc (kN)':<26}{self.nc / 1e3:>16,.2f}")
-        lines.append(f"{'column Vc (kN)':<26}{self.vc / 1e3:>16,.2f}")
-        lines.append(f"{'column Mc (kN·m)':<26}{self.mc / 1e3:>16,.2f}")
-        return "\n".join(lines)
+        return "\n".join(result_lines(self, f"FEM: {self.cells} × {self.cells} cells per quadrant, {self.layers} "
+                                             f"layer(s), {support_label(self)}, {len(self.mesh.bricks)} bricks "
+                                             f"(half model), {self.runtime_s:.2f} s"))
 
     def __str__(self) -> str:
         return self.table()
+
+
+def result_dict(r: Any) -> dict[str, Any]:
+    """The scalar results shared by the brick and the shell models (SI units): supports, reactions, applied
+    loads, volumes, monitor displacements, peak moments and column demands."""
+    d: dict[str, Any] = {"base": r.base, "vertex": r.vertex, "head_size": r.head_size,
+                         "zones": r.zones.to_dict() if r.zones is not None else None,
+                         "column": r.column.to_dict() if r.column else None,
+                         "spring_k": r.spring_k, "self_weight": r.self_weight,
+                         "loads_model": r.loads_model, "system": r.system}
+    d.update({k: getattr(r, k) for k in _REACTIONS})
+    d.update({"uplift": r.uplift, "applied_x": r.applied[0], "applied_y": r.applied[1], "applied_z": r.applied[2],
+              "volume_raw": r.volume_raw, "volume": r.volume, "gamma_c": r.gamma_c})
+    for name, u in r.monitor.items():
+        d.update({f"{name}_ux": u[0], f"{name}_uy": u[1], f"{name}_uz": u[2], f"{name}_u": float(np.linalg.norm(u))})
+    if r.moments is not None:
+        d.update(r.moments.peaks())
+        d["moment_strip_width"] = r.moments.width
+    d.update({"nc": r.nc, "vc": r.vc, "mc": r.mc, "runtime_s": r.runtime_s, "build_s": r.build_s,
+              "solve_s": r.solve_s})
+    return d
+
+
+def result_lines(r: Any, title: str) -> list[str]:
+    """The readable table (kN, mm, kN·m/m) shared by the brick and the shell models, under ``title``."""
+    lines = [title, f"{'quantity':<26}{'value':>16}"]
+    for k in _REACTIONS:
+        lines.append(f"{_LABELS[k] + ' (kN)':<26}{getattr(r, k) / 1e3:>16,.2f}")
+    lines.append(f"{'uplift (Base-Z < 0)':<26}{'YES' if r.uplift else 'no':>16}")
+    lines.append(f"{'volume raw / Vp (m³)':<26}{r.volume_raw:>8.4f} /{r.volume:>7.4f}")
+    lines.append(f"{'γc':<26}{r.gamma_c:>16.6f}")
+    for name, u in r.monitor.items():
+        lines.append(f"{name + ' |u| (mm)':<26}{np.linalg.norm(u) * 1e3:>16.3f}")
+    if r.moments is not None:
+        lines.append(f"{'max |Mu|, 1 m avg (kN·m/m)':<26}{r.max_mu / 1e3:>16.3f}")
+        lines.append(f"{'max |Mv|, 1 m avg (kN·m/m)':<26}{r.max_mv / 1e3:>16.3f}")
+    lines.append(f"{'column Nc (kN)':<26}{r.nc / 1e3:>16,.2f}")
+    lines.append(f"{'column Vc (kN)':<26}{r.vc / 1e3:>16,.2f}")
+    lines.append(f"{'column Mc (kN·m)':<26}{r.mc / 1e3:>16,.2f}")
+    return lines
+
+
+def support_label(r: Any) -> str:
+    """"base = …, vertex = … [head], column = …" for a table title."""
+    col = "none" if r.column is None else f"{r.column.width * 1e3:.0f} × {r.column.depth * 1e3:.0f} mm"
+    head = f" {r.head_size * 1e3:.0f} mm" if r.head_size is not None else ""
+    return f"base = {r.base}, vertex = {r.vertex}{head}, column = {col}"

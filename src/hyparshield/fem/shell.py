@@ -63,16 +63,12 @@ from ..cells import CellForces
 from ..geometry import Panel, panel_points
 from .loads import check_loads
 from .mesh import MONITOR_POINTS, BrickMesh, build_mesh, footprint_bounds, mesh_lines
-from .moments import MomentField, strip_average
+from .moments import MomentField, _unit, averaged_field
+from .result import result_dict, result_lines, support_label
 from .run import check_material
 from .shell_adapter import ELEMENT, SHELL_NUMBERERS, SHELL_SYSTEMS, ShellModel, solve_shell
 from .supports import BASE_MODELS, HEAD_STIFFNESS, VERTEX_MODELS, ColumnSpring
 from .zones import SupportZones, check_resolution, zone_mask
-
-_REACTIONS = ("base_x", "base_z", "vertex_z", "vertex_x", "half_y")
-_LABELS = {"base_x": "Base-X", "base_z": "Base-Z", "vertex_z": "Vertex-Z", "vertex_x": "Vertex-X (column)",
-           "half_y": "Half-Panel-Y"}
-
 
 # ----------------------------------------------------------------------------
 # inputs
@@ -125,16 +121,6 @@ def check_shell_inputs(panel: Panel, loads: CellForces | None, material: Any, ce
 # ----------------------------------------------------------------------------
 # geometry of the mid-surface
 # ----------------------------------------------------------------------------
-
-
-def _unit(v: np.ndarray) -> np.ndarray:
-    return v / np.linalg.norm(v, axis=-1, keepdims=True)
-
-
-def _cumlen(points: np.ndarray) -> np.ndarray:
-    """Cumulative arc length along axis 1 of (R, P, 3) points, (R, P) m starting at 0."""
-    seg = np.linalg.norm(np.diff(points, axis=1), axis=-1)
-    return np.concatenate([np.zeros((len(points), 1)), np.cumsum(seg, axis=1)], axis=1)
 
 
 def _quad_mean(a: np.ndarray) -> np.ndarray:
@@ -328,13 +314,7 @@ def shell_moments(geo: ShellGeometry, section: np.ndarray, excluded: np.ndarray,
     shape = (geo.ni - 1, geo.nj - 1)
     mean = section.mean(axis=1)
     mu, mv = mean[:, 3].reshape(shape), mean[:, 4].reshape(shape)
-    flagged = np.asarray(excluded, bool)
-    col = 0.5 * (geo.mid[1:] + geo.mid[:-1])  # lines along v at the element-column centres
-    row = 0.5 * (geo.mid[:, 1:] + geo.mid[:, :-1])  # lines along u at the element-row centres
-    mu_avg = strip_average(mu, _cumlen(col), flagged, width)
-    mv_avg = strip_average(mv.T, _cumlen(row.transpose(1, 0, 2)), flagged.T, width, mirror=True).T
-    lam1, s2 = 0.5 * (geo.l1[1:] + geo.l1[:-1]), 0.5 * (geo.s2[1:] + geo.s2[:-1])
-    return MomentField(mu, mv, flagged, lam1, s2, geo.thickness, mu_avg, mv_avg, float(width))
+    return averaged_field(mu, mv, geo.mid, geo.l1, geo.s2, geo.thickness, np.asarray(excluded, bool), width)
 
 
 def square_plate(a: float, h: float, n: int, q: float, E: float, nu: float) -> tuple[ShellModel, int, np.ndarray]:
@@ -456,45 +436,14 @@ class ShellResult:
 
     def to_dict(self) -> dict[str, Any]:
         """The scalar fields in SI units (N, m, m³, N·m/m, s)."""
-        d: dict[str, Any] = {"model": self.model, "element": self.element, "cells": self.cells, "base": self.base,
-                             "vertex": self.vertex, "head_size": self.head_size,
-                             "zones": self.zones.to_dict() if self.zones is not None else None,
-                             "column": self.column.to_dict() if self.column else None,
-                             "spring_k": self.spring_k, "self_weight": self.self_weight,
-                             "loads_model": self.loads_model, "system": self.system}
-        d.update({k: getattr(self, k) for k in _REACTIONS})
-        d.update({"uplift": self.uplift, "applied_x": self.applied[0], "applied_y": self.applied[1],
-                  "applied_z": self.applied[2], "volume_raw": self.volume_raw, "volume": self.volume,
-                  "gamma_c": self.gamma_c})
-        for name, u in self.monitor.items():
-            d.update({f"{name}_ux": u[0], f"{name}_uy": u[1], f"{name}_uz": u[2],
-                      f"{name}_u": float(np.linalg.norm(u))})
-        d.update(self.moments.peaks())
-        d["moment_strip_width"] = self.moments.width
-        d.update({"nc": self.nc, "vc": self.vc, "mc": self.mc, "runtime_s": self.runtime_s, "build_s": self.build_s,
-                  "solve_s": self.solve_s, "n_nodes": len(self.nodes), "n_elements": int(self.moments.mu.size)})
-        return d
+        return {"model": self.model, "element": self.element, "cells": self.cells, **result_dict(self),
+                "n_nodes": len(self.nodes), "n_elements": int(self.moments.mu.size)}
 
     def table(self) -> str:
         """A readable table (kN, mm, kN·m/m)."""
-        col = "none" if self.column is None else f"{self.column.width * 1e3:.0f} × {self.column.depth * 1e3:.0f} mm"
-        head = f" {self.head_size * 1e3:.0f} mm" if self.head_size is not None else ""
-        lines = [f"shell ({self.element}): {self.cells} × {self.cells} cells per quadrant, base = {self.base}, "
-                 f"vertex = {self.vertex}{head}, column = {col}, {self.moments.mu.size} elements (half model), "
-                 f"{self.runtime_s:.2f} s",
-                 f"{'quantity':<26}{'value':>16}"]
-        for k in _REACTIONS:
-            lines.append(f"{_LABELS[k] + ' (kN)':<26}{getattr(self, k) / 1e3:>16,.2f}")
-        lines.append(f"{'uplift (Base-Z < 0)':<26}{'YES' if self.uplift else 'no':>16}")
-        lines.append(f"{'volume raw / Vp (m³)':<26}{self.volume_raw:>8.4f} /{self.volume:>7.4f}")
-        for name, u in self.monitor.items():
-            lines.append(f"{name + ' |u| (mm)':<26}{np.linalg.norm(u) * 1e3:>16.3f}")
-        lines.append(f"{'max |Mu|, 1 m avg (kN·m/m)':<26}{self.max_mu / 1e3:>16.3f}")
-        lines.append(f"{'max |Mv|, 1 m avg (kN·m/m)':<26}{self.max_mv / 1e3:>16.3f}")
-        lines.append(f"{'column Nc (kN)':<26}{self.nc / 1e3:>16,.2f}")
-        lines.append(f"{'column Vc (kN)':<26}{self.vc / 1e3:>16,.2f}")
-        lines.append(f"{'column Mc (kN·m)':<26}{self.mc / 1e3:>16,.2f}")
-        return "\n".join(lines)
+        return "\n".join(result_lines(self, f"shell ({self.element}): {self.cells} × {self.cells} cells per "
+                                             f"quadrant, {support_label(self)}, {self.moments.mu.size} elements "
+                                             f"(half model), {self.runtime_s:.2f} s"))
 
     def __str__(self) -> str:
         return self.table()

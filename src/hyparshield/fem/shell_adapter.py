@@ -38,15 +38,12 @@ pivoting that does not rely on the transformed matrix being positive definite.
 
 from __future__ import annotations
 
-import contextlib
-import os
-import tempfile
 import time
 from dataclasses import dataclass, field
 
 import numpy as np
 
-from .adapter import AnalysisError
+from .adapter import AnalysisError, analyse_static, opensees_session
 
 #: linear-equation solvers offered with the Transformation handler. Measured on the "pin"/"head" panel
 #: (benchmarks in the module docstring): all agree to 1e-11; UmfPack and SparseSYM are the fastest.
@@ -118,12 +115,6 @@ def unbalance(model: ShellModel, reaction: np.ndarray) -> float:
     return float(np.abs(reaction[free]).max(initial=0.0)) / scale
 
 
-def _log_tail(path: str, n: int = 600) -> str:
-    with contextlib.suppress(OSError), open(path, encoding="utf-8", errors="replace") as fh:
-        return fh.read()[-n:].strip()
-    return ""
-
-
 def _build(ops, model: ShellModel) -> None:
     ops.model("basic", "-ndm", 3, "-ndf", 6)
     for tag, xyz in enumerate(model.nodes.tolist(), start=1):
@@ -166,25 +157,12 @@ def solve_shell(model: ShellModel, system: str = "UmfPack", numberer: str = "RCM
         raise ValueError(f"system = {system!r}: allowed values are {', '.join(SHELL_SYSTEMS)}")
     if numberer not in SHELL_NUMBERERS:
         raise ValueError(f"numberer = {numberer!r}: allowed values are {', '.join(SHELL_NUMBERERS)}")
-    import openseespy.opensees as ops
-
-    fd, log = tempfile.mkstemp(prefix="hyparshield-shell-", suffix=".log")
-    os.close(fd)
-    try:
+    what = " on the shell model"
+    with opensees_session(what) as (ops, log):
         t0 = time.perf_counter()
-        ops.wipe()
-        ops.logFile(log, "-noEcho")
         _build(ops, model)
-        ops.system(system)
-        ops.numberer(numberer)
-        ops.constraints("Transformation")
-        ops.integrator("LoadControl", 1.0)
-        ops.algorithm("Linear")
-        ops.analysis("Static")
         t1 = time.perf_counter()
-        if ops.analyze(1) != 0:
-            raise AnalysisError(f"OpenSees static analysis of the shell model failed: {_log_tail(log) or 'no message'}")
-        ops.reactions()
+        analyse_static(ops, log, system, numberer, "Transformation", what)
         n, s0 = len(model.nodes), len(model.nodes) + 1
         disp = np.array([ops.nodeDisp(t) for t in range(1, n + 1)], float).reshape(n, 6)
         reac = np.array([ops.nodeReaction(t) for t in range(1, n + 1)], float).reshape(n, 6)
@@ -201,13 +179,3 @@ def solve_shell(model: ShellModel, system: str = "UmfPack", numberer: str = "RCM
             raise AnalysisError(f"OpenSees' solution leaves an unbalanced force of {residual:.2e} × the largest load "
                                 "at free DOFs: the model is singular (a mechanism, or a missing support)")
         return ShellSolution(disp, reac, spring, sec.reshape(-1, 4, 8), t1 - t0, t2 - t1)
-    except AnalysisError:
-        raise
-    except Exception as exc:  # openseespy raises its own OpenSeesError (a plain Exception)
-        raise AnalysisError(f"OpenSees failed on the shell model: {exc}; {_log_tail(log)}") from exc
-    finally:
-        ops.wipe()
-        with contextlib.suppress(Exception):
-            ops.logFile(os.devnull, "-noEcho")
-        with contextlib.suppress(OSError):
-            os.unlink(log)
