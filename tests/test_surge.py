@@ -145,3 +145,29 @@ def test_plots_return_axes_with_the_design_heights():
         labels = [t.get_text() for t in ax.get_legend().get_texts()]
         assert any("0.75 h* = 5.60 m" in t for t in labels)
         plt.close(ax.figure)
+
+
+def test_heights_in_mm_are_refused_and_the_histogram_stays_bounded(tmp_path):
+    """Issue 16 defect 1: heights of 1e6 m (or typed in mm) made millions of histogram bins and `design --surge`
+    never finished. A height above MAX_SURGE (20 m, beyond any storm surge on record) is a bad row naming the
+    bound; a record all in mm has no readable row; the histogram draws at most MAX_BINS bins."""
+    import time
+
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from hyparshield.surge import MAX_BINS, MAX_SURGE, SurgeEvent, SurgeRecord, read_surge_csv
+
+    p = tmp_path / "mixed.csv"
+    p.write_text("date,name,location,height\n1938-09-21,A,X,3.1\n1954-08-31,B,X,1000000\n1960-09-12,C,X,2.2\n")
+    with pytest.warns(UserWarning, match=r"line 3: height '1000000' m is above 20 m"):
+        rec = read_surge_csv(p)
+    assert len(rec.events) == 2 and MAX_SURGE == 20.0
+    mm = tmp_path / "mm.csv"
+    mm.write_text("date,name,location,height\n1938-09-21,A,X,3100\n1954-08-31,B,X,2400\n")
+    with pytest.raises(ValueError, match=r"no readable row .*heights in mm or ft\?"):
+        read_surge_csv(mm)
+    big = SurgeRecord([SurgeEvent(rec.events[0].date, "Z", "X", 19.9), *rec.events], "built")
+    t = time.perf_counter()
+    ax = big.plot_histogram(bin_width=1e-6)
+    assert len(ax.patches) <= MAX_BINS + 1 and time.perf_counter() - t < 10

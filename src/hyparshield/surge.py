@@ -5,7 +5,8 @@ surge height (m). A header row naming the columns (``date``, ``name`` or
 ``event``, ``location``, ``height`` or ``height_m``) is optional; without one
 the four columns are taken in that order. Dates are ISO (``1938-09-21``,
 also ``1938/09/21``) or a bare year. Rows that cannot be read (wrong number
-of columns, bad date, non-numeric, negative or non-finite height) are skipped
+of columns, bad date, non-numeric, negative or non-finite height, or a height
+above :data:`MAX_SURGE`, the bound of a plausible storm surge) are skipped
 and reported with their line numbers (``strict=True`` turns them into an
 error); an empty file, a file with no readable row, or one that is not text
 raises ``ValueError``.
@@ -36,6 +37,12 @@ from typing import Any
 import numpy as np
 
 from ._validate import check_int, check_range
+
+#: the largest storm-surge height (m) a record may hold: the highest on record are about 13-15 m (the 1899
+#: Bathurst Bay / Mahina cyclone), Katrina's 8.5 m; above this a height is a unit error (mm, ft), not a surge
+MAX_SURGE = 20.0
+#: the most bins a histogram draws (its bin width widens beyond that)
+MAX_BINS = 200
 
 _HEADERS = {
     "date": ("date", "day"),
@@ -107,6 +114,7 @@ class SurgeRecord:
             _, ax = plt.subplots(figsize=(6, 3.5))
         h = self.heights
         top = max(float(h.max()), *(design_heights or {}).values()) if design_heights else float(h.max())
+        bin_width = max(float(bin_width), top / MAX_BINS)  # a bounded bin count whatever the heights
         bins = np.arange(0.0, top + bin_width * 1.01, bin_width)
         ax.hist(h, bins=bins, color="tab:blue", alpha=0.75, edgecolor="white")
         _mark(ax, design_heights, vertical=True)
@@ -200,6 +208,9 @@ def parse_surge_csv(text: str, source: str = "<text>", strict: bool = False) -> 
                 raise ValueError(f"height {raw!r} is not a number") from None
             if not math.isfinite(height) or height < 0:
                 raise ValueError(f"height {raw!r} must be a finite number ≥ 0 m")
+            if height > MAX_SURGE:
+                raise ValueError(f"height {raw!r} m is above {MAX_SURGE:g} m, more than any storm surge on record "
+                                 f"(heights in mm or ft?): allowed 0 to {MAX_SURGE:g} m")
         except ValueError as exc:
             skipped.append((lineno, str(exc)))
             continue
