@@ -320,3 +320,26 @@ def test_bad_wavelength_depth_names_the_field_the_value_and_the_allowed_values(b
     with pytest.raises(ValueError, match=r"waves\.wavelength_depth = (.+): allowed values are h, hb") as e:
         goda(2.0, 10.0, 3.0, wavelength_depth=bad)  # type: ignore[arg-type]
     assert repr(bad) in str(e.value)
+
+
+@pytest.mark.parametrize("waves", ["2,0.2", "5,1"])
+def test_a_wave_steeper_than_breaking_is_one_line_exit_2(waves, tmp_path):
+    """Issue 16 defect 4: `design --waves 2,0.2` overflowed sinh (a traceback, exit 1). A 2 m wave of 0.2 s is
+    0.06 m long; Miche's limit H/L ≤ 0.142 tanh(kh) refuses it, naming the steepness, before any FEM."""
+    from pathlib import Path
+
+    from typer.testing import CliRunner
+
+    from hyparshield.cli import app
+
+    case = Path(__file__).resolve().parents[1] / "examples" / "proof_of_concept.toml"
+    res = CliRunner().invoke(app, ["design", str(case), "--waves", waves, "--out", str(tmp_path / "o"), "--quiet"])
+    assert res.exit_code == 2, res.output
+    assert "steepness H/L" in res.output and "Traceback" not in res.output
+    assert not (tmp_path / "o").exists()
+
+
+def test_deep_short_waves_do_not_overflow():
+    """A tiny, short wave in deep water (2kh beyond the float range of sinh) gives the deep-water limits."""
+    r = goda(H=0.001, T=0.2, h=5.57, rho=1000.0)
+    assert r.alpha1 == pytest.approx(0.6) and r.alpha3 == pytest.approx(0.0) and r.p2 < 1e-200 * r.p1

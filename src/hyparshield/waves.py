@@ -230,9 +230,13 @@ def goda(H: float, T: float, h: float, d: float | None = None, h_prime: float | 
     check_range("waves.rho", rho, lo=0.0, lo_inclusive=False, unit="kg/m³")
     L = wavelength(T, hb if wavelength_depth == "hb" else h, g)
     kh = 2.0 * math.pi * h / L  # the depth here is h in both conventions; only L changes
-    a1 = 0.6 + 0.5 * (2 * kh / math.sinh(2 * kh)) ** 2
+    if H / L > MAX_STEEPNESS:
+        raise ValueError(f"waves H = {H:g} m, T = {T:g} s in h = {h:g} m: the steepness H/L = {H / L:.3g} exceeds "
+                         f"{MAX_STEEPNESS:g}, the steepest wave there is (Miche's deep-water limit): no such wave; "
+                         "use a longer period or a lower height")
+    a1 = 0.6 + 0.5 * _x_over_sinh(2.0 * kh) ** 2
     a2 = min((hb - d) / (3.0 * hb) * (H / d) ** 2, 2.0 * d / H)
-    a3 = 1.0 - h_prime / h * (1.0 - 1.0 / math.cosh(kh))
+    a3 = 1.0 - h_prime / h * (1.0 - _sech(kh))
     aI = _alpha_impulsive(H, h, d, berm, L)
     a_star = max(a2, aI)
     b = math.radians(beta_deg)
@@ -243,7 +247,24 @@ def goda(H: float, T: float, h: float, d: float | None = None, h_prime: float | 
     p4 = p1 * (1.0 - hc / eta) if eta > hc else 0.0
     pu = 0.5 * (1.0 + math.cos(b)) * l3 * a1 * a3 * w0H
     return GodaResult(H, T, h, d, h_prime, float(hc), hb, berm, b, rho, g, L, a1, a2, a3, aI, a_star, eta,
-                      p1, p1 / math.cosh(kh), a3 * p1, p4, pu, str(wavelength_depth))
+                      p1, p1 * _sech(kh), a3 * p1, p4, pu, str(wavelength_depth))
+
+
+#: the steepest wave there is, H/L ≤ 0.142 (Miche's deep-water limit; in shallower water a wave breaks sooner,
+#: at 0.142 tanh(kh), but Goda's formula is meant for breaking waves too, so only the absolute bound is refused)
+MAX_STEEPNESS = 0.142
+
+
+def _sech(x: float) -> float:
+    """1/cosh(x) without overflow (0 beyond the float range)."""
+    return 0.0 if abs(x) > 700.0 else 1.0 / math.cosh(x)
+
+
+def _x_over_sinh(x: float) -> float:
+    """x / sinh(x) without overflow (1 at 0, 0 beyond the float range)."""
+    if x == 0.0:
+        return 1.0
+    return 0.0 if abs(x) > 700.0 else x / math.sinh(x)
 
 
 def _alpha_impulsive(H: float, h: float, d: float, berm: float, L: float) -> float:
@@ -253,7 +274,7 @@ def _alpha_impulsive(H: float, h: float, d: float, berm: float, L: float) -> flo
     d22 = -0.36 * (berm / L - 0.12) + 0.93 * (0.4 - d / h)
     d1 = 20.0 * d11 if d11 <= 0 else 15.0 * d11
     d2 = 4.9 * d22 if d22 <= 0 else 3.0 * d22
-    a1 = math.cos(d2) / math.cosh(d1) if d2 <= 0 else 1.0 / (math.cosh(d1) * math.sqrt(math.cosh(d2)))
+    a1 = math.cos(d2) * _sech(d1) if d2 <= 0 else _sech(d1) * math.sqrt(_sech(d2))
     return a0 * a1
 
 
