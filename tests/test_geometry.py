@@ -171,3 +171,16 @@ def test_vtk_export_and_plot(tmp_path, validation_panel: Panel) -> None:
     ax = plot_panel(validation_panel)
     assert ax.name == "3d"
     assert not list(tmp_path.glob(".*"))  # no temporary files left behind
+
+
+@pytest.mark.parametrize(("kw", "match"), [
+    ({"b1": 1e300}, r"panel.b1 = 1e\+300 m is out of range: must be ≤ 200 m"),
+    ({"c": 500.0}, r"panel.c = 500 m is out of range: must be ≤ 200 m"),
+    ({"tpv": 10.0}, r"panel.tpv = 10 m is out of range: must be ≤ half the shorter span"),
+])
+def test_implausible_sizes_are_refused_by_name(kw, match):
+    """Issue 16 defect 4/5: b1 = 1e300 raised OverflowError (a traceback) and tpv = 10 m on an 8 m panel was
+    accepted; both are now one ValueError naming the field, the value and the bound."""
+    args = {"b1": 4.0, "b2": 4.0, "c": 4.0, "r": 1.92, "h": 3.0, "tpv": 0.1, "tpe": 0.1, **kw}
+    with pytest.raises(ValueError, match=match):
+        Panel(**args)

@@ -94,6 +94,9 @@ def segment_angles(b1: ArrayLike, b2: ArrayLike, r: ArrayLike, tpv: ArrayLike, t
 # The Panel value
 # ----------------------------------------------------------------------------
 
+#: the largest span, half width or rise (m) a panel may have: the largest hypar shells built span about 40 m
+#: (Candela's Xochimilco restaurant, 42 m); beyond a few hundred metres the numbers are unit errors
+MAX_SIZE = 200.0
 _PARAM_BOUNDS = {
     # name: (lower, lower_inclusive)
     "b1": (0.0, False),
@@ -133,7 +136,12 @@ class Panel:
             object.__setattr__(self, name, float(value))
             check_finite(f"panel.{name}", float(value))
         for name, (lo, inclusive) in _PARAM_BOUNDS.items():
-            check_range(f"panel.{name}", getattr(self, name), lo=lo, lo_inclusive=inclusive, unit="m")
+            hi = MAX_SIZE if name in ("b1", "b2", "c", "r") else None
+            check_range(f"panel.{name}", getattr(self, name), lo=lo, lo_inclusive=inclusive, hi=hi, unit="m")
+        shell = 0.5 * min(self.b1 + self.b2, 2.0 * self.c)
+        for name in ("tpv", "tpe"):  # beyond half the shorter span it is a block, not a shell
+            check_range(f"panel.{name}", getattr(self, name), lo=0.0, hi=shell, unit="m",
+                        hi_name="half the shorter span min(b1 + b2, 2c)/2")
         check_range("panel.h", self.h, lo=0.0, lo_inclusive=False, hi=self.b1, hi_inclusive=True,
                     unit="m", hi_name="b1")
         q = self.r + self.dtp
