@@ -257,3 +257,17 @@ def test_report_renders_in_a_real_browser(full_run, tmp_path):
     subprocess.run([*args, f"--screenshot={shot}", (tmp_path / "rep" / "report.html").as_uri()],
                    capture_output=True, timeout=120, check=True)
     assert shot.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and shot.stat().st_size > 20_000
+
+
+def test_outputs_are_checked_before_any_computation(tmp_path):
+    """Issue 16 defect 3: `run` with hw = 0 wrote six files, then failed in the design (exit 2); an --out that
+    is an existing file was a FileExistsError traceback after the whole computation. Both now stop first."""
+    case = tmp_path / "hw0.toml"
+    case.write_text(POC.read_text().replace("hw_ratio = 0.75", "hw = 0.0"))
+    res = CliRunner().invoke(app, ["run", str(case), "--out", str(tmp_path / "run")])
+    assert res.exit_code == 2 and "hw = 0 m" in res.output and not (tmp_path / "run").exists()
+    blocker = tmp_path / "a_file"
+    blocker.write_text("x")
+    for cmd in (["design", str(POC)], ["run", str(POC)]):
+        res = CliRunner().invoke(app, [*cmd, "--out", str(blocker)])
+        assert res.exit_code == 2 and "is an existing file" in res.output and "Traceback" not in res.output

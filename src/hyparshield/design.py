@@ -404,6 +404,20 @@ def _load_case(name: str, case: Case, s: DesignSettings, loads: Any, strip_mc: A
     return LoadCase(name, fem, col_mc, _checks(fem, col_mc, strip_mc, s.capacity))
 
 
+def check_design(case: Case) -> DesignSettings:
+    """The case's design settings after checking what the design needs of the case (hw > 0, a meshable panel,
+    valid sections); raises ``ValueError`` naming the field, before any computation."""
+    s = case.sections.get("design") or DesignSettings()
+    if case.hw <= 0:
+        raise ValueError(f"water height hw = {case.hw:g} m: the design needs water on the shield (hw > 0)")
+    p = case.panel
+    if p.tpv <= 0.0 or p.tpe <= 0.0:
+        raise ValueError(f"panel thickness tpv = {p.tpv:g} m, tpe = {p.tpe:g} m: the design's FEM needs both > 0")
+    s.column_section()
+    s.strip_section(p)
+    return s
+
+
 def run_design(case: Case, surge: str | Path | None = None, waves: tuple[float, float] | None = None,
                quiet: bool = False, variants: bool = True) -> DesignResult:
     """Run the member design of ``case`` (see the module docstring); ``surge`` a CSV path, ``waves`` (H m, T s).
@@ -425,13 +439,11 @@ def run_design(case: Case, surge: str | Path | None = None, waves: tuple[float, 
     from .waves import goda_cell_forces, goda_for_panel, goda_reactions
 
     console = Console(stderr=True, quiet=quiet)
-    s = case.sections.get("design") or DesignSettings()
+    s = check_design(case)
     if waves is None and s.wave_height is not None:
         waves = (s.wave_height, s.wave_period)
     p, hw, w = case.panel, case.hw, case.water
-    if hw <= 0:
-        raise ValueError(f"water height hw = {hw:g} m: the design needs water on the shield (hw > 0)")
-    column_section, strip_section = s.column_section(), s.strip_section(p)  # validate the sections first
+    column_section, strip_section = s.column_section(), s.strip_section(p)
     record = read_surge_csv(surge) if surge is not None else None
     goda_res = goda_for_panel(p, hw, *waves, w.rho, w.g) if waves is not None else None
     column = ColumnSpring(E=case.material.E, width=s.column_size, depth=s.column_size, height=s.column_height)

@@ -43,6 +43,12 @@ def _design_stage(case: Case, out: Path, quiet: bool) -> dict[str, Any]:
             "checks": hyd["checks"], "report": str(paths["report"])}
 
 
+def check_out_dir(out: Path, option: str) -> None:
+    """Raise ``ValueError`` when ``out`` (an output folder) exists and is not a folder."""
+    if out.exists() and not out.is_dir():
+        raise ValueError(f"{option} {str(out)!r} is an existing file: give a folder for the outputs")
+
+
 def run_case(case: Case, out: str | Path, quiet: bool = False, cells: int = 6, design: bool = True) -> dict[str, Any]:
     """Run the chain on ``case`` and write its outputs to ``out``; returns the summary.
 
@@ -55,6 +61,11 @@ def run_case(case: Case, out: str | Path, quiet: bool = False, cells: int = 6, d
 
     console = Console(stderr=True, quiet=quiet)
     out = Path(out)
+    check_out_dir(out, "--out")
+    if design and case.panel.tpv > 0.0 and case.panel.tpe > 0.0:
+        from .design import check_design
+
+        check_design(case)  # a design that cannot run fails here, before any output is written
     out.mkdir(parents=True, exist_ok=True)
     t0 = time.perf_counter()
     p, hw = case.panel, case.hw

@@ -39,7 +39,10 @@ def design(case: Annotated[Path, typer.Argument(help="case file (TOML); its [des
     if optimise:
         _optimise(case, json_out, quiet)
         return
+    from ..pipeline import check_out_dir
+
     with guard():
+        check_out_dir(out, "--out")
         c = load_case(case)
         wv = parse_waves(waves) if waves is not None else None
         if surge is not None and not surge.is_file():
