@@ -70,3 +70,11 @@ def test_run_writes_outputs(tmp_path) -> None:
     assert (tmp_path / "summary.json").is_file() and (tmp_path / "panel.vtu").is_file()
     assert summary["reactions"]["analytic"]["uplift"] is True
     assert abs(summary["comparison"]["hydrostatic"]["vertex_z"]["rel"]) < 1e-3
+
+
+def test_version_option():
+    """`hyparshield --version` prints the package version and exits 0 (issue 16, the practitioner's finish)."""
+    from hyparshield import __version__
+
+    res = CliRunner().invoke(app, ["--version"])
+    assert res.exit_code == 0 and res.output.strip() == f"hyparshield {__version__}"

@@ -31,6 +31,20 @@ for _name in COMMAND_MODULES:
     importlib.import_module(_name).register(app, plot_app)
 
 
+def _version(value: bool) -> None:
+    if value:
+        from .. import __version__
+
+        typer.echo(f"hyparshield {__version__}")
+        raise typer.Exit()
+
+
+@app.callback()
+def _root(version: bool = typer.Option(False, "--version", callback=_version, is_eager=True,
+                                       help="print the version and exit")) -> None:
+    """hyparshield: deployable hypar umbrellas as coastal armour (SI units inside)."""
+
+
 def main() -> None:
     """Console entry point."""
     app()
