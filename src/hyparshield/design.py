@@ -415,6 +415,10 @@ def check_design(case: Case) -> DesignSettings:
         raise ValueError(f"panel thickness tpv = {p.tpv:g} m, tpe = {p.tpe:g} m: the design's FEM needs both > 0")
     s.column_section()
     s.strip_section(p)
+    from .fem.mesh import build_mesh
+    from .fem.zones import check_resolution
+
+    check_resolution(build_mesh(p, s.cells, 2, head=s.column_size if s.vertex == "head" else None), s.zones())
     return s
 
 
