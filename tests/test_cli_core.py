@@ -78,3 +78,34 @@ def test_version_option():
 
     res = CliRunner().invoke(app, ["--version"])
     assert res.exit_code == 0 and res.output.strip() == f"hyparshield {__version__}"
+
+
+@pytest.mark.parametrize(("args", "kind"), [
+    (["cells", "examples/validation.toml", "--cells", "2", "--out", "{dir}"], "folder"),
+    (["plot", "panel", "examples/validation.toml", "--out", "{dir}"], "folder"),
+    (["plot", "force-polygon", "examples/validation.toml", "--out", "{dir}"], "folder"),
+    (["plot", "moments", "examples/proof_of_concept.toml", "--out", "{dir}"], "folder"),
+    (["plot", "deformed", "examples/validation.toml", "--out", "{dir}"], "folder"),
+    (["fem", "examples/validation.toml", "--cells", "2", "--vtk", "{dir}"], "folder"),
+    (["uplift", "--plot", "{dir}"], "folder"),
+    (["run", "examples/validation.toml", "--out", "{file}"], "file"),
+    (["design", "examples/proof_of_concept.toml", "--out", "{file}"], "file"),
+    (["sph", "examples/validation.toml", "--out", "{file}", "--dp", "0.5"], "file"),
+    (["validate", "examples/validation.toml", "--out", "{file}"], "file"),
+    (["dualsphysics", "write", "examples/validation.toml", "--out", "{file}"], "file"),
+    (["cells", "examples/validation.toml", "--out", "{file}/x.csv"], "parent"),
+])
+def test_output_paths_are_checked_before_any_computation(tmp_path, args, kind):
+    """Issue 16 defect 3/4: an output path that is an existing file (for a folder), a folder (for a file) or
+    under a file was a traceback, for `sph` only at its first checkpoint minutes in. Each is now one line and
+    exit 2 before the case is even read."""
+    folder = tmp_path / "a_folder.png"
+    folder.mkdir()
+    blocker = tmp_path / "a_file"
+    blocker.write_text("x")
+    argv = [a.replace("{dir}", str(folder)).replace("{file}", str(blocker)) for a in args]
+    res = CliRunner().invoke(app, argv)
+    assert res.exit_code == 2, res.output
+    assert "Traceback" not in res.output
+    want = {"folder": "is a folder", "file": "is an existing file", "parent": "is a file, not a folder"}[kind]
+    assert want in res.output, res.output

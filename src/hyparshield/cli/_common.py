@@ -7,6 +7,7 @@ import json
 import math
 import sys
 from collections.abc import Iterator
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -45,6 +46,32 @@ def guard() -> Iterator[None]:
         msg = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
         typer.echo(f"error: {msg}", err=True)
         raise typer.Exit(code=2) from None
+
+
+#: the figure formats the plot commands write
+FIGURE_SUFFIXES = (".png", ".pdf", ".svg")
+
+
+def check_out_folder(out: Path, option: str = "--out") -> Path:
+    """Raise ``ValueError`` (before any computation) when the output folder ``out`` is an existing file."""
+    if out.exists() and not out.is_dir():
+        raise ValueError(f"{option} {str(out)!r} is an existing file: give a folder for the outputs")
+    return out
+
+
+def check_out_file(out: Path, option: str = "--out", suffixes: tuple[str, ...] | None = None) -> Path:
+    """Raise ``ValueError`` (before any computation) when the output file ``out`` is a folder, its parent is a
+    file, or its extension is not one of ``suffixes``."""
+    if out.is_dir():
+        raise ValueError(f"{option} {str(out)!r} is a folder: give a file name")
+    parent = out.parent
+    while not parent.exists() and parent != parent.parent:
+        parent = parent.parent
+    if parent.exists() and not parent.is_dir():
+        raise ValueError(f"{option} {str(out)!r}: {str(parent)!r} is a file, not a folder")
+    if suffixes is not None and out.suffix.lower() not in suffixes:
+        raise ValueError(f"{option} {str(out)!r}: the extension must be one of {', '.join(suffixes)}")
+    return out
 
 
 def print_table(title: str, rows: list[tuple[str, str]]) -> None:

@@ -7,7 +7,7 @@ from typing import Annotated
 
 import typer
 
-from ._common import guard, kn, print_json, print_table
+from ._common import FIGURE_SUFFIXES, check_out_file, check_out_folder, guard, kn, print_json, print_table
 
 
 def geometry(case: Annotated[Path, typer.Argument(help="case file (TOML)")],
@@ -66,9 +66,8 @@ def cells(case: Annotated[Path, typer.Argument(help="case file (TOML)")],
     from ..exact import exact_cell_forces
 
     with guard():
+        check_out_file(out, "--out", (".csv", ".json"))
         c = load_case(case)
-        if out.suffix.lower() not in (".csv", ".json"):
-            raise ValueError(f"--out {str(out)!r}: the extension must be .csv or .json")
         cf = exact_cell_forces(c.panel, c.hw if hw is None else hw, n, c.water.rho, c.water.g)
         cf.save(out)
     tot = cf.total()
@@ -85,6 +84,7 @@ def run(case: Annotated[Path, typer.Argument(help="case file (TOML)")],
     from ..pipeline import run_case
 
     with guard():
+        check_out_folder(out)
         c = load_case(case)
         summary = run_case(c, out, quiet=quiet or json_out)
     if json_out:
@@ -108,6 +108,7 @@ def plot_panel_cmd(case: Annotated[Path, typer.Argument(help="case file (TOML)")
     from ..plotting import save_figure
 
     with guard():
+        check_out_file(out, "--out", FIGURE_SUFFIXES)
         c = load_case(case)
         ax = plot_panel(c.panel)
         save_figure(ax.figure, out)

@@ -7,7 +7,7 @@ from typing import Annotated
 
 import typer
 
-from ._common import guard, print_json
+from ._common import check_out_folder, guard, print_json
 
 
 def design(case: Annotated[Path, typer.Argument(help="case file (TOML); its [design] section is optional")],
@@ -39,10 +39,8 @@ def design(case: Annotated[Path, typer.Argument(help="case file (TOML); its [des
     if optimise:
         _optimise(case, json_out, quiet)
         return
-    from ..pipeline import check_out_dir
-
     with guard():
-        check_out_dir(out, "--out")
+        check_out_folder(out)
         c = load_case(case)
         wv = parse_waves(waves) if waves is not None else None
         if surge is not None and not surge.is_file():

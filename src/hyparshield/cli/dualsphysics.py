@@ -7,7 +7,7 @@ from typing import Annotated, Any
 
 import typer
 
-from ._common import guard, kn, print_json
+from ._common import check_out_file, check_out_folder, guard, kn, print_json
 
 dsph_app = typer.Typer(no_args_is_help=True,
                        help="DualSPHysics interop: write a GenCase case, read ComputeForces CSVs into cell forces.")
@@ -41,6 +41,7 @@ def write(case: Annotated[Path, typer.Argument(help="case file (TOML)")],
     from ..dualsphysics import write_case
 
     with guard():
+        check_out_folder(out)
         c = load_case(case)
         s = _settings(c, dp)
         cells = s.cells if n is None else n
@@ -82,9 +83,10 @@ def read(case: Annotated[Path, typer.Argument(help="case file (TOML)")],
     from ..dualsphysics import MK_FIRST, history_cell_forces, read_force_history, save_history_csv
 
     with guard():
+        check_out_file(out, "--out", (".csv", ".json"))
+        if series is not None:
+            check_out_file(series, "--series", (".csv",))
         c = load_case(case)
-        if out.suffix.lower() not in (".csv", ".json"):
-            raise ValueError(f"--out {str(out)!r}: the extension must be .csv or .json")
         check = _gencase_check(gencase, manifest) if gencase is not None else None
         s = _settings(c, None)
         w = s.window if window is None else window

@@ -7,7 +7,7 @@ from typing import Annotated, Any
 
 import typer
 
-from ._common import guard, print_json, stderr_is_tty
+from ._common import FIGURE_SUFFIXES, check_out_file, guard, print_json, stderr_is_tty
 
 
 def _settings(case: Any, cells: int | None, layers: int | None, base: str | None,
@@ -131,6 +131,8 @@ def fem(case: Annotated[Path, typer.Argument(help="case file (TOML)")],
     with guard():
         if vtk is not None and model == "shell":
             raise ValueError("--vtk writes the brick model's mesh; leave it out with --model shell")
+        if vtk is not None:
+            check_out_file(vtk, "--vtk")
         if vtk is not None and vtk.suffix.lower() != ".vtu":
             raise ValueError(f"--vtk {str(vtk)!r}: the extension must be .vtu")
         c, r = _run(case, cells, layers, base, column, loads, quiet=json_out, load_point=load_point, vertex=vertex,
@@ -170,6 +172,7 @@ def plot_moments_cmd(case: Annotated[Path, typer.Argument(help="case file (TOML)
     from ..plotting import save_figure, use_headless_backend
 
     with guard():
+        check_out_file(out, "--out", FIGURE_SUFFIXES)
         if layers < 2:
             raise ValueError(f"--layers = {layers}: moment maps need at least 2 layers")
         use_headless_backend()
@@ -195,6 +198,7 @@ def plot_deformed_cmd(case: Annotated[Path, typer.Argument(help="case file (TOML
     from ..plotting import save_figure, use_headless_backend
 
     with guard():
+        check_out_file(out, "--out", FIGURE_SUFFIXES)
         use_headless_backend()
         _, r = _run(case, cells, layers, base, column, loads, quiet=False)
         ax = plot_deformed(r)

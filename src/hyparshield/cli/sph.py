@@ -7,7 +7,7 @@ from typing import Annotated
 
 import typer
 
-from ._common import guard, kn
+from ._common import check_out_folder, guard, kn
 
 
 def sph(case: Annotated[Path, typer.Argument(help="case file (TOML); its [sph] section sets the run")],
@@ -30,6 +30,7 @@ def sph(case: Annotated[Path, typer.Argument(help="case file (TOML); its [sph] s
     from ..sph.settings import SphSettings
 
     with guard():
+        check_out_folder(out)
         c = load_case(case)
         s: SphSettings = c.sections.get("sph") or SphSettings()
         changes = {k: v for k, v in (("dp", dp), ("t_end", t_end), ("cells", cells), ("arch", arch),

@@ -7,7 +7,7 @@ from typing import Annotated, Any
 
 import typer
 
-from ._common import guard, print_json, print_table
+from ._common import FIGURE_SUFFIXES, check_out_file, guard, print_json, print_table
 
 
 def _study_from(case_path: Path | None) -> tuple[Any, Any]:
@@ -31,6 +31,10 @@ def uplift(case: Annotated[Path | None, typer.Argument(help="case file (TOML); i
            ) -> None:
     """Critical uplift lines (paper Table 1 by default), or with --query the uplift limits of one case."""
     with guard():
+        if plot is not None:
+            check_out_file(plot, "--plot", FIGURE_SUFFIXES)
+        if csv_out is not None:
+            check_out_file(csv_out, "--csv", (".csv",))
         study, c = _study_from(case)
         if query:
             if c is None:
@@ -77,6 +81,7 @@ def plot_force_polygon_cmd(case: Annotated[Path, typer.Argument(help="case file 
     from ..polygon import force_polygon, plot_force_polygon
 
     with guard():
+        check_out_file(out, "--out", FIGURE_SUFFIXES)
         c = load_case(case)
         fp = force_polygon(c.panel, c.hw if hw is None else hw, c.water.rho, c.material.rho, c.water.g)
         use_headless_backend()

@@ -7,7 +7,7 @@ from typing import Annotated
 
 import typer
 
-from ._common import guard, print_json
+from ._common import check_out_folder, guard, print_json
 
 
 def _floats(text: str | None, name: str) -> tuple[float, ...]:
@@ -54,6 +54,7 @@ def validate(case: Annotated[Path, typer.Argument(help="case file (TOML)")],
     from ..studyplots import write_figures, write_table
 
     with guard():
+        check_out_folder(out)
         c = load_case(case)
         dps = _floats(dp, "dp")
         combos = [(0.0, 1.0), (0.1, 1.0), (0.0, 10.0), (0.1, 10.0)] if variants else [(0.0, 1.0)]
