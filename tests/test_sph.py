@@ -584,3 +584,28 @@ def test_free_surface_stands_at_hw_for_every_dp(dp):
     if dp >= 0.2:  # the lattice test is cheap only at the coarse spacings
         dist, _ = cKDTree(t.parts.pos).query(t.parts.pos, k=2)
         assert dist[:, 1].min() == pytest.approx(dp, rel=1e-9)
+
+
+def test_resume_refuses_a_changed_averaging_window(ti_cfg, tmp_path):
+    """Issue 16 defect 2: a resume with another --t-end moved the averaging window (t_end − window) under the
+    checkpoint's running averages (single cells then differed by up to 310 %, exit 0). Once the checkpoint has
+    started averaging, a resume whose window starts elsewhere is refused in one line naming t_end; so is a
+    resume that would end before the checkpoint's time."""
+    from hyparshield.sph.checkpoint import load_checkpoint
+    from hyparshield.sph.run import SphInterrupted, run_tank
+
+    s = _small_settings()
+    full = run_tank(SMALL, 0.6, s, quiet=True)
+    with pytest.raises(SphInterrupted):
+        run_tank(SMALL, 0.6, s, out=tmp_path / "cut", quiet=True, stop_after_steps=3 * full.summary["steps"] // 4)
+    state, _, meta = load_checkpoint(tmp_path / "cut")
+    t_cut = float(state["t"])
+    assert meta["t_avg_start"] == pytest.approx(s.t_avg_start) and t_cut > s.t_avg_start  # averaging began
+    with pytest.raises(ValueError, match=r"--t-end = .* averages from t = .* resume with --t-end"):
+        run_tank(SMALL, 0.6, s.with_(t_end=s.t_end + 0.004), out=tmp_path / "cut", quiet=True,
+                 resume=tmp_path / "cut")
+    with pytest.raises(ValueError, match=r"cannot shorten it|averages from"):
+        run_tank(SMALL, 0.6, s.with_(t_end=0.9 * t_cut), out=tmp_path / "cut", quiet=True, resume=tmp_path / "cut")
+    # a changed setting is named, not two settings dictionaries dumped (issue 16 defect 6)
+    with pytest.raises(ValueError, match=r"was made with window = 0.006, this run has window = 0.004"):
+        run_tank(SMALL, 0.6, s.with_(window=0.004), out=tmp_path / "cut", quiet=True, resume=tmp_path / "cut")

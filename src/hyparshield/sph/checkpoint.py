@@ -44,9 +44,17 @@ def load_checkpoint(path: str | Path, expect: dict[str, Any] | None = None
         state = {k[2:]: _scalar(z[k]) for k in z.files if k.startswith("s_")}
         accum = {k[2:]: _scalar(z[k]) for k in z.files if k.startswith("a_")}
     for k, v in (expect or {}).items():
-        if meta.get(k) != v:
-            raise ValueError(f"checkpoint {path} was made with {k} = {meta.get(k)!r}, this run has {v!r}; "
-                             "resume with the same case and settings")
+        got = meta.get(k)
+        if got == v:
+            continue
+        if isinstance(got, dict) and isinstance(v, dict):  # name the settings that differ, not both tables
+            keys = sorted(key for key in set(got) | set(v) if got.get(key) != v.get(key))
+            diff = ", ".join(f"{key} = {got.get(key)!r}" for key in keys)
+            now = ", ".join(f"{key} = {v.get(key)!r}" for key in keys)
+            raise ValueError(f"checkpoint {path} was made with {diff}, this run has {now}; resume with the same "
+                             "case and settings")
+        raise ValueError(f"checkpoint {path} was made with {k} = {got!r}, this run has {v!r}; "
+                         "resume with the same case and settings")
     return state, accum, meta
 
 

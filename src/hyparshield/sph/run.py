@@ -170,6 +170,24 @@ def _meta(s: SphSettings, n: int, panel: Panel, hw: float) -> dict[str, Any]:
     return {"settings": d, "particles": n, "panel": panel.to_dict(), "hw": hw}
 
 
+def _check_resume_window(old: dict[str, Any], t: float, s: SphSettings) -> None:
+    """Refuse a resume whose averaging window no longer matches the averages the checkpoint holds.
+
+    ``t_end`` may change on a resume (to run longer), but the window starts at t_end − window: once the
+    checkpoint's time ``t`` (s) is past the start of either window, its running averages belong to its own.
+    """
+    start = old.get("t_avg_start")
+    if start is None:  # a checkpoint from before 0.4.0 does not say; its settings were checked already
+        return
+    if abs(float(start) - s.t_avg_start) > 1e-9 and t > min(float(start), s.t_avg_start):
+        raise ValueError(f"--t-end = {s.t_end:g} s averages from t = {s.t_avg_start:g} s, but the checkpoint (at "
+                         f"t = {t:.4g} s) has averaged since t = {float(start):g} s (t_end = {old.get('t_end'):g} "
+                         f"s): resume with --t-end {old.get('t_end'):g}, or start a new run")
+    if t > s.t_end and float(old.get("t_end", s.t_end)) > s.t_end:
+        raise ValueError(f"--t-end = {s.t_end:g} s is before the checkpoint's time t = {t:.4g} s: a resume "
+                         "continues a run, it cannot shorten it")
+
+
 def run_tank(panel: Panel, hw: float, settings: SphSettings | None = None, rho0: float = 1000.0, g: float = 9.81,
              out: str | Path | None = None, quiet: bool = False, resume: str | Path | None = None,
              stop_after_steps: int | None = None) -> SphResult:
@@ -205,6 +223,7 @@ def run_tank(panel: Panel, hw: float, settings: SphSettings | None = None, rho0:
     if resume is not None:
         state, a, old = load_checkpoint(resume, {"settings": meta["settings"], "particles": meta["particles"],
                                                  "panel": meta["panel"], "hw": meta["hw"]})
+        _check_resume_window(old, float(state["t"]), s)
         solver.set_state(state)
         acc.load(a)
         wall_before, steps_before = float(old.get("wall", 0.0)), int(state["nstep"])
@@ -215,7 +234,8 @@ def run_tank(panel: Panel, hw: float, settings: SphSettings | None = None, rho0:
 
     def checkpoint(wall: float) -> None:
         if ckpt is not None:
-            save_checkpoint(ckpt, solver.get_state(), acc.state(), {**meta, "wall": wall})
+            save_checkpoint(ckpt, solver.get_state(), acc.state(), {**meta, "wall": wall, "t_end": s.t_end,
+                                                                   "t_avg_start": s.t_avg_start})
 
     t0 = time.perf_counter()
     t_last_ckpt = t0
