@@ -204,3 +204,15 @@ def test_cli_fem_bad_support_or_model_is_one_line(args, match):
     res = CliRunner().invoke(app, ["fem", str(EXAMPLES / "proof_of_concept.toml"), *args])
     assert res.exit_code == 2, res.output
     assert match in res.output and "Traceback" not in res.output
+
+
+@pytest.mark.parametrize(("text", "match"), [
+    ("[1, 2, 3]", "a CellForces JSON is an object with the metadata and a 'cells' list, not a list"),
+    ('{"n": 1, "cells": [1, 2]}', "every entry of 'cells' must be an object"),
+])
+def test_fem_loads_json_of_the_wrong_shape_is_one_line(tmp_path, text, match):
+    """Issue 16 defect 4: `fem --loads` given a JSON list was an AttributeError traceback."""
+    f = tmp_path / "loads.json"
+    f.write_text(text)
+    res = CliRunner().invoke(app, ["fem", str(EXAMPLES / "validation.toml"), "--loads", str(f)])
+    assert res.exit_code == 2 and match in res.output and "Traceback" not in res.output

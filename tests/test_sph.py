@@ -609,3 +609,23 @@ def test_resume_refuses_a_changed_averaging_window(ti_cfg, tmp_path):
     # a changed setting is named, not two settings dictionaries dumped (issue 16 defect 6)
     with pytest.raises(ValueError, match=r"was made with window = 0.006, this run has window = 0.004"):
         run_tank(SMALL, 0.6, s.with_(window=0.004), out=tmp_path / "cut", quiet=True, resume=tmp_path / "cut")
+
+
+@pytest.mark.parametrize("kind", ["garbage", "truncated", "foreign"])
+def test_resume_from_a_broken_or_foreign_checkpoint_is_one_line(tmp_path, kind):
+    """Issue 16 defects 4 and 6: a truncated or foreign .npz gave numpy's "allow_pickle" advice (or a traceback);
+    it is now one ValueError naming the file, before Taichi starts stepping."""
+    import numpy as _np
+
+    from hyparshield.sph.checkpoint import load_checkpoint, save_checkpoint
+
+    path = tmp_path / "checkpoint.npz"
+    if kind == "garbage":
+        path.write_text("not a checkpoint")
+    elif kind == "truncated":
+        save_checkpoint(path, {"nstep": 3, "t": 0.1, "pos": _np.zeros((100, 3))}, {"n": 1}, {"settings": {}})
+        path.write_bytes(path.read_bytes()[:200])
+    else:
+        _np.savez(path, x=_np.arange(3))
+    with pytest.raises(ValueError, match=r"checkpoint .*(cannot be read|is not a hyparshield SPH checkpoint)"):
+        load_checkpoint(path)

@@ -249,14 +249,21 @@ def load_cell_forces(path: str | Path) -> CellForces:
     path = Path(path)
     if not path.is_file():
         raise ValueError(f"cell-force file {str(path)!r} does not exist")
-    text = path.read_text(encoding="utf-8")
+    try:
+        text = path.read_text(encoding="utf-8")
+    except UnicodeDecodeError:
+        raise ValueError(f"{path}: not a text file (a CellForces file is CSV or JSON text)") from None
     if path.suffix.lower() == ".json":
         try:
             data = json.loads(text)
         except json.JSONDecodeError as exc:
             raise ValueError(f"{path}: not valid JSON ({exc})") from exc
-        cells = data.get("cells", [])
-        rows = [dict(c) for c in cells]
+        if not isinstance(data, dict) or not isinstance(data.get("cells", []), list):
+            raise ValueError(f"{path}: a CellForces JSON is an object with the metadata and a 'cells' list, "
+                             f"not a {type(data).__name__}")
+        if not all(isinstance(c, dict) for c in data.get("cells", [])):
+            raise ValueError(f"{path}: every entry of 'cells' must be an object with the cell's keys")
+        rows = [dict(c) for c in data.get("cells", [])]
         return _from_records(data, rows, str(path))
     lines = text.splitlines()
     if not lines or not lines[0].startswith("# "):

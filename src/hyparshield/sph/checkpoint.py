@@ -39,10 +39,16 @@ def load_checkpoint(path: str | Path, expect: dict[str, Any] | None = None
         path = path / CHECKPOINT_NAME
     if not path.is_file():
         raise ValueError(f"no checkpoint at {str(path)!r} (a run folder holds {CHECKPOINT_NAME})")
-    with np.load(path, allow_pickle=False) as z:
-        meta = json.loads(bytes(z["meta"]).decode())
-        state = {k[2:]: _scalar(z[k]) for k in z.files if k.startswith("s_")}
-        accum = {k[2:]: _scalar(z[k]) for k in z.files if k.startswith("a_")}
+    try:
+        with np.load(path, allow_pickle=False) as z:
+            meta = json.loads(bytes(z["meta"]).decode())
+            state = {k[2:]: _scalar(z[k]) for k in z.files if k.startswith("s_")}
+            accum = {k[2:]: _scalar(z[k]) for k in z.files if k.startswith("a_")}
+    except Exception as exc:  # numpy raises ValueError, OSError, BadZipFile, KeyError…: all mean "not ours"
+        raise ValueError(f"checkpoint {str(path)!r} cannot be read ({type(exc).__name__}): it is truncated or "
+                         "not a hyparshield checkpoint; start a new run") from None
+    if not isinstance(meta, dict) or "settings" not in meta or "nstep" not in state:
+        raise ValueError(f"checkpoint {str(path)!r} is not a hyparshield SPH checkpoint; start a new run")
     for k, v in (expect or {}).items():
         got = meta.get(k)
         if got == v:
