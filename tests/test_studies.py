@@ -160,3 +160,22 @@ def test_cli_validate_variants_and_dp_sweep(tmp_path) -> None:
     assert len(d["rows"]) == 9 * 2  # (exact + 8 SPH runs) × 2 cell grids
     assert all((tmp_path / f).is_file() for f in ("validation.csv", "fig8_errors.png", "fig9_variants.png",
                                                    "fig10_displacements.png"))
+
+
+def test_unreachable_or_malformed_scheduler_is_one_line(monkeypatch):
+    """Issue 16 defect 4: an unreachable --scheduler was an OSError traceback after 30 s. A malformed address
+    is refused at once and an unreachable one after SCHEDULER_TIMEOUT (shortened here), one line, exit 2."""
+    from pathlib import Path
+
+    from typer.testing import CliRunner
+
+    from hyparshield import studies
+    from hyparshield.cli import app
+
+    examples = Path(__file__).resolve().parents[1] / "examples"
+    monkeypatch.setattr(studies, "SCHEDULER_TIMEOUT", 2.0)
+    for addr, match in (("nonsense", "give 'sync' or a Dask scheduler address"),
+                        ("tcp://127.0.0.1:1", "no Dask scheduler answered within 2 s")):
+        res = CliRunner().invoke(app, ["validate", str(examples / "validation.toml"), "--dp", "0.5",
+                                       "--scheduler", addr, "--quiet"])
+        assert res.exit_code == 2 and match in res.output and "Traceback" not in res.output, res.output

@@ -21,6 +21,7 @@ import contextlib
 import hashlib
 import json
 import os
+import re
 import shutil
 import tempfile
 import time
@@ -268,6 +269,30 @@ def _with_errors(row: dict[str, Any], ref: dict[str, float], ref_exact: dict[str
     return out
 
 
+#: seconds to wait for a Dask scheduler given by address before calling it unreachable
+SCHEDULER_TIMEOUT = 10.0
+
+
+def _connect(scheduler: str) -> Any:
+    """A Dask Client of the scheduler at ``scheduler``; ``ValueError`` for a malformed or unreachable address."""
+    from dask.distributed import Client
+
+    if not re.match(r"^(tcp|tls|inproc|ucx|ws|wss)://[^\s/]+", scheduler):
+        raise ValueError(f"--scheduler {scheduler!r}: give 'sync' or a Dask scheduler address such as "
+                         "tcp://host:8786")
+    try:
+        return Client(scheduler, timeout=SCHEDULER_TIMEOUT)
+    except (OSError, TimeoutError) as exc:
+        raise ValueError(f"--scheduler {scheduler!r}: no Dask scheduler answered within {SCHEDULER_TIMEOUT:g} s "
+                         f"({type(exc).__name__}); check the address, or use 'sync'") from None
+
+
+def check_scheduler(scheduler: str | None) -> None:
+    """Raise ``ValueError`` before a study starts when ``scheduler`` (an address) is malformed or unreachable."""
+    if scheduler and scheduler != "sync":
+        _connect(scheduler).close()
+
+
 @contextlib.contextmanager
 def _client(scheduler: str | None, workers: int | None) -> Iterator[Any]:
     if scheduler == "sync":
@@ -276,7 +301,7 @@ def _client(scheduler: str | None, workers: int | None) -> Iterator[Any]:
     from dask.distributed import Client, LocalCluster
 
     if scheduler:
-        with Client(scheduler) as c:
+        with _connect(scheduler) as c:
             yield c
         return
     n = workers or os.cpu_count() or 1

@@ -50,7 +50,7 @@ def validate(case: Annotated[Path, typer.Argument(help="case file (TOML)")],
              quiet: Annotated[bool, typer.Option(help="no progress bar")] = False) -> None:
     """Errors of the FEM reactions fed by cell forces (SPH runs and the exact-loads control)."""
     from ..config import load_case
-    from ..studies import FluidRun, Study, run_study
+    from ..studies import FluidRun, Study, check_scheduler, run_study
     from ..studyplots import write_figures, write_table
 
     with guard():
@@ -64,6 +64,7 @@ def validate(case: Annotated[Path, typer.Argument(help="case file (TOML)")],
         study = Study(c, tuple(fluids), _cells(cells), 1, base, load_point)
         if scheduler == "":
             raise ValueError("--scheduler is empty: give an address such as tcp://127.0.0.1:8786, or sync")
+        check_scheduler(scheduler)
     res = run_study(study, cache or out / "cache", scheduler=scheduler, workers=workers, quiet=quiet or json_out)
     write_table(res, out)
     figs = write_figures(res, out)
