@@ -93,3 +93,19 @@ def test_bundled_examples_load() -> None:
     assert v.panel == Panel(**GOOD) and v.hw == 7.4
     poc = load_case("examples/proof_of_concept.toml")
     assert poc.panel.tpv == 0.116 and poc.hw == pytest.approx(0.75 * poc.panel.h_star)
+
+
+def test_overtopped_shield_is_refused_by_every_command(tmp_path):
+    """Issue 16 defect 5: hw far above h* (100 m on a 7.4 m shield) was accepted by reactions, cells and fem
+    while sph refused it. One rule now, in the case file and in the --hw options: 0 ≤ hw ≤ h*."""
+    from typer.testing import CliRunner
+
+    from hyparshield.cli import app
+
+    case = tmp_path / "hw100.toml"
+    case.write_text("[panel]\\nb1 = 4.0\\nb2 = 4.0\\nc = 4.0\\nr = 1.92\\nh = 3.0\\ntpv = 0.089\\ntpe = 0.089\\n"
+                    "[water]\\nhw = 100.0\\n")
+    for args in (["reactions", str(case)], ["cells", str(case), "--out", str(tmp_path / "c.csv")],
+                 ["fem", str(case), "--cells", "2"], ["reactions", "examples/validation.toml", "--hw", "100"]):
+        res = CliRunner().invoke(app, args)
+        assert res.exit_code == 2 and "above the shield's top h* = 7.427 m" in res.output, (args, res.output)

@@ -185,6 +185,7 @@ def parse_case(data: dict[str, Any], source: str | None = None) -> Case:
         raise _prefix("panel", exc) from exc
     w = take("water", data["water"], _WATER_SPEC)
     water = Water(**w)
+    check_overtopping(panel, water.height(panel), "[water] hw")
     material = Material(**take("material", data.get("material", {}), _MATERIAL_SPEC))
     sections: dict[str, Any] = {}
     for name, target in SECTION_PARSERS.items():
@@ -192,6 +193,16 @@ def parse_case(data: dict[str, Any], source: str | None = None) -> Case:
             mod, func = target.split(":")
             sections[name] = getattr(importlib.import_module(mod), func)(data[name], name)
     return Case(panel, water, material, sections, meta["name"], source)
+
+
+def check_overtopping(panel: Panel, hw: float, name: str = "hw") -> float:
+    """Raise ``ValueError`` when the water height ``hw`` (m) is above the shield's top h*: the shield is then
+    overtopped, water runs behind it and the one-sided hydrostatic loads of every route are not valid (the same
+    rule as the SPH tank's). Returns hw."""
+    if hw > panel.h_star * (1 + 1e-9):
+        raise ValueError(f"{name} = {hw:g} m is above the shield's top h* = {panel.h_star:.4g} m: the shield is "
+                         f"overtopped and its loads are not valid; allowed 0 ≤ hw ≤ h*")
+    return hw
 
 
 def load_case(path: str | Path) -> Case:

@@ -47,7 +47,9 @@ def reactions(case: Annotated[Path, typer.Argument(help="case file (TOML)")],
         if method not in ("analytic", "exact"):
             raise ValueError(f"--method = {method!r}: allowed values are analytic, exact")
         c = load_case(case)
-        h = c.hw if hw is None else hw
+        from ..config import check_overtopping
+
+        h = c.hw if hw is None else check_overtopping(c.panel, hw, "--hw")
         fn = closed if method == "analytic" else exact_reactions
         r = fn(c.panel, h, rho_w=c.water.rho, rho_s=c.material.rho, g=c.water.g)
     if json_out:
@@ -68,7 +70,10 @@ def cells(case: Annotated[Path, typer.Argument(help="case file (TOML)")],
     with guard():
         check_out_file(out, "--out", (".csv", ".json"))
         c = load_case(case)
-        cf = exact_cell_forces(c.panel, c.hw if hw is None else hw, n, c.water.rho, c.water.g)
+        from ..config import check_overtopping
+
+        h = c.hw if hw is None else check_overtopping(c.panel, hw, "--hw")
+        cf = exact_cell_forces(c.panel, h, n, c.water.rho, c.water.g)
         cf.save(out)
     tot = cf.total()
     typer.echo(f"wrote {out}: {cf.grid.size} cells, total force ({kn(tot[0])}, {kn(tot[1])}, {kn(tot[2])}) kN")
