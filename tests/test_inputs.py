@@ -103,8 +103,8 @@ def test_overtopped_shield_is_refused_by_every_command(tmp_path):
     from hyparshield.cli import app
 
     case = tmp_path / "hw100.toml"
-    case.write_text("[panel]\\nb1 = 4.0\\nb2 = 4.0\\nc = 4.0\\nr = 1.92\\nh = 3.0\\ntpv = 0.089\\ntpe = 0.089\\n"
-                    "[water]\\nhw = 100.0\\n")
+    case.write_text("[panel]\nb1 = 4.0\nb2 = 4.0\nc = 4.0\nr = 1.92\nh = 3.0\ntpv = 0.089\ntpe = 0.089\n"
+                    "[water]\nhw = 100.0\n")
     for args in (["reactions", str(case)], ["cells", str(case), "--out", str(tmp_path / "c.csv")],
                  ["fem", str(case), "--cells", "2"], ["reactions", "examples/validation.toml", "--hw", "100"]):
         res = CliRunner().invoke(app, args)
