@@ -109,3 +109,14 @@ def test_output_paths_are_checked_before_any_computation(tmp_path, args, kind):
     assert "Traceback" not in res.output
     want = {"folder": "is a folder", "file": "is an existing file", "parent": "is a file, not a folder"}[kind]
     assert want in res.output, res.output
+
+
+def test_help_keeps_the_section_names_and_parse_errors_are_short():
+    """Issue 16: Rich markup swallowed "[design]", "[fem]", "[sph]" in the help, and an option-parse error was a
+    six-line box. The help is plain text now and the error three short lines, exit 2."""
+    res = CliRunner().invoke(app, ["design", "--help"])
+    assert res.exit_code == 0 and "[design] section is optional" in res.output
+    res = CliRunner().invoke(app, ["fem", "--help"])
+    assert "(default: [fem] or 6)" in " ".join(res.output.split())
+    res = CliRunner().invoke(app, ["fem", "examples/validation.toml", "--cells", "abc"])
+    assert res.exit_code == 2 and len(res.output.strip().splitlines()) <= 4 and "'--cells'" in res.output

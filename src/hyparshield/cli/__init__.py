@@ -2,7 +2,9 @@
 
 Each command lives in a module of this package that defines
 ``register(app, plot_app)``; :data:`COMMAND_MODULES` lists them. Bad input
-exits with code 2 and a one-line message (see :func:`._common.guard`).
+exits with code 2 and a one-line message (see :func:`._common.guard`). The help is
+plain text (``rich_markup_mode=None``): Rich's markup would swallow the
+``[sph]``, ``[fem]`` and ``[design]`` section names the help refers to.
 """
 
 from __future__ import annotations
@@ -11,9 +13,10 @@ import importlib
 
 import typer
 
-app = typer.Typer(add_completion=False, no_args_is_help=True,
+app = typer.Typer(add_completion=False, no_args_is_help=True, rich_markup_mode=None,
                   help="hyparshield: deployable hypar umbrellas as coastal armour (SI units inside).")
-plot_app = typer.Typer(no_args_is_help=True, help="Figures (PNG/PDF/SVG by the file's extension).")
+plot_app = typer.Typer(no_args_is_help=True, rich_markup_mode=None,
+                       help="Figures (PNG/PDF/SVG by the file's extension).")
 app.add_typer(plot_app, name="plot")
 
 #: modules that add commands; each defines register(app, plot_app)

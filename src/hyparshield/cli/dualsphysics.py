@@ -9,7 +9,7 @@ import typer
 
 from ._common import check_out_file, check_out_folder, guard, kn, print_json
 
-dsph_app = typer.Typer(no_args_is_help=True,
+dsph_app = typer.Typer(no_args_is_help=True, rich_markup_mode=None,
                        help="DualSPHysics interop: write a GenCase case, read ComputeForces CSVs into cell forces.")
 
 
