@@ -9,6 +9,14 @@ from collections.abc import Iterator
 from pathlib import Path
 
 
+def check_out_folder(out: str | Path, option: str = "--out") -> Path:
+    """Raise ``ValueError`` (before any computation) when the output folder ``out`` is an existing file."""
+    out = Path(out)
+    if out.exists() and not out.is_dir():
+        raise ValueError(f"{option} {str(out)!r} is an existing file: give a folder for the outputs")
+    return out
+
+
 @contextlib.contextmanager
 def atomic_path(path: str | Path) -> Iterator[Path]:
     """Yield a temporary path next to ``path``; on success it replaces ``path``.

@@ -13,7 +13,7 @@ from pathlib import Path
 from typing import Any
 
 from . import __version__
-from ._io import write_text_atomic
+from ._io import check_out_folder, write_text_atomic
 from .analytic import reactions as closed_form_reactions
 from .config import Case
 from .exact import exact_cell_forces, exact_reactions
@@ -43,12 +43,6 @@ def _design_stage(case: Case, out: Path, quiet: bool) -> dict[str, Any]:
             "checks": hyd["checks"], "report": str(paths["report"])}
 
 
-def check_out_dir(out: Path, option: str) -> None:
-    """Raise ``ValueError`` when ``out`` (an output folder) exists and is not a folder."""
-    if out.exists() and not out.is_dir():
-        raise ValueError(f"{option} {str(out)!r} is an existing file: give a folder for the outputs")
-
-
 def run_case(case: Case, out: str | Path, quiet: bool = False, cells: int = 6, design: bool = True) -> dict[str, Any]:
     """Run the chain on ``case`` and write its outputs to ``out``; returns the summary.
 
@@ -61,7 +55,7 @@ def run_case(case: Case, out: str | Path, quiet: bool = False, cells: int = 6, d
 
     console = Console(stderr=True, quiet=quiet)
     out = Path(out)
-    check_out_dir(out, "--out")
+    check_out_folder(out)
     if design and case.panel.tpv > 0.0 and case.panel.tpe > 0.0:
         from .design import check_design
 

@@ -13,6 +13,8 @@ from typing import Any
 import numpy as np
 import typer
 
+from .._io import check_out_folder  # noqa: F401 (re-exported: the CLI commands take their output checks from here)
+
 
 def _default(o: Any) -> Any:
     if isinstance(o, np.ndarray):
@@ -50,13 +52,6 @@ def guard() -> Iterator[None]:
 
 #: the figure formats the plot commands write
 FIGURE_SUFFIXES = (".png", ".pdf", ".svg")
-
-
-def check_out_folder(out: Path, option: str = "--out") -> Path:
-    """Raise ``ValueError`` (before any computation) when the output folder ``out`` is an existing file."""
-    if out.exists() and not out.is_dir():
-        raise ValueError(f"{option} {str(out)!r} is an existing file: give a folder for the outputs")
-    return out
 
 
 def check_out_file(out: Path, option: str = "--out", suffixes: tuple[str, ...] | None = None) -> Path:

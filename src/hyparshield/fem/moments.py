@@ -104,6 +104,29 @@ def strip_average(values: np.ndarray, edges: np.ndarray, excluded: np.ndarray, w
     return np.where(excluded, np.nan, mean)
 
 
+def stack_frames(mid: np.ndarray, shield: np.ndarray, soffit: np.ndarray
+                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """The local frame at the centre of every stack (brick) or element (shell) of a grid of node lines.
+
+    ``mid``, ``shield``, ``soffit``: (ni, nj, 3) m, the mid-surface, shield and soffit
+    points on the node lines. Returns û along λ1, v̂ = n̂ × û (up the panel), n̂ the
+    mid-surface normal toward the shield, ts the true thickness along n̂ (m), each
+    (ni − 1, nj − 1[, 3]), and the sign (±1) that turns du × dv into n̂.
+    """
+    du = 0.5 * (np.diff(mid, axis=0)[:, 1:] + np.diff(mid, axis=0)[:, :-1])
+    dv = 0.5 * (np.diff(mid, axis=1)[1:] + np.diff(mid, axis=1)[:-1])
+    quad = lambda a: 0.25 * (a[1:, 1:] + a[1:, :-1] + a[:-1, 1:] + a[:-1, :-1])  # noqa: E731
+    d = quad(shield) - quad(soffit)  # soffit → shield at the centres
+    raw = np.cross(du, dv)
+    sign = np.sign(np.einsum("ijx,ijx->ij", raw, d))
+    n = _unit(raw) * sign[..., None]
+    ts = np.einsum("ijx,ijx->ij", n, d)
+    u = _unit(du)
+    v = np.cross(n, u)
+    v = v * np.sign(np.einsum("ijx,ijx->ij", v, dv))[..., None]
+    return u, v, n, ts, sign
+
+
 def moment_field(mesh: BrickMesh, stress: np.ndarray, width: float = 1.0,
                  excluded: np.ndarray | None = None) -> MomentField:
     """Mu, Mv (N·m/m) from brick stresses (E, 6) [σxx, σyy, σzz, σxy, σyz, σxz] in Pa (P12, P13).
@@ -117,16 +140,7 @@ def moment_field(mesh: BrickMesh, stress: np.ndarray, width: float = 1.0,
                          "thickness (the paper uses 10)")
     G = mesh.grid(mesh.nodes)  # (ni, nj, nk, 3)
     mid = 0.5 * (G[:, :, 0] + G[:, :, -1])  # mid-surface nodes (ni, nj, 3): P25 is linear in λ3
-    du = 0.5 * (np.diff(mid, axis=0)[:, 1:] + np.diff(mid, axis=0)[:, :-1])  # (2n, 4n, 3)
-    dv = 0.5 * (np.diff(mid, axis=1)[1:] + np.diff(mid, axis=1)[:-1])
-    quad = lambda a: 0.25 * (a[1:, 1:] + a[1:, :-1] + a[:-1, 1:] + a[:-1, :-1])  # noqa: E731
-    d = quad(G[:, :, 0]) - quad(G[:, :, -1])  # soffit → shield at stack centres
-    n = _unit(np.cross(du, dv))
-    n = n * np.sign(np.einsum("ijx,ijx->ij", n, d))[..., None]
-    ts = np.einsum("ijx,ijx->ij", n, d)
-    u = _unit(du)
-    v = np.cross(n, u)
-    v = v * np.sign(np.einsum("ijx,ijx->ij", v, dv))[..., None]
+    u, v, n, ts, _ = stack_frames(mid, G[:, :, 0], G[:, :, -1])
     s = mesh.brick_grid(stress)  # (2n, 4n, L, 6)
     T = np.empty((*s.shape[:3], 3, 3))
     T[..., 0, 0], T[..., 1, 1], T[..., 2, 2] = s[..., 0], s[..., 1], s[..., 2]

@@ -17,8 +17,42 @@ _LABELS = {"base_x": "Base-X", "base_z": "Base-Z", "vertex_z": "Vertex-Z", "vert
            "half_y": "Half-Panel-Y"}
 
 
+class ResultProperties:
+    """What the brick and the shell results derive alike from their fields (N, N·m/m)."""
+
+    base_x: float
+    base_z: float
+    vertex_z: float
+    half_y: float
+    moments: MomentField | None
+
+    @property
+    def vertical_sum(self) -> float:
+        """base_z + vertex_z (N): equals minus the applied vertical load."""
+        return self.base_z + self.vertex_z
+
+    @property
+    def uplift(self) -> bool:
+        """True where the base must be held down (Base-Z < 0)."""
+        return self.base_z < 0.0
+
+    @property
+    def max_mu(self) -> float:
+        """Largest 1 m-averaged |Mu| outside the excluded zones (N·m/m); NaN without a moment field."""
+        return self.moments.max_mu if self.moments is not None else float("nan")
+
+    @property
+    def max_mv(self) -> float:
+        """Largest 1 m-averaged |Mv| outside the excluded zones (N·m/m); NaN without a moment field."""
+        return self.moments.max_mv if self.moments is not None else float("nan")
+
+    def reactions(self) -> dict[str, float]:
+        """Base-X, Base-Z, Vertex-Z, Half-Y (N), keyed as :class:`hyparshield.reactions.ForceSet`."""
+        return {"base_x": self.base_x, "base_z": self.base_z, "vertex_z": self.vertex_z, "half_y": self.half_y}
+
+
 @dataclass(frozen=True)
-class FemResult:
+class FemResult(ResultProperties):
     """Reactions, displacements, moments and demands of the brick model (SI units).
 
     Reactions are those of the full panel (twice the half model), forces the
@@ -63,30 +97,6 @@ class FemResult:
     stress: np.ndarray
     loads_model: str | None = None
     system: str = "BandSPD/Plain"  # OpenSees system/numberer
-
-    @property
-    def vertical_sum(self) -> float:
-        """base_z + vertex_z (N): equals minus the applied vertical load."""
-        return self.base_z + self.vertex_z
-
-    @property
-    def uplift(self) -> bool:
-        """True where the base must be held down (Base-Z < 0)."""
-        return self.base_z < 0.0
-
-    @property
-    def max_mu(self) -> float:
-        """Largest 1 m-averaged |Mu| (N·m/m); NaN with one layer."""
-        return self.moments.max_mu if self.moments is not None else float("nan")
-
-    @property
-    def max_mv(self) -> float:
-        """Largest 1 m-averaged |Mv| (N·m/m); NaN with one layer."""
-        return self.moments.max_mv if self.moments is not None else float("nan")
-
-    def reactions(self) -> dict[str, float]:
-        """Base-X, Base-Z, Vertex-Z, Half-Y (N), keyed as :class:`hyparshield.reactions.ForceSet`."""
-        return {"base_x": self.base_x, "base_z": self.base_z, "vertex_z": self.vertex_z, "half_y": self.half_y}
 
     def to_dict(self) -> dict[str, Any]:
         """The scalar fields in SI units (N, m, m³, N·m/m, s)."""

@@ -44,33 +44,44 @@ def check_inputs(panel: Panel, loads: CellForces | None, material: Any, cells: i
                  numberer: str = "Plain", vertex: str = "point", head_size: float | None = None,
                  zones: SupportZones | None = None) -> tuple[int, int]:
     """Validate everything ``run_fem`` takes; returns (cells, layers) as ints. Raises ValueError/TypeError."""
-    if not isinstance(panel, Panel):
-        raise TypeError(f"panel must be a hyparshield.geometry.Panel, got {type(panel).__name__}")
-    cells = check_int("cells", cells, lo=1, hi=100)
     layers = check_int("layers", layers, lo=1, hi=100)
     check_base(base, layers)
-    check_vertex(vertex)
-    if zones is not None and not isinstance(zones, SupportZones):
-        raise TypeError(f"zones must be a SupportZones or None, got {type(zones).__name__}")
     if system not in SYSTEMS:
         raise ValueError(f"system = {system!r}: allowed values are {', '.join(SYSTEMS)}")
     if numberer not in NUMBERERS:
         raise ValueError(f"numberer = {numberer!r}: allowed values are {', '.join(NUMBERERS)}")
+    cells = check_model_inputs(panel, loads, material, cells, vertex, column, rho_g, zones, head_size, "brick")
+    return cells, layers
+
+
+def check_model_inputs(panel: Panel, loads: CellForces | None, material: Any, cells: int, vertex: str,
+                       column: ColumnSpring | None, rho_g: float | None, zones: SupportZones | None,
+                       head_size: float | None, model: str) -> int:
+    """The checks the brick and the shell ``model`` share: the panel (thick enough to mesh), the vertex model
+    and its column head (m), the material, the column, ρs g (N/m³), the zones and the loads. Returns cells."""
+    if not isinstance(panel, Panel):
+        raise TypeError(f"panel must be a hyparshield.geometry.Panel, got {type(panel).__name__}")
+    cells = check_int("cells", cells, lo=1, hi=100)
+    check_vertex(vertex)
+    if zones is not None and not isinstance(zones, SupportZones):
+        raise TypeError(f"zones must be a SupportZones or None, got {type(zones).__name__}")
     check_material(material)
     if column is not None and not isinstance(column, ColumnSpring):
         raise TypeError(f"column must be a ColumnSpring or None, got {type(column).__name__}")
     if rho_g is not None:
         check_range("rho_g", float(rho_g), lo=0.0, unit="N/m³")
+    if head_size is not None:
+        check_range("head_size", float(head_size), lo=0.0, lo_inclusive=False, unit="m")
     if panel.tpv <= 0.0 or panel.tpe <= 0.0:
-        raise ValueError(f"panel thickness tpv = {panel.tpv:g} m, tpe = {panel.tpe:g} m: the brick model "
+        raise ValueError(f"panel thickness tpv = {panel.tpv:g} m, tpe = {panel.tpe:g} m: the {model} model "
                          "needs both > 0")
     if vertex == "head":
-        footprint_bounds(panel, _head_size(head_size, column))
+        footprint_bounds(panel, head_size_of(head_size, column))
     check_loads(loads, panel, cells)
-    return cells, layers
+    return cells
 
 
-def _head_size(head_size: float | None, column: ColumnSpring | None) -> float:
+def head_size_of(head_size: float | None, column: ColumnSpring | None) -> float:
     """The column head's side (m): given, else the column's width, else 0.5 m (METHOD §5)."""
     if head_size is not None:
         return float(head_size)
@@ -112,7 +123,7 @@ def run_fem(panel: Panel, loads: CellForces | None, material: Any, cells: int = 
     E, nu, rho = check_material(material)
     unit_weight = rho * 9.81 if rho_g is None else float(rho_g)
     x0 = loads.x0 if loads is not None else (0.0, 0.0, 0.0)
-    head = _head_size(head_size, column) if vertex == "head" else None
+    head = head_size_of(head_size, column) if vertex == "head" else None
     mesh = build_mesh(panel, cells, layers, x0, head=head)
     if zones is not None and layers > 1:
         check_resolution(mesh, zones)

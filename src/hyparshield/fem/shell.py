@@ -61,13 +61,12 @@ import numpy as np
 from .._validate import check_int, check_range
 from ..cells import CellForces
 from ..geometry import Panel, panel_points
-from .loads import check_loads
 from .mesh import MONITOR_POINTS, BrickMesh, build_mesh, footprint_bounds, mesh_lines
-from .moments import MomentField, _unit, averaged_field
-from .result import result_dict, result_lines, support_label
-from .run import check_material
+from .moments import MomentField, averaged_field, stack_frames
+from .result import ResultProperties, result_dict, result_lines, support_label
+from .run import check_material, check_model_inputs, head_size_of
 from .shell_adapter import ELEMENT, SHELL_NUMBERERS, SHELL_SYSTEMS, ShellModel, solve_shell
-from .supports import BASE_MODELS, HEAD_STIFFNESS, VERTEX_MODELS, ColumnSpring
+from .supports import HEAD_STIFFNESS, ColumnSpring, check_base
 from .zones import SupportZones, check_resolution, zone_mask
 
 # ----------------------------------------------------------------------------
@@ -75,56 +74,24 @@ from .zones import SupportZones, check_resolution, zone_mask
 # ----------------------------------------------------------------------------
 
 
-def head_size_of(head_size: float | None, column: ColumnSpring | None) -> float:
-    """The column head's side (m): ``head_size``, else the column's width, else 0.5 m (METHOD §5)."""
-    if head_size is not None:
-        return float(head_size)
-    return float(column.width) if column is not None else 0.5
-
-
 def check_shell_inputs(panel: Panel, loads: CellForces | None, material: Any, cells: int, base: str,
                        vertex: str, column: ColumnSpring | None, head_size: float | None, self_weight: bool,
                        rho_g: float | None, zones: SupportZones | None, system: str = "UmfPack",
                        numberer: str = "RCM") -> int:
     """Validate everything :func:`run_shell` takes; returns ``cells`` as an int. Raises ValueError/TypeError."""
-    if not isinstance(panel, Panel):
-        raise TypeError(f"panel must be a hyparshield.geometry.Panel, got {type(panel).__name__}")
-    cells = check_int("cells", cells, lo=1, hi=100)
-    if base not in BASE_MODELS:
-        raise ValueError(f"base = {base!r}: allowed values are {', '.join(BASE_MODELS)}")
-    if vertex not in VERTEX_MODELS:
-        raise ValueError(f"vertex = {vertex!r}: allowed values are {', '.join(VERTEX_MODELS)}")
+    check_base(base)
     if system not in SHELL_SYSTEMS:
         raise ValueError(f"system = {system!r}: allowed values are {', '.join(SHELL_SYSTEMS)}")
     if numberer not in SHELL_NUMBERERS:
         raise ValueError(f"numberer = {numberer!r}: allowed values are {', '.join(SHELL_NUMBERERS)}")
-    check_material(material)
-    if column is not None and not isinstance(column, ColumnSpring):
-        raise TypeError(f"column must be a ColumnSpring or None, got {type(column).__name__}")
-    if zones is not None and not isinstance(zones, SupportZones):
-        raise TypeError(f"zones must be a SupportZones or None, got {type(zones).__name__}")
     if not isinstance(self_weight, (bool, np.bool_)):
         raise TypeError(f"self_weight must be True or False, got {self_weight!r}")
-    if rho_g is not None:
-        check_range("rho_g", float(rho_g), lo=0.0, unit="N/m³")
-    if head_size is not None:
-        check_range("head_size", float(head_size), lo=0.0, lo_inclusive=False, unit="m")
-    if panel.tpv <= 0.0 or panel.tpe <= 0.0:
-        raise ValueError(f"panel thickness tpv = {panel.tpv:g} m, tpe = {panel.tpe:g} m: the shell model "
-                         "needs both > 0")
-    if vertex == "head":
-        footprint_bounds(panel, head_size_of(head_size, column))
-    check_loads(loads, panel, cells)
-    return cells
+    return check_model_inputs(panel, loads, material, cells, vertex, column, rho_g, zones, head_size, "shell")
 
 
 # ----------------------------------------------------------------------------
 # geometry of the mid-surface
 # ----------------------------------------------------------------------------
-
-
-def _quad_mean(a: np.ndarray) -> np.ndarray:
-    return 0.25 * (a[1:, 1:] + a[1:, :-1] + a[:-1, 1:] + a[:-1, :-1])
 
 
 @dataclass(frozen=True)
@@ -176,15 +143,7 @@ def shell_geometry(panel: Panel, cells: int, head: float | None = None, x0: Any 
     l1, s2 = mesh_lines(panel, cells, head)
     S1, S2 = np.meshgrid(l1, s2, indexing="ij")  # (ni, nj)
     mid, shield, soffit = (panel_points(panel, S1, S2, lam3, x0) for lam3 in (0.5, 0.0, 1.0))
-    du = 0.5 * (np.diff(mid, axis=0)[:, 1:] + np.diff(mid, axis=0)[:, :-1])
-    dv = 0.5 * (np.diff(mid, axis=1)[1:] + np.diff(mid, axis=1)[:-1])
-    d = _quad_mean(shield) - _quad_mean(soffit)  # soffit → shield at the element centres
-    raw = np.cross(du, dv)
-    sign = np.sign(np.einsum("ijx,ijx->ij", raw, d))
-    n = _unit(raw) * sign[..., None]
-    ts = np.einsum("ijx,ijx->ij", n, d)
-    u = _unit(du)
-    v = np.cross(n, u)
+    u, v, n, ts, sign = stack_frames(mid, shield, soffit)
     ni, nj = len(l1), len(s2)
     i, j = (a.ravel() for a in np.meshgrid(np.arange(ni - 1), np.arange(nj - 1), indexing="ij"))
     a, b, c, e = j * ni + i, j * ni + i + 1, (j + 1) * ni + i + 1, (j + 1) * ni + i
@@ -364,7 +323,7 @@ def square_plate(a: float, h: float, n: int, q: float, E: float, nu: float) -> t
 
 
 @dataclass(frozen=True)
-class ShellResult:
+class ShellResult(ResultProperties):
     """Reactions, displacements, moments and column demands of the shell model (SI units).
 
     Reactions are those of the full panel (twice the half model): forces the
@@ -409,30 +368,6 @@ class ShellResult:
     system: str = "UmfPack/RCM"
     model: str = "shell"
     element: str = ELEMENT
-
-    @property
-    def vertical_sum(self) -> float:
-        """base_z + vertex_z (N): equals minus the applied vertical load."""
-        return self.base_z + self.vertex_z
-
-    @property
-    def uplift(self) -> bool:
-        """True where the base must be held down (Base-Z < 0)."""
-        return self.base_z < 0.0
-
-    @property
-    def max_mu(self) -> float:
-        """Largest 1 m-averaged |Mu| outside the excluded zones (N·m/m)."""
-        return self.moments.max_mu
-
-    @property
-    def max_mv(self) -> float:
-        """Largest 1 m-averaged |Mv| outside the excluded zones (N·m/m)."""
-        return self.moments.max_mv
-
-    def reactions(self) -> dict[str, float]:
-        """Base-X, Base-Z, Vertex-Z, Half-Y (N), keyed as :class:`hyparshield.reactions.ForceSet`."""
-        return {"base_x": self.base_x, "base_z": self.base_z, "vertex_z": self.vertex_z, "half_y": self.half_y}
 
     def to_dict(self) -> dict[str, Any]:
         """The scalar fields in SI units (N, m, m³, N·m/m, s)."""

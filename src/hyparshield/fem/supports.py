@@ -121,11 +121,12 @@ class Supports:
     spring_k: float  # N/m of the x spring at the vertex (0: none)
 
 
-def check_base(base: str, layers: int) -> None:
-    """Raise ``ValueError`` for an unknown base model, or "hinge" with an odd layer count."""
+def check_base(base: str, layers: int | None = None) -> None:
+    """Raise ``ValueError`` for an unknown base model, or "hinge" with an odd brick layer count (``layers``;
+    None for a model without layers, the shell)."""
     if base not in BASES:
         raise ValueError(f"base = {base!r}: allowed values are {', '.join(BASES)}")
-    if base == "hinge" and layers % 2:
+    if base == "hinge" and layers is not None and layers % 2:
         raise ValueError(f"base = 'hinge' needs an even number of brick layers (the hinge is the mid-thickness "
                          f"node line); layers = {layers}")
 
