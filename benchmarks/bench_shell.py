@@ -7,7 +7,9 @@ model (base hinge, vertex column head, the column as a spring, support zones 0.3
 the 10-layer SSPbrick model and by the ASDShellQ4 shell model on the same node lines. Prints the
 reactions, column demands and peak 1 m-averaged moments of both with their difference, the element-wise
 difference of the Mu and Mv fields outside the support zones, the runtimes (the shell is the peer), and
-draws both fields side by side.
+draws both fields side by side. ``--rise`` compares the peak Mv of the two models on panels of several rises
+(the gap comes with the twist), and with a brick mesh whose through-thickness lines follow the mid-surface
+normal instead of P25's (is it the bricks' skew?).
 """
 
 from __future__ import annotations
@@ -79,11 +81,59 @@ def figure(b, s, path: Path) -> None:
     plt.close(fig)
 
 
+def normal_line_brick(p: Panel, loads, n: int) -> float:
+    """Peak Mv (N·m/m) of a 10-layer brick mesh whose nodes lie on the mid-surface normals (same normal thickness)."""
+    from dataclasses import replace
+
+    from hyparshield.fem import BrickModel, build_mesh, moment_field, nodal_cell_loads, self_weight, solve, supports
+    from hyparshield.fem.mesh import footprint_bounds
+    from hyparshield.fem.supports import HEAD_STIFFNESS, head_bricks
+    from hyparshield.fem.zones import zone_mask
+
+    mesh = build_mesh(p, n, 10, loads.x0, head=0.5)
+    G = mesh.grid(mesh.nodes)
+    mid = 0.5 * (G[:, :, 0] + G[:, :, -1])
+    d1, d2 = np.gradient(mid, axis=0), np.gradient(mid, axis=1)
+    nrm = np.cross(d1, d2)
+    nrm /= np.linalg.norm(nrm, axis=-1, keepdims=True)
+    th = G[:, :, 0] - G[:, :, -1]
+    nrm *= np.sign(np.einsum("ijx,ijx->ij", nrm, th))[..., None]
+    t = np.einsum("ijx,ijx->ij", nrm, th)
+    lam3 = np.arange(mesh.nk) / mesh.layers
+    new = mid[:, :, None] + (0.5 - lam3)[None, None, :, None] * t[:, :, None, None] * nrm[:, :, None]
+    mesh = replace(mesh, nodes=new.transpose(1, 0, 2, 3).reshape(-1, 3))
+    f = nodal_cell_loads(mesh, loads)
+    f[:, 2] -= self_weight(mesh, p, MAT.rho * 9.81).nodal_weight
+    k = ColumnSpring.default(MAT.E).stiffness(p.h)
+    sup = supports(mesh, "hinge", k)
+    E = np.where(head_bricks(mesh, footprint_bounds(p, 0.5)), HEAD_STIFFNESS * MAT.E, MAT.E)
+    sol = solve(BrickModel(mesh.nodes, mesh.bricks, sup.fixity, f, MAT.E, MAT.nu, MAT.rho, ((sup.vertex, 0, k),), E))
+    return moment_field(mesh, sol.stress, excluded=zone_mask(mesh, ZONES)).max_mv
+
+
+def rise_study(n: int = 8) -> None:
+    print(f"\n**Peak Mv against the rise** ({n} cells, 10 layers; brick divided by the layer sum's 0.99)\n")
+    print("| r (m) | brick | brick, normal through-thickness lines | shell | shell / brick |\n|---|---|---|---|---|")
+    for r in (0.0, 0.5, 1.92):
+        p = Panel(b1=4.0, b2=4.0, c=4.0, r=r, h=3.0, tpv=0.116, tpe=0.116)
+        loads = exact_cell_forces(p, 0.75 * p.h_star, n)
+        common = {"cells": n, "base": "hinge", "vertex": "head", "column": ColumnSpring.default(MAT.E),
+                  "rho_g": MAT.rho * 9.81, "zones": ZONES}
+        b = run_fem(p, loads, MAT, layers=10, **common).max_mv / 0.99
+        s = run_shell(p, loads, MAT, **common).max_mv
+        nb = normal_line_brick(p, loads, n) / 0.99 if r > 0 else float("nan")
+        print(f"| {r:g} | {b / 1e3:.3f} | {nb / 1e3:.3f} | {s / 1e3:.3f} | {s / b:.3f} |", flush=True)
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--cells", default="6,8")
     ap.add_argument("--figure", default="docs/brick_vs_shell.png")
+    ap.add_argument("--rise", action="store_true", help="only the peak Mv against the rise")
     a = ap.parse_args()
+    if a.rise:
+        rise_study()
+        return
     print(f"machine: {cpu_name()}; {time.strftime('%Y-%m-%d')}")
     print("\n| cells | quantity | brick | shell | shell − brick |\n|---|---|---|---|---|")
     first = None
