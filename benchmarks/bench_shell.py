@@ -1,15 +1,16 @@
 """Brick against shell (issue 14): the independent check of the design's reactions and moments.
 
-Run:  .venv/bin/python benchmarks/bench_shell.py [--cells 6,8] [--figure docs/brick_vs_shell.png]
+Run:  .venv/bin/python benchmarks/bench_shell.py [--cells 6,8] [--figure docs/brick_vs_shell.png] [--rise | --bases]
 
 The proof of concept (METHOD §5: 116 mm, hw = 0.75 h*, exact hydrostatic cell loads) under the design's
-model (base hinge, vertex column head, the column as a spring, support zones 0.3 m / 1.0 m), solved by
+model (base plate, vertex column head, the column as a spring, support zones 0.3 m / 1.0 m), solved by
 the 10-layer SSPbrick model and by the ASDShellQ4 shell model on the same node lines. Prints the
 reactions, column demands and peak 1 m-averaged moments of both with their difference, the element-wise
 difference of the Mu and Mv fields outside the support zones, the runtimes (the shell is the peer), and
-draws both fields side by side. ``--rise`` compares the peak Mv of the two models on panels of several rises
-(the gap comes with the twist), and with a brick mesh whose through-thickness lines follow the mid-surface
-normal instead of P25's (is it the bricks' skew?).
+draws both fields side by side. ``--bases`` compares the peak moments of the two models under each base
+model (the line hinge is where they part); ``--rise`` compares the peak Mv on panels of several rises, with
+the line hinge, with a line-hinge brick mesh whose through-thickness lines follow the mid-surface normal
+instead of P25's, and with the hinge plate.
 """
 
 from __future__ import annotations
@@ -33,12 +34,25 @@ ZONES = SupportZones(base=0.3, vertex=1.0)
 PANEL = Panel(b1=4.0, b2=4.0, c=4.0, r=1.92, h=3.0, tpv=0.116, tpe=0.116)
 
 
-def pair(n: int):
+def pair(n: int, base: str = "plate", layers: int = 10):
     hw = 0.75 * PANEL.h_star
     loads = exact_cell_forces(PANEL, hw, n)
-    common = {"cells": n, "base": "hinge", "vertex": "head", "column": ColumnSpring.default(MAT.E),
+    common = {"cells": n, "base": base, "vertex": "head", "column": ColumnSpring.default(MAT.E),
               "rho_g": MAT.rho * 9.81, "zones": ZONES}
-    return run_fem(PANEL, loads, MAT, layers=10, **common), run_shell(PANEL, loads, MAT, **common)
+    return run_fem(PANEL, loads, MAT, layers=layers, **common), run_shell(PANEL, loads, MAT, **common)
+
+
+def base_study(n: int = 8, layers: int = 10) -> None:
+    """Peak moments of brick and shell under each base model: where the two part."""
+    print(f"\n**Brick against shell under each base model** ({n} cells, {layers} layers, column head and spring; "
+          "brick moments divided by the layer sum's 1 − 1/L²; kN·m/m)\n")
+    print("| base | brick Mv | shell Mv | shell / brick | brick Mu | shell Mu | shell / brick |\n"
+          "|---|---|---|---|---|---|---|")
+    f = 1.0 - 1.0 / layers**2
+    for base in ("plate", "hinge", "all", "pin"):
+        b, s = pair(n, base, layers)
+        print(f"| {base} | {b.max_mv / f / 1e3:.3f} | {s.max_mv / 1e3:.3f} | {s.max_mv / (b.max_mv / f):.3f} | "
+              f"{b.max_mu / f / 1e3:.3f} | {s.max_mu / 1e3:.3f} | {s.max_mu / (b.max_mu / f):.3f} |", flush=True)
 
 
 def field_stats(b, s) -> dict[str, float]:
@@ -74,7 +88,7 @@ def figure(b, s, path: Path) -> None:
         plot_moments(s, comp, ax=axes[row, 1], limit=lim)
         axes[row, 0].set_title(f"brick (SSPbrick, 10 layers): {axes[row, 0].get_title()}", fontsize="small")
         axes[row, 1].set_title(f"shell (ASDShellQ4): {axes[row, 1].get_title()}", fontsize="small")
-    fig.suptitle(f"Proof of concept, {b.cells} × {b.cells} cells per quadrant, base hinge, column head: brick and "
+    fig.suptitle(f"Proof of concept, {b.cells} × {b.cells} cells per quadrant, base plate, column head: brick and "
                  "shell moments (kN·m/m, one colour scale per row)")
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=110)
@@ -113,16 +127,19 @@ def normal_line_brick(p: Panel, loads, n: int) -> float:
 
 def rise_study(n: int = 8) -> None:
     print(f"\n**Peak Mv against the rise** ({n} cells, 10 layers; brick divided by the layer sum's 0.99)\n")
-    print("| r (m) | brick | brick, normal through-thickness lines | shell | shell / brick |\n|---|---|---|---|---|")
+    print("| r (m) | brick, hinge | brick, hinge, normal through-thickness lines | brick, plate | shell "
+          "| shell / brick hinge | shell / brick plate |\n|---|---|---|---|---|---|---|")
     for r in (0.0, 0.5, 1.92):
         p = Panel(b1=4.0, b2=4.0, c=4.0, r=r, h=3.0, tpv=0.116, tpe=0.116)
         loads = exact_cell_forces(p, 0.75 * p.h_star, n)
-        common = {"cells": n, "base": "hinge", "vertex": "head", "column": ColumnSpring.default(MAT.E),
-                  "rho_g": MAT.rho * 9.81, "zones": ZONES}
-        b = run_fem(p, loads, MAT, layers=10, **common).max_mv / 0.99
-        s = run_shell(p, loads, MAT, **common).max_mv
+        common = {"cells": n, "vertex": "head", "column": ColumnSpring.default(MAT.E), "rho_g": MAT.rho * 9.81,
+                  "zones": ZONES}
+        b = run_fem(p, loads, MAT, layers=10, base="hinge", **common).max_mv / 0.99
+        bp = run_fem(p, loads, MAT, layers=10, base="plate", **common).max_mv / 0.99
+        s = run_shell(p, loads, MAT, base="plate", **common).max_mv
         nb = normal_line_brick(p, loads, n) / 0.99 if r > 0 else float("nan")
-        print(f"| {r:g} | {b / 1e3:.3f} | {nb / 1e3:.3f} | {s / 1e3:.3f} | {s / b:.3f} |", flush=True)
+        print(f"| {r:g} | {b / 1e3:.3f} | {nb / 1e3:.3f} | {bp / 1e3:.3f} | {s / 1e3:.3f} | {s / b:.3f} | "
+              f"{s / bp:.3f} |", flush=True)
 
 
 def main() -> None:
@@ -130,9 +147,13 @@ def main() -> None:
     ap.add_argument("--cells", default="6,8")
     ap.add_argument("--figure", default="docs/brick_vs_shell.png")
     ap.add_argument("--rise", action="store_true", help="only the peak Mv against the rise")
+    ap.add_argument("--bases", action="store_true", help="only brick against shell under each base model")
     a = ap.parse_args()
     if a.rise:
         rise_study()
+        return
+    if a.bases:
+        base_study()
         return
     print(f"machine: {cpu_name()}; {time.strftime('%Y-%m-%d')}")
     print("\n| cells | quantity | brick | shell | shell − brick |\n|---|---|---|---|---|")

@@ -4,21 +4,24 @@ Run:  .venv/bin/python benchmarks/bench_supports.py [--cells 4,6,8,10] [--layers
 
 1. For the validation case (METHOD §2.5, 89 mm, hw = 7.4 m) and the proof of concept (§5, 116 mm,
    hw = 0.75 h*), exact hydrostatic cell loads, 6 cells per quadrant, 10 layers, every support model
-   (base hinge | pin | all × vertex head | point):
+   (base plate | hinge | pin | all × vertex head | point):
    (a) with the vertex on a roller (no column: the closed form's support): Base-X, Base-Z, Vertex-Z
        against the closed form;
    (b) with the column as a vertex spring (the design's model): Vc, Nc, Mc and the peak 1 m-averaged
        |Mu|, |Mv| outside the support zones (0.3 m along the base, a 1.0 m square at the vertex).
 2. Mesh convergence of Nc, Vc, Mc and the design moment at 4, 6, 8, 10 cells per quadrant, 10 layers,
-   proof of concept, for the default supports (hinge + head) and for the others; the change between
+   proof of concept, for the default supports (plate + head) and for the others; the change between
    the two finest meshes.
 3. The column head's stiffness factor: Vc, the vertex displacement and P5 at 100, 1000, 10000.
+4. The base through the thickness: the peak Mv of the "plate" and "hinge" bases at 2 … 16 layers (8 cells),
+   and the hinge plate's stiffness factor at 100, 1000, 10000.
 Prints markdown tables for benchmarks/RESULTS.md.
 """
 
 from __future__ import annotations
 
 import argparse
+import sys
 import time
 
 import numpy as np
@@ -34,8 +37,8 @@ from hyparshield.geometry import Panel
 
 MAT = Material(rho=2400.0, E=30e9, nu=0.15)
 ZONES = SupportZones(base=0.3, vertex=1.0)
-MODELS = [("hinge", "head"), ("hinge", "point"), ("pin", "head"), ("pin", "point"), ("all", "head"),
-          ("all", "point")]
+MODELS = [("plate", "head"), ("plate", "point"), ("hinge", "head"), ("hinge", "point"), ("pin", "head"),
+          ("pin", "point"), ("all", "head"), ("all", "point")]
 
 
 def cases() -> list[tuple[str, Panel, float]]:
@@ -96,17 +99,39 @@ def convergence(cells: list[int], layers: int, models: list[tuple[str, str]]) ->
 
 def head_stiffness(layers: int) -> None:
     _, p, hw = cases()[1]
-    print("\n**Column-head stiffness factor** (proof of concept, 6 cells, hinge + head, column spring)\n")
+    print("\n**Column-head stiffness factor** (proof of concept, 6 cells, plate + head, column spring)\n")
     print("| factor | Vc (kN) | vertex ux (mm) | P5 (mm) |\n|---|---|---|---|")
     saved = fem_run.HEAD_STIFFNESS
     try:
         for k in (100.0, 1000.0, 10000.0):
             fem_run.HEAD_STIFFNESS = k
-            r = _run(p, hw, 6, layers, "hinge", "head", column=True)
+            r = _run(p, hw, 6, layers, "plate", "head", column=True)
             ux = r.displacement[r.mesh.vertex_node(), 0]
             print(f"| {k:g} | {abs(r.vc) / 1e3:.3f} | {ux * 1e3:.4f} | {np.linalg.norm(r.monitor['P5']) * 1e3:.4f} |")
     finally:
         fem_run.HEAD_STIFFNESS = saved
+
+
+def through_thickness(cells: int = 8) -> None:
+    _, p, hw = cases()[1]
+    print(f"\n**The base through the thickness** (proof of concept, {cells} cells, column head and spring; peak "
+          "1 m-averaged Mv divided by the layer sum's 1 − 1/L², kN·m/m)\n")
+    print("| layers | plate | hinge |\n|---|---|---|")
+    for layers in (2, 4, 6, 10, 16):
+        plate, hinge = (_run(p, hw, cells, layers, b, "head", column=True) for b in ("plate", "hinge"))
+        f = 1.0 - 1.0 / layers**2
+        print(f"| {layers} | {plate.max_mv / f / 1e3:.3f} | {hinge.max_mv / f / 1e3:.3f} |", flush=True)
+    supports_module = sys.modules["hyparshield.fem.supports"]  # the package rebinds the name to a function
+    saved = supports_module.PLATE_STIFFNESS
+    print(f"\n**Hinge-plate stiffness factor** (proof of concept, {cells} cells, 10 layers, plate + head)\n")
+    print("| factor | max Mv (kN·m/m) | Base-Z (kN) | Vc (kN) |\n|---|---|---|---|")
+    try:
+        for k in (1.0, 100.0, 1000.0, 10000.0):
+            supports_module.PLATE_STIFFNESS = k
+            r = _run(p, hw, cells, 10, "plate", "head", column=True)
+            print(f"| {k:g} | {r.max_mv / 1e3:.4f} | {r.base_z / 1e3:.3f} | {abs(r.vc) / 1e3:.3f} |", flush=True)
+    finally:
+        supports_module.PLATE_STIFFNESS = saved
 
 
 def main() -> None:
@@ -122,6 +147,8 @@ def main() -> None:
     support_table(layers, models)
     convergence([int(c) for c in a.cells.split(",")], layers, models)
     head_stiffness(layers)
+    if not a.quick:
+        through_thickness()
     print(f"\ntotal {time.perf_counter() - t:.0f} s")
 
 

@@ -131,9 +131,9 @@ def test_cli_design_json_and_report(fast_case, tmp_path):
     d = json.loads(res.stdout)
     assert res.exit_code == (0 if d["passes"] else 1), res.output
     assert d["case"] == "proof_of_concept" and d["verdict"] == ("PASS" if d["passes"] else "FAIL")
-    assert d["support_models"]["default"] == {"base": "hinge", "vertex": "head"}
+    assert d["support_models"]["default"] == {"base": "plate", "vertex": "head"}
     assert {(v["base"], v["vertex"]) for v in d["support_models"]["variants"]} == {
-        ("pin", "head"), ("all", "head"), ("hinge", "point")}
+        ("hinge", "head"), ("pin", "head"), ("all", "head"), ("plate", "point")}
     assert d["hold_down"]["route"] in ("closed form", "FEM") and d["hold_down"]["force"] >= 0
     assert abs(d["shell_check"]["rel_Nc"]) < 0.01 and abs(d["shell_check"]["rel_panel_moment"]) < 0.10
     assert (tmp_path / "o" / "report.html").is_file() and (tmp_path / "o" / "summary.json").is_file()
@@ -177,9 +177,9 @@ def test_design_moment_lies_outside_the_support_zones(full_run):
     ("[design]\ncolum_bars = 8\n", [], "unknown key"),
     ("[design]\nstrip_bar = \"#99\"\n", [], "strip_bar"),
     ("[design]\nwave_height = 2.0\n", [], "wave_period"),
-    ("[design]\nbase = \"fixed\"\n", [], "base = 'fixed': allowed values are hinge, pin, all"),
+    ("[design]\nbase = \"fixed\"\n", [], "base = 'fixed': allowed values are plate, hinge, pin, all"),
     ("[design]\nvertex = \"ring\"\n", [], "vertex = 'ring': allowed values are head, point"),
-    ("[design]\nlayers = 5\n", [], "base = 'hinge' needs an even number of layers"),
+    ("[design]\nlayers = 5\nbase = \"hinge\"\n", [], "base = 'hinge' needs an even number of layers"),
     ("[design]\ncells = 2\n", [], "too coarse for the base support zone"),
     ("[design]\nvertex_zone = 0.2\n", [], "[design] vertex_zone = 0.2 m is out of range"),
 ])

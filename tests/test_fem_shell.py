@@ -284,3 +284,28 @@ def test_moment_plot_takes_a_shell_result(case) -> None:
         ax = plot_moments(r, component)
         assert f"{getattr(r, 'max_' + component) / 1e3:.2f}" in ax.get_title()
         plt.close(ax.figure)
+
+
+def test_peak_moments_agree_with_the_hinge_plate(poc_panel) -> None:
+    """Issue 14: brick (4 layers, moments divided by the layer sum's 1 − 1/L²) against shell, proof of concept at
+    hw = 0.75 h*, 6 cells, column head and spring, zones 0.3 m / 1.0 m.
+
+    With the design's "plate" base the two models' peak 1 m-averaged moments agree: measured shell / brick
+    Mv 0.979, Mu 1.017 (benchmarks/RESULTS.md: 0.987 and 1.011 at 8 cells, 10 layers); tested to 3 %.
+    With the line "hinge" the brick's Mv is 5 % above the shell's (0.950 measured; tested < 0.965): the
+    whole base reaction passes through one node line of a solid, whose local give the shell does not have.
+    """
+    mat = Material(rho=2400.0, E=30e9, nu=0.15)
+    n, layers = 6, 4
+    loads = exact_cell_forces(poc_panel, 0.75 * poc_panel.h_star, n)
+    common = {"cells": n, "vertex": "head", "column": ColumnSpring.default(mat.E), "rho_g": mat.rho * 9.81,
+              "zones": SupportZones(base=0.3, vertex=1.0)}
+    s = run_shell(poc_panel, loads, mat, base="plate", **common)
+    f = 1.0 - 1.0 / layers**2
+    plate = run_fem(poc_panel, loads, mat, layers=layers, base="plate", **common)
+    hinge = run_fem(poc_panel, loads, mat, layers=layers, base="hinge", **common)
+    assert s.max_mv / (plate.max_mv / f) == pytest.approx(1.0, abs=0.03)
+    assert s.max_mu / (plate.max_mu / f) == pytest.approx(1.0, abs=0.03)
+    assert s.max_mv / (hinge.max_mv / f) < 0.965
+    assert s.vertex_z == pytest.approx(plate.vertex_z, rel=0.005)
+    assert s.base_x == pytest.approx(plate.base_x, rel=0.005)

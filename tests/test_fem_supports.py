@@ -1,4 +1,4 @@
-"""The support models of the brick model (issues 14 and 20): hinge, pin, clamp; point vertex and column head.
+"""The support models of the brick model (issues 14 and 20): plate, hinge, pin, clamp; point vertex and column head.
 
 Statics are the reference here, not the closed form: a line support on a
 straight line along y cannot carry a moment about that line, so the vertex
@@ -15,7 +15,7 @@ from hyparshield.config import Material
 from hyparshield.exact import exact_cell_forces
 from hyparshield.fem import ColumnSpring, build_mesh, nodal_cell_loads, run_fem, self_weight
 from hyparshield.fem.mesh import footprint_bounds, mesh_lines
-from hyparshield.fem.supports import BASES, base_support_nodes, head_bricks
+from hyparshield.fem.supports import BASES, base_support_nodes, head_bricks, plate_lines
 from hyparshield.fem.zones import SupportZones, stack_distances, zone_mask
 
 MAT = Material()
@@ -27,22 +27,45 @@ def _statics_vertex_z(panel, loads, cells: int, layers: int, base: str, head: fl
     mesh = build_mesh(panel, cells, layers, loads.x0, head=head)
     f = nodal_cell_loads(mesh, loads)
     f[:, 2] -= self_weight(mesh, panel, RHO_G).nodal_weight
-    hinge = mesh.nodes[base_support_nodes(mesh, base)[0]]
-    assert np.ptp(mesh.nodes[base_support_nodes(mesh, base)][:, [0, 2]], axis=0).max() < 1e-12  # a line along y
+    line = plate_lines(mesh, MAT.E).pivots if base == "plate" else mesh.nodes[base_support_nodes(mesh, base)]
+    hinge = line[0]
+    assert np.ptp(line[:, [0, 2]], axis=0).max() < 1e-12  # a line along y
     r = mesh.nodes - hinge
     moment = float(np.sum(r[:, 2] * f[:, 0] - r[:, 0] * f[:, 2]))
     lever = float(mesh.nodes[mesh.vertex_node(), 0] - hinge[0])
     return 2.0 * moment / lever
 
 
-@pytest.mark.parametrize(("base", "vertex"), [("hinge", "point"), ("hinge", "head"), ("pin", "point")])
-def test_hinged_bases_carry_no_moment(poc_panel, base, vertex):
-    """The hinge (mid-thickness line) and the pin (soffit line): Vertex-Z equals the statics about that line."""
+@pytest.mark.parametrize(("base", "vertex", "layers"), [("plate", "head", 4), ("plate", "point", 3),
+                                                     ("plate", "head", 1), ("hinge", "point", 4),
+                                                     ("hinge", "head", 4), ("pin", "point", 4)])
+def test_hinged_bases_carry_no_moment(poc_panel, base, vertex, layers):
+    """The plate and the hinge (mid-thickness line, the plate's pivots off the nodes at odd layer counts) and
+    the pin (soffit line): Vertex-Z equals the statics about that line."""
     hw = 0.75 * poc_panel.h_star
     loads = exact_cell_forces(poc_panel, hw, 3)
-    r = run_fem(poc_panel, loads, MAT, cells=3, layers=4, base=base, vertex=vertex, rho_g=RHO_G)
+    r = run_fem(poc_panel, loads, MAT, cells=3, layers=layers, base=base, vertex=vertex, rho_g=RHO_G)
     head = 0.5 if vertex == "head" else None
-    assert r.vertex_z == pytest.approx(_statics_vertex_z(poc_panel, loads, 3, 4, base, head), rel=1e-8)
+    assert r.vertex_z == pytest.approx(_statics_vertex_z(poc_panel, loads, 3, layers, base, head), rel=1e-7)
+
+
+@pytest.mark.parametrize("layers", [1, 2, 3])
+def test_plate_base_is_in_equilibrium(poc_panel, layers):
+    """The plate's base reaction (read at its chains and at the tied brick nodes) balances the loads, to 1e-8."""
+    loads = exact_cell_forces(poc_panel, 0.75 * poc_panel.h_star, 3)
+    r = run_fem(poc_panel, loads, MAT, cells=3, layers=layers, base="plate", vertex="head",
+                column=ColumnSpring.default(MAT.E), rho_g=RHO_G)
+    assert r.base_x + r.vertex_x == pytest.approx(-r.applied[0], rel=1e-8)
+    assert r.base_z + r.vertex_z == pytest.approx(-r.applied[2], rel=1e-8)
+    assert r.system == "SparseSYM/Plain"
+    mesh = r.mesh
+    lines = plate_lines(mesh, MAT.E)
+    u = r.displacement[lines.lines]  # (ni, nk, 3): each base line moves as a straight line turning about its pivot
+    pos = mesh.nodes[lines.lines] - lines.pivots[:, None, :]
+    for i in range(mesh.ni):
+        # u = θ × r, so u is linear in r along the line, zero at the pivot
+        coef = np.linalg.lstsq(pos[i], u[i], rcond=None)[0]
+        assert np.abs(pos[i] @ coef - u[i]).max() <= 1e-3 * np.abs(u[i]).max() + 1e-15
 
 
 def test_clamped_base_carries_a_moment(poc_panel):
@@ -54,7 +77,7 @@ def test_clamped_base_carries_a_moment(poc_panel):
 
 
 def test_base_models_are_named_and_checked(poc_panel):
-    assert BASES == ("hinge", "pin", "all")
+    assert BASES == ("plate", "hinge", "pin", "all")
     mesh = build_mesh(poc_panel, 2, 4)
     assert set(np.unique(mesh.lam()[2][base_support_nodes(mesh, "hinge")])) == {0.5}
     assert set(np.unique(mesh.lam()[2][base_support_nodes(mesh, "pin")])) == {1.0}

@@ -8,10 +8,11 @@
    moment per metre averaged over 1 m outside the support zones (a band
    ``base_zone`` m wide along the base, a square of side ``vertex_zone`` m
    around the vertex; :mod:`hyparshield.fem.zones`), under the design's support
-   models (``base = "hinge"``: a hinge on the section's centre line, the
-   structure's hinge by design; ``vertex = "head"``: the column head of the
-   column's size), and again under every other support model, so that the
-   report says how much the verdict rides on the supports;
+   models (``base = "plate"``: a hinge on the section's centre line whose
+   bearing plate keeps the base section plane, the structure's hinge by
+   design; ``vertex = "head"``: the column head of the column's size), and
+   again under every other support model, so that the report says how much
+   the verdict rides on the supports;
 3. capacities by moment–curvature analysis (:mod:`hyparshield.section`): the
    column under Nc and the 1 m panel strip (the panel's true thickness);
    the capacity is the first-yield moment (``capacity = "yield"``, the default
@@ -48,7 +49,7 @@ class DesignSettings:
 
     cells: int = 6
     layers: int = 10
-    base: str = "hinge"
+    base: str = "plate"
     vertex: str = "head"
     base_zone: float = 0.3
     vertex_zone: float | None = None
@@ -378,7 +379,9 @@ class DesignResult:
 
 
 #: what each support model asks of the detailing, for the report's sentence
-_DETAIL = {"hinge": "a hinge on the section's centre line, free to rotate (a centred bearing or a concrete hinge)",
+_DETAIL = {"plate": "a hinge on the section's centre line whose plate spans the section (a hinge plate cast into "
+                    "the base, free to rotate)",
+           "hinge": "a line hinge on the section's centre line, free to rotate (a concrete hinge)",
            "pin": "a hinge bearing on the soffit line", "all": "a built-in (clamped) edge",
            "head": "a column head that spreads its reaction over its footprint", "point": "a point bearing"}
 

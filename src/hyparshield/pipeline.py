@@ -47,7 +47,7 @@ def run_case(case: Case, out: str | Path, quiet: bool = False, cells: int = 6, d
     """Run the chain on ``case`` and write its outputs to ``out``; returns the summary.
 
     geometry → closed-form reactions → exact integration and its cell forces →
-    FEM (1 layer, base pin and all) → member checks and the HTML report
+    FEM (every base support model, fem.stage.BASE_LAYERS) → member checks and the HTML report
     (``design=False`` skips the last stage).
     """
     from rich.console import Console
@@ -99,7 +99,7 @@ def run_case(case: Case, out: str | Path, quiet: bool = False, cells: int = 6, d
         t.add_row(LABELS[k], f"{c['a'] / 1e3:,.2f}", f"{c['b'] / 1e3:,.2f}", f"{100 * c['rel']:+.3f} %")
     Console(quiet=quiet).print(t)
     Console(quiet=quiet).print(f"uplift (Base-Z < 0): {'YES' if ana.uplift else 'no'}; outputs in {out}/")
-    from .fem.stage import fem_stage  # FEM stage: exact loads, base pin and all, vs the closed form
+    from .fem.stage import fem_stage  # FEM stage: exact loads, every base model, vs the closed form
 
     s = time.perf_counter()
     summary["fem"] = fem_stage(case, cf, out, ana, quiet)

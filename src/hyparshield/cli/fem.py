@@ -105,9 +105,11 @@ def fem(case: Annotated[Path, typer.Argument(help="case file (TOML)")],
         layers: Annotated[int | None, typer.Option("--layers", help="brick layers through the thickness")] = None,
         loads: Annotated[str, typer.Option("--loads", help="'exact' (exact hydrostatic cells at the case's hw), "
                                            "'none' (self-weight only) or a CellForces file (.csv/.json)")] = "exact",
-        base: Annotated[str | None, typer.Option("--base", help="hinge (mid-thickness line: a true hinge, even "
-                                                 "layers), pin (soffit base line) or all (every base-edge node "
-                                                 "fixed: a clamp, the paper's words)")] = None,
+        base: Annotated[str | None, typer.Option("--base", help="plate (a hinge plate: the base section held "
+                                                 "plane, turning about its mid-thickness line), hinge (the "
+                                                 "mid-thickness node line alone, even layers), pin (soffit base "
+                                                 "line) or all (every base-edge node fixed: a clamp, the paper's "
+                                                 "words)")] = None,
         vertex: Annotated[str | None, typer.Option("--vertex", help="point (the soffit vertex node, the paper) or "
                                                    "head (the column head over its footprint)")] = None,
         model: Annotated[str | None, typer.Option("--model", help="brick (SSPbrick solid) or shell (the "
@@ -157,7 +159,7 @@ def plot_moments_cmd(case: Annotated[Path, typer.Argument(help="case file (TOML)
                      out: Annotated[Path, typer.Option("--out", help="image file")] = Path("moments.png"),
                      cells: Annotated[int | None, typer.Option("--cells", help="cells per side per quadrant")] = None,
                      layers: Annotated[int, typer.Option("--layers", help="brick layers (≥ 2)")] = 10,
-                     base: Annotated[str | None, typer.Option("--base", help="hinge, pin or all")] = None,
+                     base: Annotated[str | None, typer.Option("--base", help="plate, hinge, pin or all")] = None,
                      column: Annotated[bool, typer.Option("--column/--no-column", help="vertex column spring")] = True,
                      loads: Annotated[str, typer.Option("--loads", help="exact, none or a CellForces file")] = "exact",
                      vertex: Annotated[str | None, typer.Option("--vertex", help="point or head")] = None,

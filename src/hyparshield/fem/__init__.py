@@ -3,7 +3,7 @@
 The package is the only place that calls OpenSees (in :mod:`.adapter` and
 :mod:`.shell_adapter`). Public API::
 
-    run_fem(panel, loads, material, cells=6, layers=1, base="hinge"|"pin"|"all",
+    run_fem(panel, loads, material, cells=6, layers=1, base="plate"|"hinge"|"pin"|"all",
             vertex="point"|"head", column=None, head_size=None, zones=None,
             self_weight=True, rho_g=None) -> FemResult
     run_shell(panel, loads, material, cells=6, base=..., vertex=..., ...) -> ShellResult

@@ -40,15 +40,15 @@ def check_material(material: Any) -> tuple[float, float, float]:
 
 
 def check_inputs(panel: Panel, loads: CellForces | None, material: Any, cells: int, layers: int, base: str,
-                 column: ColumnSpring | None, rho_g: float | None, system: str = "BandSPD",
-                 numberer: str = "Plain", vertex: str = "point", head_size: float | None = None,
+                 column: ColumnSpring | None, rho_g: float | None, system: str | None = None,
+                 numberer: str | None = None, vertex: str = "point", head_size: float | None = None,
                  zones: SupportZones | None = None) -> tuple[int, int]:
     """Validate everything ``run_fem`` takes; returns (cells, layers) as ints. Raises ValueError/TypeError."""
     layers = check_int("layers", layers, lo=1, hi=100)
     check_base(base, layers)
-    if system not in SYSTEMS:
+    if system is not None and system not in SYSTEMS:
         raise ValueError(f"system = {system!r}: allowed values are {', '.join(SYSTEMS)}")
-    if numberer not in NUMBERERS:
+    if numberer is not None and numberer not in NUMBERERS:
         raise ValueError(f"numberer = {numberer!r}: allowed values are {', '.join(NUMBERERS)}")
     cells = check_model_inputs(panel, loads, material, cells, vertex, column, rho_g, zones, head_size, "brick")
     return cells, layers
@@ -94,7 +94,7 @@ def _monitor(mesh: BrickMesh, disp: np.ndarray) -> dict[str, tuple[float, float,
 
 def run_fem(panel: Panel, loads: CellForces | None, material: Any, cells: int = 6, layers: int = 1,
             base: str = "all", column: ColumnSpring | None = None, self_weight: bool = True,
-            rho_g: float | None = None, system: str = "BandSPD", numberer: str = "Plain",
+            rho_g: float | None = None, system: str | None = None, numberer: str | None = None,
             load_point: str = "centre", vertex: str = "point", head_size: float | None = None,
             zones: SupportZones | None = None) -> FemResult:
     """Half-panel SSPbrick model under cell forces and self-weight; returns the full-panel results.
@@ -111,7 +111,8 @@ def run_fem(panel: Panel, loads: CellForces | None, material: Any, cells: int = 
     (m) left out of the design moments (None: only the stacks touching the
     vertex node); ``column``: a vertex spring in x;
     ``rho_g``: unit weight ρs g (N/m³), default material.rho × 9.81; ``system``,
-    ``numberer``: the OpenSees linear solver and DOF numberer; ``load_point``:
+    ``numberer``: the OpenSees linear solver and DOF numberer (None: BandSPD/Plain,
+    or UmfPack/RCM for the "plate" base, :func:`~.adapter.default_solver`); ``load_point``:
     "centre" (each cell force at its centre node, the paper's choice) or
     "pressure" (at the cell's centre of pressure, when the loads carry it).
     Raises ``ValueError``/``TypeError`` on bad input
@@ -132,15 +133,16 @@ def run_fem(panel: Panel, loads: CellForces | None, material: Any, cells: int = 
     if self_weight:
         f[:, 2] -= sw.nodal_weight
     k = column.stiffness(panel.h) if column is not None else 0.0
-    sup = supports(mesh, base, k)
+    sup = supports(mesh, base, k, E)
     springs = ((sup.vertex, 0, k),) if k > 0.0 else ()
     brick_modulus = None
     if head is not None:
         brick_modulus = np.where(head_bricks(mesh, footprint_bounds(panel, head)), HEAD_STIFFNESS * E, E)
-    model = BrickModel(mesh.nodes, mesh.bricks, sup.fixity, f, E, nu, rho, springs, brick_modulus)
+    model = BrickModel(mesh.nodes, mesh.bricks, sup.fixity, f, E, nu, rho, springs, brick_modulus, sup.hinge_lines)
     sol = solve(model, system=system, numberer=numberer)
     R = sol.reaction
-    base_x, base_z = 2.0 * float(R[sup.base, 0].sum()), 2.0 * float(R[sup.base, 2].sum())
+    Rb = sol.line_reaction if sol.line_reaction is not None else R[sup.base]
+    base_x, base_z = 2.0 * float(Rb[:, 0].sum()), 2.0 * float(Rb[:, 2].sum())
     vertex_z = 2.0 * float(R[sup.vertex, 2])
     vertex_x = 2.0 * float(sol.spring_force[0]) if springs else 0.0
     half_y = float(loads.half_total(1)[1]) if loads is not None else 0.0
@@ -154,5 +156,5 @@ def run_fem(panel: Panel, loads: CellForces | None, material: Any, cells: int = 
         volume_raw=sw.volume_raw, volume=sw.volume, gamma_c=sw.gamma_c, monitor=_monitor(mesh, sol.displacement),
         runtime_s=time.perf_counter() - t0, build_s=sol.build_s, solve_s=sol.solve_s, moments=mf,
         nc=vertex_z, vc=vertex_x, mc=vertex_x * height, mesh=mesh, displacement=sol.displacement,
-        stress=sol.stress, loads_model=loads.model if loads is not None else None, system=f"{system}/{numberer}",
+        stress=sol.stress, loads_model=loads.model if loads is not None else None, system=sol.system,
     )

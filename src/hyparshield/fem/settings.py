@@ -1,7 +1,7 @@
 """The optional ``[fem]`` section of a case file.
 
 Keys (all optional): ``cells`` (per side per quadrant, default 6), ``layers``
-(bricks through the thickness, default 1), ``base`` ("hinge" | "pin" | "all",
+(bricks through the thickness, default 1), ``base`` ("plate" | "hinge" | "pin" | "all",
 default "all", the paper's; "hinge" needs an even layer count), ``vertex``
 ("point" | "head", default "point", the paper's), ``column`` (true: a vertex
 spring for the column, default false), ``column_size`` (side of the square

@@ -32,7 +32,9 @@ the mid-surface normal, as :func:`~.moments.moment_field` defines it).
 
 Supports (names as the brick model's, :data:`~.supports.BASE_MODELS`):
 symmetry at y = 0 (uy = rx = rz = 0 on the spine); base "hinge" (mid-surface
-base line fixed in translations: a hinge on the centre line), "all" (also the
+base line fixed in translations: a hinge on the centre line) and "plate" (the
+same: a shell's section stays straight, which is what the brick model's hinge
+plate adds to its line hinge), "all" (also the
 rotations: a clamp), "pin" (the hinge on the soffit base line, joined to the
 mid-surface by rigid links: an eccentric hinge); vertex "point" (a hinge node
 at the soffit vertex, fixed in uy, uz, rx, rz, rigid-linked to the mid-surface
@@ -398,7 +400,7 @@ def run_shell(panel: Panel, loads: CellForces | None, material: Any, cells: int 
     ``panel``: the geometry (m); ``loads``: a :class:`CellForces` with ``cells``
     per side per quadrant made for this panel (None: self-weight only);
     ``material``: E (Pa), nu, rho (kg/m³); ``base``: "hinge" (mid-surface line,
-    default), "all" (clamped) or "pin" (soffit line through rigid links);
+    default) or "plate" (the same in a shell), "all" (clamped) or "pin" (soffit line through rigid links);
     ``vertex``: "point" or "head" (a column head of side ``head_size`` m,
     default the column's width or 0.5 m, HEAD_STIFFNESS × E over its
     footprint); ``column``: the vertex spring in x; ``rho_g``: unit weight

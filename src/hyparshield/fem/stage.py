@@ -1,11 +1,13 @@
 """The FEM stage of the main job (``hyparshield run``): exact cell loads on the brick model.
 
-Runs the brick model under each base support model: the hinge on the
-mid-thickness line (``base="hinge"``, 2 layers: the design's support), the
-soffit line (``base="pin"``, 1 layer: the closed form's hinge line) and every
-base-edge node fixed (``base="all"``, 1 layer: the paper's words), each with
-the vertex on the paper's point support; compares each with the closed form,
-writes ``fem_hinge.json``, ``fem_pin.json``, ``fem_all.json`` and
+Runs the brick model under each base support model: the hinge plate
+(``base="plate"``, 1 layer: the design's support, a hinge on the section's
+centre line whose plate keeps the base section plane), the line hinge on the
+mid-thickness line (``base="hinge"``, 2 layers), the soffit line
+(``base="pin"``, 1 layer: the closed form's hinge line) and every base-edge
+node fixed (``base="all"``, 1 layer: the paper's words), each with the vertex
+on the paper's point support; compares each with the closed form, writes
+``fem_plate.json``, ``fem_hinge.json``, ``fem_pin.json``, ``fem_all.json`` and
 ``fem_pin.vtu`` to the output folder and returns the summary entry.
 """
 
@@ -22,11 +24,12 @@ from .run import run_fem
 from .vtk import write_vtk
 
 #: the base models the main job compares, with their layer counts (the hinge needs an even count)
-BASE_LAYERS = (("hinge", 2), ("pin", 1), ("all", 1))
+BASE_LAYERS = (("plate", 1), ("hinge", 2), ("pin", 1), ("all", 1))
 
 
 def fem_stage(case: Any, loads: CellForces, out: str | Path, closed: Any, quiet: bool = False) -> dict[str, Any]:
-    """FEM results (SI) for base pin and all with ``loads``, and their differences from ``closed``.
+    """FEM results (SI) for every base model of :data:`BASE_LAYERS` with ``loads``, and their differences from
+    ``closed``.
 
     ``closed`` is the closed-form :class:`~hyparshield.reactions.Reactions` of the
     case. A panel without thickness cannot be meshed: the stage is then skipped.

@@ -5,15 +5,26 @@
   a :class:`ColumnSpring`, held in x by a linear spring kv = 3 E Ic / h³ (the
   column as a cantilever of height h; Ic is half the section's second moment of
   area because the model is half the panel).
-* Base support, three named models (:data:`BASE_MODELS`):
+* Base support, four named models (:data:`BASE_MODELS`):
 
-  - ``"hinge"`` (the design default): the mid-thickness node line of the base
-    edge is fixed in x, y, z, so the section is free to rotate about its own
-    centre line and no support line lies off the mid-surface. It needs an even
-    number of brick layers (the mid-thickness must be a node line). The
-    structure is a hinge along the base by design (METHOD §1–2) and a hinge
-    bearing is detailed on the section's centre line, so this is the model the
-    design uses.
+  - ``"plate"`` (the design default): a hinge whose bearing spans the section,
+    as the hinge plate of a real base hinge does. Every through-thickness line
+    of the base face is held straight by a stiff beam chain
+    (:class:`~.adapter.HingeLines`, :data:`PLATE_STIFFNESS` × E) and turns
+    about its mid-thickness point, which is fixed in x, y, z; each line turns
+    on its own, so the plate adds no stiffness along the base. The section at
+    the base stays plane and is free to rotate about its centre line: the
+    kinematics of a shell's hinge, and of the closed form's. The reaction
+    spreads over the thickness, so the model has a mesh limit: going from 4 to
+    16 layers changes the peak Mv by less than 0.5 % (benchmarks/RESULTS.md).
+    Any layer count (the pivot need not be a brick node).
+  - ``"hinge"``: the mid-thickness node line of the base edge alone is fixed in
+    x, y, z — a line support on a 3-D solid. The section is free to rotate
+    about its centre line, but the whole base reaction passes through one
+    node line, whose local give has no mesh limit: the peak Mv near the base
+    creeps up as the layers refine (+2 % from 2 to 16 layers) and sits 6–7 %
+    above the shell's and the plate's. Needs an even number of layers (the
+    mid-thickness must be a node line). The design default of version 0.4.
   - ``"pin"``: only the soffit base line is fixed: the closed form's hinge line
     (P32 measures db from it) but an eccentric line support, which bends the
     base rows by about N·t/2.
@@ -43,11 +54,14 @@ from dataclasses import dataclass
 import numpy as np
 
 from .._validate import check_range
+from .adapter import HingeLines
 from .mesh import BrickMesh
 
 #: the base support models and what each one is
 BASE_MODELS: dict[str, str] = {
-    "hinge": "mid-thickness line fixed: a hinge on the section's centre line (design default)",
+    "plate": "hinge plate: each through-thickness line of the base held straight, turning about its "
+             "mid-thickness point (design default)",
+    "hinge": "mid-thickness line fixed: a line hinge on the section's centre line",
     "pin": "soffit base line fixed: the closed form's hinge line, an eccentric line support",
     "all": "every base-edge node fixed: a clamped edge (the paper's words)",
 }
@@ -62,6 +76,9 @@ VERTICES = tuple(VERTEX_MODELS)
 #: vertex displacement changes by < 0.1 % from 1e3 to 1e4, benchmarks/RESULTS.md), soft enough to keep the
 #: banded Cholesky solve well conditioned
 HEAD_STIFFNESS = 1000.0
+#: modulus of the "plate" base's beam chains relative to the panel's (Mv changes by < 0.1 % from 1e2 to 1e4,
+#: benchmarks/RESULTS.md); their square section's side is the thickness at the base
+PLATE_STIFFNESS = 1000.0
 
 
 @dataclass(frozen=True)
@@ -116,9 +133,10 @@ class Supports:
     """Fixity table of the half model and the node sets that report reactions."""
 
     fixity: np.ndarray  # (N, 3) bool: fixed in x, y, z
-    base: np.ndarray  # node indices of the base support
+    base: np.ndarray  # node indices of the base support (empty for "plate": its pivots carry the base)
     vertex: int  # node index of the vertex hinge
     spring_k: float  # N/m of the x spring at the vertex (0: none)
+    hinge_lines: HingeLines | None = None  # the "plate" base's lines and pivots
 
 
 def check_base(base: str, layers: int | None = None) -> None:
@@ -142,6 +160,8 @@ def base_support_nodes(mesh: BrickMesh, base: str) -> np.ndarray:
     check_base(base, mesh.layers)
     if base == "all":
         return mesh.base_nodes()
+    if base == "plate":
+        return np.zeros(0, int)
     k = mesh.layers if base == "pin" else mesh.layers // 2
     return mesh.node(np.arange(mesh.ni), 0, k)
 
@@ -154,8 +174,30 @@ def head_bricks(mesh: BrickMesh, bounds: tuple[float, float, float]) -> np.ndarr
     return np.repeat(stack.ravel(), mesh.layers)  # bricks are ordered (i, j, k), k fastest
 
 
-def supports(mesh: BrickMesh, base: str = "all", spring_k: float = 0.0) -> Supports:
-    """Fixities for the base model ``base`` (:data:`BASES`) and an optional vertex spring kv (N/m, 0 for none)."""
+def plate_lines(mesh: BrickMesh, E: float) -> HingeLines:
+    """The "plate" base's :class:`~.adapter.HingeLines`: one per base-face line, pivot at mid-thickness.
+
+    ``E`` (Pa) the panel's modulus (the chains get :data:`PLATE_STIFFNESS` × E);
+    the pivots are fixed in x, y, z, and the spine's line (λ1 = 0) also keeps
+    the symmetry plane's uy, rx, rz at every chain node.
+    """
+    i, k = np.meshgrid(np.arange(mesh.ni), np.arange(mesh.nk), indexing="ij")
+    lines = mesh.node(i, 0, k)  # (ni, nk)
+    ends = mesh.nodes[lines[:, [0, -1]]]  # P25 is linear in λ3: the mid-thickness point is the mean of the ends
+    pivots = ends.mean(axis=1)
+    size = float(np.linalg.norm(ends[:, 1] - ends[:, 0], axis=1).max())
+    pivot_fix = np.zeros((mesh.ni, 6), bool)
+    pivot_fix[:, :3] = True
+    chain_fix = np.zeros((mesh.ni, 6), bool)
+    chain_fix[0, [1, 3, 5]] = True
+    return HingeLines(lines, pivots, pivot_fix, chain_fix, PLATE_STIFFNESS * float(E), size)
+
+
+def supports(mesh: BrickMesh, base: str = "all", spring_k: float = 0.0, E: float | None = None) -> Supports:
+    """Fixities for the base model ``base`` (:data:`BASES`) and an optional vertex spring kv (N/m, 0 for none).
+
+    ``E`` (Pa): the panel's modulus, needed by the "plate" base (its beam chains).
+    """
     check_range("spring_k", spring_k, lo=0.0, unit="N/m")
     b = base_support_nodes(mesh, base)
     fix = np.zeros((len(mesh.nodes), 3), bool)
@@ -163,5 +205,11 @@ def supports(mesh: BrickMesh, base: str = "all", spring_k: float = 0.0) -> Suppo
     v = mesh.vertex_node()
     fix[v, 1:] = True
     fix[b] = True
-    return Supports(fix, b, v, float(spring_k))
+    lines = None
+    if base == "plate":
+        if E is None:
+            raise ValueError("base = 'plate' needs the panel's modulus E (Pa) for its hinge plate")
+        lines = plate_lines(mesh, E)
+        fix[lines.lines.ravel()] = False  # the tied nodes follow their chains (which keep the symmetry)
+    return Supports(fix, b, v, float(spring_k), lines)
 
