@@ -8,12 +8,14 @@ import tempfile
 from collections.abc import Iterator
 from pathlib import Path
 
+from .errors import InputError
+
 
 def check_out_folder(out: str | Path, option: str = "--out") -> Path:
     """Raise ``ValueError`` (before any computation) when the output folder ``out`` is an existing file."""
     out = Path(out)
     if out.exists() and not out.is_dir():
-        raise ValueError(f"{option} {str(out)!r} is an existing file: give a folder for the outputs")
+        raise InputError(f"{option} {str(out)!r} is an existing file: give a folder for the outputs")
     return out
 
 

@@ -4,11 +4,13 @@ from __future__ import annotations
 
 import math
 
+from .errors import InputError
+
 
 def check_finite(name: str, value: float) -> None:
     """Raise ``ValueError`` if ``value`` is NaN or infinite."""
     if not math.isfinite(value):
-        raise ValueError(f"{name} = {value!r} is not a finite number")
+        raise InputError(f"{name} = {value!r} is not a finite number")
 
 
 def check_range(name: str, value: float, lo: float | None = None, hi: float | None = None,
@@ -26,13 +28,13 @@ def check_range(name: str, value: float, lo: float | None = None, hi: float | No
         if bad:
             op = "≥" if lo_inclusive else ">"
             ref = f"{lo_name} = {lo:g}{u}" if lo_name else f"{lo:g}{u}"
-            raise ValueError(f"{name} = {value:g}{u} is out of range: must be {op} {ref}")
+            raise InputError(f"{name} = {value:g}{u} is out of range: must be {op} {ref}")
     if hi is not None:
         bad = value > hi if hi_inclusive else value >= hi
         if bad:
             op = "≤" if hi_inclusive else "<"
             ref = f"{hi_name} = {hi:g}{u}" if hi_name else f"{hi:g}{u}"
-            raise ValueError(f"{name} = {value:g}{u} is out of range: must be {op} {ref}")
+            raise InputError(f"{name} = {value:g}{u} is out of range: must be {op} {ref}")
 
 
 def check_int(name: str, value: object, lo: int = 1, hi: int | None = None) -> int:
@@ -40,7 +42,7 @@ def check_int(name: str, value: object, lo: int = 1, hi: int | None = None) -> i
     if isinstance(value, bool) or (not isinstance(value, (int,)) and not (
         isinstance(value, float) and value.is_integer()
     )):
-        raise ValueError(f"{name} = {value!r} must be an integer ≥ {lo}")
+        raise InputError(f"{name} = {value!r} must be an integer ≥ {lo}")
     v = int(value)
     check_range(name, v, lo=lo, hi=hi)
     return v

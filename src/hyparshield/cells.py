@@ -24,6 +24,7 @@ from typing import Any
 import numpy as np
 
 from ._io import write_text_atomic
+from .errors import InputError
 from .geometry import Panel, shield_points
 
 QUADRANTS = ((1, 1), (1, 2), (-1, 1), (-1, 2))  # (side, beta) for q = 0..3
@@ -104,21 +105,21 @@ class CellForces:
     def __post_init__(self) -> None:
         f = np.asarray(self.force, float)
         if f.shape != (self.grid.size, 3):
-            raise ValueError(f"CellForces.force has shape {f.shape}; expected ({self.grid.size}, 3) for "
+            raise InputError(f"CellForces.force has shape {f.shape}; expected ({self.grid.size}, 3) for "
                              f"{self.grid.n} × {self.grid.n} cells per quadrant")
         if not np.all(np.isfinite(f)):
-            raise ValueError("CellForces.force holds NaN or infinite values")
+            raise InputError("CellForces.force holds NaN or infinite values")
         object.__setattr__(self, "force", f)
         if self.lam_point is not None:
             lp = np.asarray(self.lam_point, float)
             if lp.shape != (self.grid.size, 2) or not np.all(np.isfinite(lp)):
-                raise ValueError(f"CellForces.lam_point must be finite with shape ({self.grid.size}, 2)")
+                raise InputError(f"CellForces.lam_point must be finite with shape ({self.grid.size}, 2)")
             tol = 1e-9
             inside = ((lp[:, 0] >= self.grid.lam1[:, 0] - tol) & (lp[:, 0] <= self.grid.lam1[:, 1] + tol)
                       & (lp[:, 1] >= self.grid.lam2[:, 0] - tol) & (lp[:, 1] <= self.grid.lam2[:, 1] + tol))
             if not np.all(inside):
                 bad = int(np.flatnonzero(~inside)[0])
-                raise ValueError(f"CellForces.lam_point of cell {bad} = {lp[bad].tolist()} lies outside the cell")
+                raise InputError(f"CellForces.lam_point of cell {bad} = {lp[bad].tolist()} lies outside the cell")
             object.__setattr__(self, "lam_point", lp)
 
     @property
@@ -139,7 +140,7 @@ class CellForces:
         for k in _PANEL_KEYS:
             mine, theirs = float(self.panel[k]), float(getattr(panel, k))
             if abs(mine - theirs) > rtol * max(1.0, abs(theirs)):
-                raise ValueError(f"cell forces were made for a panel with {k} = {mine:g} m, "
+                raise InputError(f"cell forces were made for a panel with {k} = {mine:g} m, "
                                  f"but the case has {k} = {theirs:g} m")
 
     def coarsen(self, factor: int) -> CellForces:
@@ -148,7 +149,7 @@ class CellForces:
 
         factor = check_int("factor", factor, lo=1)
         if self.n % factor:
-            raise ValueError(f"factor = {factor} does not divide the {self.n} cells per side")
+            raise InputError(f"factor = {factor} does not divide the {self.n} cells per side")
         m = self.n // factor
         f = self.force.reshape(4, m, factor, m, factor, 3).sum(axis=(2, 4)).reshape(-1, 3)
         coarse = _grid_from_corners(self, m)
@@ -204,7 +205,7 @@ class CellForces:
             return write_text_atomic(path, json.dumps(self.to_dict(), indent=1))
         if path.suffix.lower() == ".csv":
             return write_text_atomic(path, self.to_csv_text())
-        raise ValueError(f"cell-force file {str(path)!r}: the extension must be .csv or .json")
+        raise InputError(f"cell-force file {str(path)!r}: the extension must be .csv or .json")
 
 
 def _grid_from_corners(cf: CellForces, m: int) -> CellGrid:
@@ -227,13 +228,13 @@ def _from_records(meta: dict[str, Any], rows: list[dict[str, Any]], source: str)
         n = int(meta["n"])
         panel = {k: float(meta["panel"][k]) for k in _PANEL_KEYS}
     except (KeyError, TypeError, ValueError) as exc:
-        raise ValueError(f"{source}: metadata must give n and the panel's {', '.join(_PANEL_KEYS)}") from exc
+        raise InputError(f"{source}: metadata must give n and the panel's {', '.join(_PANEL_KEYS)}") from exc
     if len(rows) != 4 * n * n:
-        raise ValueError(f"{source}: holds {len(rows)} cells but n = {n} needs 4·n² = {4 * n * n}")
+        raise InputError(f"{source}: holds {len(rows)} cells but n = {n} needs 4·n² = {4 * n * n}")
     rows = sorted(rows, key=lambda r: int(r["cell_id"]))
     ids = [int(r["cell_id"]) for r in rows]
     if ids != list(range(4 * n * n)):
-        raise ValueError(f"{source}: cell ids must be 0 … {4 * n * n - 1}, each once")
+        raise InputError(f"{source}: cell ids must be 0 … {4 * n * n - 1}, each once")
     arr = lambda key: np.array([r[key] for r in rows])  # noqa: E731
     grid = CellGrid(n, arr("quadrant").astype(int), arr("side").astype(int), arr("beta").astype(int),
                     arr("i1").astype(int), arr("i2").astype(int), arr("lam1").astype(float),
@@ -248,34 +249,34 @@ def load_cell_forces(path: str | Path) -> CellForces:
     """Read a CellForces file written by :meth:`CellForces.save` (CSV or JSON)."""
     path = Path(path)
     if not path.is_file():
-        raise ValueError(f"cell-force file {str(path)!r} does not exist")
+        raise InputError(f"cell-force file {str(path)!r} does not exist")
     try:
         text = path.read_text(encoding="utf-8")
     except UnicodeDecodeError:
-        raise ValueError(f"{path}: not a text file (a CellForces file is CSV or JSON text)") from None
+        raise InputError(f"{path}: not a text file (a CellForces file is CSV or JSON text)") from None
     if path.suffix.lower() == ".json":
         try:
             data = json.loads(text)
         except json.JSONDecodeError as exc:
-            raise ValueError(f"{path}: not valid JSON ({exc})") from exc
+            raise InputError(f"{path}: not valid JSON ({exc})") from exc
         if not isinstance(data, dict) or not isinstance(data.get("cells", []), list):
-            raise ValueError(f"{path}: a CellForces JSON is an object with the metadata and a 'cells' list, "
+            raise InputError(f"{path}: a CellForces JSON is an object with the metadata and a 'cells' list, "
                              f"not a {type(data).__name__}")
         if not all(isinstance(c, dict) for c in data.get("cells", [])):
-            raise ValueError(f"{path}: every entry of 'cells' must be an object with the cell's keys")
+            raise InputError(f"{path}: every entry of 'cells' must be an object with the cell's keys")
         rows = [dict(c) for c in data.get("cells", [])]
         return _from_records(data, rows, str(path))
     lines = text.splitlines()
     if not lines or not lines[0].startswith("# "):
-        raise ValueError(f"{path}: the first line must be the '# {{json}}' metadata line of a CellForces CSV")
+        raise InputError(f"{path}: the first line must be the '# {{json}}' metadata line of a CellForces CSV")
     try:
         meta = json.loads(lines[0][2:])
     except json.JSONDecodeError as exc:
-        raise ValueError(f"{path}: bad metadata line ({exc})") from exc
+        raise InputError(f"{path}: bad metadata line ({exc})") from exc
     reader = csv.DictReader(lines[1:])
     missing = set(_CSV_FIELDS) - set(reader.fieldnames or [])
     if missing:
-        raise ValueError(f"{path}: missing columns {sorted(missing)}")
+        raise InputError(f"{path}: missing columns {sorted(missing)}")
     rows = []
     for lineno, r in enumerate(reader, start=3):
         try:
@@ -290,5 +291,5 @@ def load_cell_forces(path: str | Path) -> CellForces:
                    if r.get("lam1_p") not in (None, "") else {}),
             })
         except (TypeError, ValueError) as exc:
-            raise ValueError(f"{path}: line {lineno}: {exc}") from exc
+            raise InputError(f"{path}: line {lineno}: {exc}") from exc
     return _from_records(meta, rows, str(path))

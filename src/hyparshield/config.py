@@ -23,6 +23,7 @@ from pathlib import Path
 from typing import Any
 
 from ._validate import check_range
+from .errors import InputError, InputTypeError
 from .geometry import Panel
 
 #: section name -> "module:function" that parses it (lazy import keeps the core light)
@@ -36,10 +37,10 @@ SECTION_PARSERS: dict[str, str] = {
 
 def _number(section: str, key: str, value: Any) -> float:
     if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise ValueError(f"[{section}] {key} = {value!r} must be a number, not {type(value).__name__}")
+        raise InputError(f"[{section}] {key} = {value!r} must be a number, not {type(value).__name__}")
     v = float(value)
     if not math.isfinite(v):
-        raise ValueError(f"[{section}] {key} = {value!r} is not a finite number")
+        raise InputError(f"[{section}] {key} = {value!r} is not a finite number")
     return v
 
 
@@ -50,15 +51,15 @@ def take(section: str, raw: dict[str, Any], spec: dict[str, tuple[type, Any]]) -
     values with defaults filled in (floats for ``float`` keys).
     """
     if not isinstance(raw, dict):
-        raise ValueError(f"[{section}] must be a table of keys, got {type(raw).__name__}")
+        raise InputError(f"[{section}] must be a table of keys, got {type(raw).__name__}")
     unknown = sorted(set(raw) - set(spec))
     if unknown:
-        raise ValueError(f"[{section}] has unknown key(s) {', '.join(unknown)}; allowed: {', '.join(spec)}")
+        raise InputError(f"[{section}] has unknown key(s) {', '.join(unknown)}; allowed: {', '.join(spec)}")
     out: dict[str, Any] = {}
     for key, (typ, default) in spec.items():
         if key not in raw:
             if default is ...:
-                raise ValueError(f"[{section}] {key} is required")
+                raise InputError(f"[{section}] {key} is required")
             out[key] = default
             continue
         value = raw[key]
@@ -66,22 +67,22 @@ def take(section: str, raw: dict[str, Any], spec: dict[str, tuple[type, Any]]) -
             out[key] = _number(section, key, value)
         elif typ is int:
             if isinstance(value, bool) or not isinstance(value, int):
-                raise ValueError(f"[{section}] {key} = {value!r} must be an integer")
+                raise InputError(f"[{section}] {key} = {value!r} must be an integer")
             out[key] = value
         elif typ is bool:
             if not isinstance(value, bool):
-                raise ValueError(f"[{section}] {key} = {value!r} must be true or false")
+                raise InputError(f"[{section}] {key} = {value!r} must be true or false")
             out[key] = value
         elif typ is str:
             if not isinstance(value, str):
-                raise ValueError(f"[{section}] {key} = {value!r} must be a string")
+                raise InputError(f"[{section}] {key} = {value!r} must be a string")
             out[key] = value
         elif typ is list:
             if not isinstance(value, list):
-                raise ValueError(f"[{section}] {key} = {value!r} must be a list")
+                raise InputError(f"[{section}] {key} = {value!r} must be a list")
             out[key] = value
         else:  # pragma: no cover - programming error in a spec
-            raise TypeError(f"unsupported type {typ} for [{section}] {key}")
+            raise InputTypeError(f"unsupported type {typ} for [{section}] {key}")
     return out
 
 
@@ -96,7 +97,7 @@ class Water:
 
     def __post_init__(self) -> None:
         if (self.hw is None) == (self.hw_ratio is None):
-            raise ValueError("[water] give exactly one of hw (m) or hw_ratio (fraction of h*)")
+            raise InputError("[water] give exactly one of hw (m) or hw_ratio (fraction of h*)")
         if self.hw is not None:
             check_range("[water] hw", self.hw, lo=0.0, unit="m")
         if self.hw_ratio is not None:
@@ -154,7 +155,7 @@ _CASE_SPEC: dict[str, tuple[type, Any]] = {"name": (str, "case"), "description":
 def _panel(raw: dict[str, Any]) -> Panel:
     p = take("panel", raw, _PANEL_SPEC)
     if (p["h"] is None) == (p["theta_deg"] is None):
-        raise ValueError("[panel] give exactly one of h (m) or theta_deg (inclination θ1* in degrees)")
+        raise InputError("[panel] give exactly one of h (m) or theta_deg (inclination θ1* in degrees)")
     if p["h"] is not None:
         return Panel(p["b1"], p["b2"], p["c"], p["r"], p["h"], p["tpv"], p["tpe"])
     check_range("[panel] theta_deg", p["theta_deg"], lo=0.0, lo_inclusive=False, hi=90.0, unit="°")
@@ -173,11 +174,11 @@ def parse_case(data: dict[str, Any], source: str | None = None) -> Case:
     allowed = {"case", "panel", "water", "material", *SECTION_PARSERS}
     unknown = sorted(set(data) - allowed)
     if unknown:
-        raise ValueError(f"unknown section(s) [{'], ['.join(unknown)}]; allowed: {', '.join(sorted(allowed))}")
+        raise InputError(f"unknown section(s) [{'], ['.join(unknown)}]; allowed: {', '.join(sorted(allowed))}")
     if "panel" not in data:
-        raise ValueError("missing section [panel] (b1, b2, c, r, h, tpv, tpe in m)")
+        raise InputError("missing section [panel] (b1, b2, c, r, h, tpv, tpe in m)")
     if "water" not in data:
-        raise ValueError("missing section [water] (hw in m or hw_ratio of h*)")
+        raise InputError("missing section [water] (hw in m or hw_ratio of h*)")
     meta = take("case", data.get("case", {}), _CASE_SPEC)
     try:
         panel = _panel(data["panel"])
@@ -200,7 +201,7 @@ def check_overtopping(panel: Panel, hw: float, name: str = "hw") -> float:
     overtopped, water runs behind it and the one-sided hydrostatic loads of every route are not valid (the same
     rule as the SPH tank's). Returns hw."""
     if hw > panel.h_star * (1 + 1e-9):
-        raise ValueError(f"{name} = {hw:g} m is above the shield's top h* = {panel.h_star:.4g} m: the shield is "
+        raise InputError(f"{name} = {hw:g} m is above the shield's top h* = {panel.h_star:.4g} m: the shield is "
                          f"overtopped and its loads are not valid; allowed 0 ≤ hw ≤ h*")
     return hw
 
@@ -209,9 +210,9 @@ def load_case(path: str | Path) -> Case:
     """Read and validate a TOML case file."""
     path = Path(path)
     if not path.is_file():
-        raise ValueError(f"case file {str(path)!r} does not exist")
+        raise InputError(f"case file {str(path)!r} does not exist")
     try:
         data = tomllib.loads(path.read_text(encoding="utf-8"))
     except tomllib.TOMLDecodeError as exc:
-        raise ValueError(f"case file {path}: not valid TOML ({exc})") from exc
+        raise InputError(f"case file {path}: not valid TOML ({exc})") from exc
     return parse_case(data, str(path))

@@ -39,6 +39,7 @@ from typing import Any
 
 from ._validate import check_int, check_range
 from .config import Case
+from .errors import InputError
 
 DEFAULT_DESIGN_HEIGHTS = (0.5, 0.75, 1.0)
 
@@ -92,12 +93,12 @@ class DesignSettings:
                              ("tension", ("brittle", "stiffening", "none")),
                              ("surge_distribution", ("gumbel", "gev"))):
             if getattr(self, key) not in allowed:
-                raise ValueError(f"[design] {key} = {getattr(self, key)!r}: allowed values are {', '.join(allowed)}")
+                raise InputError(f"[design] {key} = {getattr(self, key)!r}: allowed values are {', '.join(allowed)}")
         from .section import BARS
 
         for key in ("column_bar", "tie_bar", "strip_bar"):
             if getattr(self, key) not in BARS:
-                raise ValueError(f"[design] {key} = {getattr(self, key)!r}: allowed bars are {', '.join(BARS)}")
+                raise InputError(f"[design] {key} = {getattr(self, key)!r}: allowed bars are {', '.join(BARS)}")
         for key in ("column_bar_area", "strip_bar_area", "strip_thickness", "column_height", "strip_depth",
                     "surge_period_years"):
             v = getattr(self, key)
@@ -108,13 +109,13 @@ class DesignSettings:
         for v in self.return_periods:
             check_range("[design] return_periods", v, lo=1.0, lo_inclusive=False, unit="years")
         if self.base == "hinge" and self.layers % 2:
-            raise ValueError(f"[design] layers = {self.layers}: base = 'hinge' needs an even number of layers "
+            raise InputError(f"[design] layers = {self.layers}: base = 'hinge' needs an even number of layers "
                              "(the hinge is the mid-thickness node line)")
         check_range("[design] base_zone", self.base_zone, lo=0.0, hi=5.0, unit="m")
         if self.vertex_zone is not None:
             check_range("[design] vertex_zone", self.vertex_zone, lo=self.column_size, hi=10.0, unit="m")
         if (self.wave_height is None) != (self.wave_period is None):
-            raise ValueError("[design] give both wave_height (m) and wave_period (s), or neither")
+            raise InputError("[design] give both wave_height (m) and wave_period (s), or neither")
         self.materials()  # validates the material values with their own messages
 
     def zones(self) -> Any:
@@ -183,7 +184,7 @@ def parse_design_section(raw: dict[str, Any], section: str = "design") -> Design
     v = take(section, raw, _SPEC)
     for key in ("design_heights", "return_periods"):
         if not v[key] or not all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in v[key]):
-            raise ValueError(f"[{section}] {key} = {v[key]!r} must be a non-empty list of numbers")
+            raise InputError(f"[{section}] {key} = {v[key]!r} must be a non-empty list of numbers")
         v[key] = tuple(float(x) for x in v[key])
     return DesignSettings(**v)
 
@@ -196,7 +197,7 @@ def parse_waves(text: str) -> tuple[float, float]:
             raise ValueError
         H, T = float(parts[0]), float(parts[1])
     except ValueError:
-        raise ValueError(f"--waves {text!r} must be H,T: wave height (m) and period (s), e.g. 2,10") from None
+        raise InputError(f"--waves {text!r} must be H,T: wave height (m) and period (s), e.g. 2,10") from None
     check_range("--waves H", H, lo=0.0, lo_inclusive=False, unit="m")
     check_range("--waves T", T, lo=0.0, lo_inclusive=False, unit="s")
     return H, T
@@ -412,10 +413,10 @@ def check_design(case: Case) -> DesignSettings:
     valid sections); raises ``ValueError`` naming the field, before any computation."""
     s = case.sections.get("design") or DesignSettings()
     if case.hw <= 0:
-        raise ValueError(f"water height hw = {case.hw:g} m: the design needs water on the shield (hw > 0)")
+        raise InputError(f"water height hw = {case.hw:g} m: the design needs water on the shield (hw > 0)")
     p = case.panel
     if p.tpv <= 0.0 or p.tpe <= 0.0:
-        raise ValueError(f"panel thickness tpv = {p.tpv:g} m, tpe = {p.tpe:g} m: the design's FEM needs both > 0")
+        raise InputError(f"panel thickness tpv = {p.tpv:g} m, tpe = {p.tpe:g} m: the design's FEM needs both > 0")
     s.column_section()
     s.strip_section(p)
     from .fem.mesh import build_mesh
@@ -459,7 +460,7 @@ def run_design(case: Case, surge: str | Path | None = None, waves: tuple[float, 
 
     def stage(name: str, t0: float) -> None:
         stages[name] = time.perf_counter() - t0
-        console.log(f"{name}: {stages[name]:.2f} s")
+        console.print(f"{name}: {stages[name]:.2f} s", highlight=False)
 
     t = time.perf_counter()
     ana = closed_form(p, hw, w.rho, case.material.rho, w.g)

@@ -67,6 +67,7 @@ import numpy as np
 from ._io import write_text_atomic
 from ._validate import check_int, check_range
 from .cells import CellForces, CellGrid, cell_grid
+from .errors import InputError, InputTypeError
 from .geometry import Panel, panel_points, shield_points
 from .sph.settings import SphSettings
 
@@ -167,24 +168,24 @@ def _check_inputs(panel: Panel, hw: float, grid: CellGrid, s: SphSettings, box: 
     edges = np.linalg.norm(c - np.roll(c, -1, axis=1), axis=-1)
     shortest = float(edges.min())
     if s.dp > shortest:
-        raise ValueError(f"[sph] dp = {s.dp:g} m is larger than the shortest cell edge {shortest:.4g} m "
+        raise InputError(f"[sph] dp = {s.dp:g} m is larger than the shortest cell edge {shortest:.4g} m "
                          f"at {grid.n} cells per quadrant: use a smaller dp or fewer cells")
     if abs(box[1] - 2.0 * panel.c) > 1e-9 * max(1.0, panel.c):
-        raise ValueError(f"[sph] box width = {box[1]:g} m must equal 2c = {2 * panel.c:g} m "
+        raise InputError(f"[sph] box width = {box[1]:g} m must equal 2c = {2 * panel.c:g} m "
                          "(the panel spans the full tank width)")
     if x0[0] < 2.0 * s.dp:
-        raise ValueError(f"[sph] x0 = {x0[0]:g} m must leave water between the front wall and the shield base: "
+        raise InputError(f"[sph] x0 = {x0[0]:g} m must leave water between the front wall and the shield base: "
                          f"need x0 ≥ 2 dp = {2 * s.dp:g} m")
     if float(c[..., 0].max()) + boundary_layers(s) * s.dp >= box[0]:
-        raise ValueError(f"[sph] box length = {box[0]:g} m is too short for the panel "
+        raise InputError(f"[sph] box length = {box[0]:g} m is too short for the panel "
                          f"(it reaches x = {float(c[..., 0].max()):.3g} m plus its boundary layers)")
     top = float(c[..., 2].max())
     z_w = x0[2] + panel.tpe * math.cos(panel.theta_star) + hw
     if z_w >= top:
-        raise ValueError(f"water.hw = {hw:g} m puts the free surface at z = {z_w:.4g} m, at or above the top "
+        raise InputError(f"water.hw = {hw:g} m puts the free surface at z = {z_w:.4g} m, at or above the top "
                          f"of the shield (z = {top:.4g} m): the water would spill behind the panel")
     if z_w >= box[2]:
-        raise ValueError(f"water.hw = {hw:g} m puts the free surface above the tank height {box[2]:g} m")
+        raise InputError(f"water.hw = {hw:g} m puts the free surface above the tank height {box[2]:g} m")
 
 
 def case_xml(panel: Panel, hw: float, n: int, settings: SphSettings | None = None, *, rho_w: float = 1000.0,
@@ -197,7 +198,7 @@ def case_xml(panel: Panel, hw: float, n: int, settings: SphSettings | None = Non
     """
     s = settings if settings is not None else SphSettings()
     if not isinstance(s, SphSettings):
-        raise TypeError(f"settings must be SphSettings, not {type(s).__name__}")
+        raise InputTypeError(f"settings must be SphSettings, not {type(s).__name__}")
     check_range("water.rho", float(rho_w), lo=0.0, lo_inclusive=False, unit="kg/m³")
     check_range("water.g", float(g), lo=0.0, lo_inclusive=False, unit="m/s²")
     mkbound_first = check_int("mkbound_first", mkbound_first, lo=1, hi=60_000)
@@ -373,7 +374,7 @@ def write_case(panel: Panel, hw: float, n: int, settings: SphSettings | None, pa
     """
     path = Path(path)
     if path.suffix.lower() != ".xml":
-        raise ValueError(f"case path {str(path)!r}: the extension must be .xml (GenCase reads <Name>_Def.xml)")
+        raise InputError(f"case path {str(path)!r}: the extension must be .xml (GenCase reads <Name>_Def.xml)")
     tree, info = case_xml(panel, hw, n, settings, rho_w=rho_w, g=g, sub=sub, mkbound_first=mkbound_first)
     from .gencase_model import expectations
 
@@ -432,26 +433,26 @@ def read_computeforces_csv(path: str | Path) -> ForceSeries:
     """
     path = Path(path)
     if not path.is_file():
-        raise ValueError(f"force file {str(path)!r} does not exist")
+        raise InputError(f"force file {str(path)!r} does not exist")
     lines = path.read_text(encoding="utf-8", errors="replace").splitlines()
     first = next((k for k, ln in enumerate(lines) if ln.strip()), None)
     if first is None:
-        raise ValueError(f"{path}: the file is empty")
+        raise InputError(f"{path}: the file is empty")
     header = lines[first]
     sep = ";" if ";" in header else ","
     cols = [h.strip() for h in header.split(sep)]
     jt = _find(cols, r"time\b")
     if jt is None:
-        raise ValueError(f"{path}: line {first + 1}: no 'Time [s]' column in the header {header.strip()!r}")
+        raise InputError(f"{path}: line {first + 1}: no 'Time [s]' column in the header {header.strip()!r}")
     jf = [_find(cols, rf"forcefluid\.{a}\b") for a in "xyz"]
     if None in jf:
         jf = [_find(cols, rf"force\.{a}\b") for a in "xyz"]
     if None in jf:
-        raise ValueError(f"{path}: line {first + 1}: no ForceFluid.x/.y/.z columns in the header "
+        raise InputError(f"{path}: line {first + 1}: no ForceFluid.x/.y/.z columns in the header "
                          f"{header.strip()!r} (is this a ComputeForces CSV?)")
     used = [jt, *jf]
     if any("n/m" in cols[j].lower() for j in jf):
-        raise ValueError(f"{path}: line {first + 1}: forces in N/m come from a 2-D run; the panel case is 3-D")
+        raise InputError(f"{path}: line {first + 1}: forces in N/m come from a 2-D run; the panel case is 3-D")
     rows = []
     for k in range(first + 1, len(lines)):
         ln = lines[k]
@@ -459,23 +460,23 @@ def read_computeforces_csv(path: str | Path) -> ForceSeries:
             continue
         f = ln.split(sep)
         if len(f) < max(used) + 1:
-            raise ValueError(f"{path}: line {k + 1}: {len(f)} fields, the header has {len(cols)}")
+            raise InputError(f"{path}: line {k + 1}: {len(f)} fields, the header has {len(cols)}")
         vals = []
         for j in used:
             try:
                 v = float(f[j])
             except ValueError:
-                raise ValueError(f"{path}: line {k + 1}, column {cols[j]!r}: {f[j].strip()!r} is not a number"
+                raise InputError(f"{path}: line {k + 1}, column {cols[j]!r}: {f[j].strip()!r} is not a number"
                                  ) from None
             if not math.isfinite(v):
-                raise ValueError(f"{path}: line {k + 1}, column {cols[j]!r}: {f[j].strip()} is not finite")
+                raise InputError(f"{path}: line {k + 1}, column {cols[j]!r}: {f[j].strip()} is not finite")
             vals.append(v)
         if rows and vals[0] <= rows[-1][0]:
-            raise ValueError(f"{path}: line {k + 1}, column {cols[jt]!r}: time {vals[0]:g} s does not increase "
+            raise InputError(f"{path}: line {k + 1}, column {cols[jt]!r}: time {vals[0]:g} s does not increase "
                              f"(previous {rows[-1][0]:g} s)")
         rows.append(vals)
     if not rows:
-        raise ValueError(f"{path}: the header is not followed by any data line")
+        raise InputError(f"{path}: the header is not followed by any data line")
     a = np.array(rows)
     return ForceSeries(str(path), a[:, 0], a[:, 1:], tuple(cols[j] for j in used))  # type: ignore[arg-type]
 
@@ -505,7 +506,7 @@ class ForceHistory:
         span = float(t[-1] - t[0])
         tol = 1e-9 * max(1.0, abs(float(t[-1])))
         if span + tol < window:
-            raise ValueError(f"the force series spans {span:g} s ({t[0]:g}–{t[-1]:g} s, {t.size} samples), "
+            raise InputError(f"the force series spans {span:g} s ({t[0]:g}–{t[-1]:g} s, {t.size} samples), "
                              f"shorter than the averaging window = {window:g} s")
         t0 = float(t[-1]) - window
         k = int(np.searchsorted(t, t0 - tol, side="left"))  # first sample ≥ t0
@@ -515,7 +516,7 @@ class ForceHistory:
             tt = np.concatenate([[t0], tt])
             ff = np.concatenate([(self.force[k - 1] + w * (self.force[k] - self.force[k - 1]))[None], ff])
         if tt.size < 2:
-            raise ValueError(f"the window of {window:g} s holds fewer than two force samples")
+            raise InputError(f"the window of {window:g} s holds fewer than two force samples")
         dt = np.diff(tt)[:, None, None]
         return (0.5 * (ff[1:] + ff[:-1]) * dt).sum(axis=0) / float(tt[-1] - tt[0])
 
@@ -535,7 +536,7 @@ def _collect(source: Any) -> dict[int, Path]:
         if p.is_dir():
             found = sorted(p.glob("*.csv"))
             if not found:
-                raise ValueError(f"force folder {str(p)!r} holds no .csv files")
+                raise InputError(f"force folder {str(p)!r} holds no .csv files")
             files += found
         else:
             files.append(p)
@@ -543,11 +544,11 @@ def _collect(source: Any) -> dict[int, Path]:
     for p in files:
         m = _MK_IN_NAME.findall(p.stem)
         if not m:
-            raise ValueError(f"cannot tell the Mk of {str(p)!r}: name the files …mk<Mk>.csv as computeforces.sh "
+            raise InputError(f"cannot tell the Mk of {str(p)!r}: name the files …mk<Mk>.csv as computeforces.sh "
                              "does, or pass a {mk: path} mapping")
         mk = int(m[-1])
         if mk in out:
-            raise ValueError(f"two force files for Mk {mk}: {str(out[mk])!r} and {str(p)!r}")
+            raise InputError(f"two force files for Mk {mk}: {str(out[mk])!r} and {str(p)!r}")
         out[mk] = p
     return out
 
@@ -566,17 +567,17 @@ def read_force_history(source: Any, n: int, mk_first: int = MK_FIRST) -> ForceHi
     missing = [int(m) for m in mks if int(m) not in by_mk]
     if missing:
         eg = ", ".join(f"cell {m - mk_first} (Mk {m})" for m in missing[:5])
-        raise ValueError(f"no force file for {len(missing)} of the {mks.size} cells: {eg}"
+        raise InputError(f"no force file for {len(missing)} of the {mks.size} cells: {eg}"
                          f"{' …' if len(missing) > 5 else ''} (cells = {n}, mk_first = {mk_first})")
     series = [read_computeforces_csv(by_mk[int(m)]) for m in mks]
     t = series[0].time
     for s in series[1:]:
         if s.time.size != t.size:
-            raise ValueError(f"{s.path}: {s.time.size} samples, but {series[0].path} has {t.size}; "
+            raise InputError(f"{s.path}: {s.time.size} samples, but {series[0].path} has {t.size}; "
                              "all cells must come from the same parts")
         bad = np.nonzero(np.abs(s.time - t) > 1e-6 * np.maximum(1.0, np.abs(t)))[0]
         if bad.size:
-            raise ValueError(f"{s.path}: sample {bad[0] + 1} is at t = {s.time[bad[0]]:g} s, but {series[0].path} "
+            raise InputError(f"{s.path}: sample {bad[0] + 1} is at t = {s.time[bad[0]]:g} s, but {series[0].path} "
                              f"has t = {t[bad[0]]:g} s; all cells must come from the same parts")
     force = np.stack([s.force for s in series], axis=1)
     return ForceHistory(t.copy(), force, mks, tuple(s.path for s in series))
@@ -603,7 +604,7 @@ def history_cell_forces(hist: ForceHistory, panel: Panel, window: float = 7.5,
     n = math.isqrt(cells // 4)
     grid = cell_grid(panel, n, x0)
     if grid.size != cells:
-        raise ValueError(f"the history holds {cells} cells, not 4·n² for any n")
+        raise InputError(f"the history holds {cells} cells, not 4·n² for any n")
     avg = hist.average(window)
     settings = {"source": "DualSPHysics ComputeForces", "files": list(hist.files), "window": float(window),
                 "samples": hist.samples_in(window), "t_first": float(hist.time[0]), "t_last": float(hist.time[-1]),

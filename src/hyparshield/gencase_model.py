@@ -29,6 +29,8 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from .errors import InputError
+
 if TYPE_CHECKING:  # pragma: no cover
     from .geometry import Panel
 
@@ -58,7 +60,7 @@ class LatticeModel:
 def _xyz(el: ET.Element, tag: str) -> np.ndarray:
     e = el.find(tag)
     if e is None:
-        raise ValueError(f"GenCase case: <{tag}> missing under <{el.tag}>")
+        raise InputError(f"GenCase case: <{tag}> missing under <{el.tag}>")
     return np.array([float(e.get(a)) for a in "xyz"])
 
 
@@ -69,7 +71,7 @@ class _Lattice:
         k1 = np.floor((hi - ref) / dp + _EPS).astype(int)
         self.shape = tuple(int(v) for v in k1 - self.k0 + 1)
         if np.prod(self.shape) > 60_000_000:
-            raise ValueError(f"GenCase lattice of {np.prod(self.shape):,} points is too large to model")
+            raise InputError(f"GenCase lattice of {np.prod(self.shape):,} points is too large to model")
         self.label = np.full(self.shape, -1, dtype=np.int32)  # -1 void, b ≥ 0 mkbound, -2 - f mkfluid
 
     def coords(self, idx: np.ndarray) -> np.ndarray:
@@ -120,7 +122,7 @@ class _Lattice:
         k = np.clip(np.rint((seed - self.ref) / self.dp).astype(int) - self.k0 - a, 0, np.array(sub.shape) - 1)
         c = comp[tuple(k)]
         if c == 0:
-            raise ValueError(f"GenCase fillbox: the seed {seed.tolist()} is not in an empty region")
+            raise InputError(f"GenCase fillbox: the seed {seed.tolist()} is not in an empty region")
         sub[comp == c] = code
 
 
@@ -129,7 +131,7 @@ def rasterise(root: ET.Element, mk_offset: int = 10) -> LatticeModel:
     d = root.find("casedef/geometry/definition")
     ml = root.find("casedef/geometry/commands/mainlist")
     if d is None or ml is None:
-        raise ValueError("GenCase case: no <definition> or <mainlist> under <casedef><geometry>")
+        raise InputError("GenCase case: no <definition> or <mainlist> under <casedef><geometry>")
     dp = float(d.get("dp"))
     lat = _Lattice(dp, _xyz(d, "pointref"), _xyz(d, "pointmin"), _xyz(d, "pointmax"))
     code = 0
@@ -154,7 +156,7 @@ def rasterise(root: ET.Element, mk_offset: int = 10) -> LatticeModel:
     fluid = lab <= -2
     mk = np.where(fluid, -2 - lab + 1, lab + mk_offset)
     if not math.isfinite(dp) or dp <= 0:  # pragma: no cover - the writer never emits one
-        raise ValueError(f"GenCase case: dp = {dp!r}")
+        raise InputError(f"GenCase case: dp = {dp!r}")
     return LatticeModel(dp, lat.coords(idx), mk.astype(np.int64), fluid)
 
 
@@ -204,13 +206,13 @@ def read_gencase_counts(path: str | Path) -> dict[str, Any]:
         cands = sorted(f for f in p.glob("*.xml") if not f.name.endswith("_Def.xml"))
         found = [f for f in cands if _particles(f) is not None]
         if not found:
-            raise ValueError(f"--gencase {str(p)!r}: no GenCase output XML with <particles> in the folder")
+            raise InputError(f"--gencase {str(p)!r}: no GenCase output XML with <particles> in the folder")
         p = found[0]
     elif not p.is_file():
-        raise ValueError(f"--gencase {str(p)!r} does not exist")
+        raise InputError(f"--gencase {str(p)!r} does not exist")
     el = _particles(p)
     if el is None:
-        raise ValueError(f"--gencase {str(p)!r}: no <execution><particles> element (not a GenCase output XML)")
+        raise InputError(f"--gencase {str(p)!r}: no <execution><particles> element (not a GenCase output XML)")
     by_mk: dict[int, int] = {}
     fluid = 0
     for child in el:

@@ -20,6 +20,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from ._validate import check_finite, check_range
+from .errors import InputError, InputTypeError
 
 if TYPE_CHECKING:  # pragma: no cover
     from matplotlib.axes import Axes
@@ -132,7 +133,7 @@ class Panel:
         for name in ("b1", "b2", "c", "r", "h", "tpv", "tpe"):
             value = getattr(self, name)
             if isinstance(value, bool) or not isinstance(value, (int, float, np.floating, np.integer)):
-                raise TypeError(f"panel.{name} must be a number in metres, got {value!r}")
+                raise InputTypeError(f"panel.{name} must be a number in metres, got {value!r}")
             object.__setattr__(self, name, float(value))
             check_finite(f"panel.{name}", float(value))
         for name, (lo, inclusive) in _PARAM_BOUNDS.items():
@@ -147,13 +148,13 @@ class Panel:
         q = self.r + self.dtp
         m10 = math.hypot(self.b1, q)
         if not self.h <= m10:  # pragma: no cover - implied by h <= b1, kept as the P16 root check
-            raise ValueError(f"panel.h = {self.h} m has no inclination θ1* solving (P16): "
+            raise InputError(f"panel.h = {self.h} m has no inclination θ1* solving (P16): "
                              f"needs h ≤ m1(0) = {m10:.6g} m")
         th = float(theta_star(self.b1, self.r, self.h, self.tpv, self.tpe))
         if not (0.0 < th <= math.pi / 2 + 1e-12) or not math.isfinite(th):
-            raise ValueError(f"panel geometry gives θ1* = {math.degrees(th):.4g}°, outside (0°, 90°]")
+            raise InputError(f"panel geometry gives θ1* = {math.degrees(th):.4g}°, outside (0°, 90°]")
         if m10**2 - self.h**2 <= 0.0:
-            raise ValueError(
+            raise InputError(
                 f"panel.h = {self.h} m equals m1(0) = {m10:.6g} m: the panel stands vertical and the hinge "
                 "distance db is 0; use h < b1 or a rise r + Δtp > 0"
             )
@@ -168,7 +169,7 @@ class Panel:
                     hi_inclusive=True, unit="rad")
         h = float(h_from_theta(b1, r, theta, tpv, tpe))
         if h <= 0.0:
-            raise ValueError(
+            raise InputError(
                 f"panel.theta = {math.degrees(theta):.4g}° is too flat for r = {r} m: the vertex height "
                 f"h = {h:.4g} m would not be positive; the smallest angle is "
                 f"{math.degrees(math.atan2(r + tpv - tpe, b1)):.4g}°"
@@ -283,7 +284,7 @@ def _stack(x0: ArrayLike, x: np.ndarray, y: np.ndarray, z: np.ndarray) -> np.nda
 
 def _check_beta(beta: int) -> None:
     if beta not in (1, 2):
-        raise ValueError(f"beta = {beta!r}: the section index must be 1 (lower) or 2 (upper)")
+        raise InputError(f"beta = {beta!r}: the section index must be 1 (lower) or 2 (upper)")
 
 
 def shield_points(panel: Panel, lam1: ArrayLike, lam2: ArrayLike, beta: int = 1, side: ArrayLike = 1,
@@ -362,7 +363,7 @@ def bilinear_patch(panel: Panel, beta: int, side: int, face: str = "shield",
     corners define it exactly (checked against P23/P24 in the tests).
     """
     if face not in ("shield", "soffit"):
-        raise ValueError(f"face = {face!r}: allowed values are shield, soffit")
+        raise InputError(f"face = {face!r}: allowed values are shield, soffit")
     f = shield_points if face == "shield" else soffit_points
     p00, p10, p01, p11 = (f(panel, u, v, beta, side, x0) for u, v in ((0, 0), (1, 0), (0, 1), (1, 1)))
     a, b, d = p10 - p00, p01 - p00, p11 - p10 - p01 + p00
@@ -396,7 +397,7 @@ def panel_points(panel: Panel, s1: ArrayLike, s2: ArrayLike, lam3: ArrayLike = 0
 def midpoints(n: int) -> np.ndarray:
     """Midpoint-rule abscissae Λ = (1 + 2m)/(2M), m = 0…M−1, on [0, 1] (P31)."""
     if int(n) != n or n < 1:
-        raise ValueError(f"number of integration points = {n!r}: must be an integer ≥ 1")
+        raise InputError(f"number of integration points = {n!r}: must be an integer ≥ 1")
     return (1.0 + 2.0 * np.arange(int(n))) / (2.0 * int(n))
 
 
@@ -415,7 +416,7 @@ def panel_mesh(panel: Panel, n1: int = 8, n2: int = 8, n3: int = 1,
     """
     for name, v in (("n1", n1), ("n2", n2), ("n3", n3)):
         if int(v) != v or v < 1:
-            raise ValueError(f"{name} = {v!r}: mesh divisions must be integers ≥ 1")
+            raise InputError(f"{name} = {v!r}: mesh divisions must be integers ≥ 1")
     s1 = np.linspace(-1.0, 1.0, 2 * n1 + 1)
     s2 = np.linspace(0.0, 2.0, 2 * n2 + 1)
     l3 = np.linspace(0.0, 1.0, n3 + 1)

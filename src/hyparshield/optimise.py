@@ -30,6 +30,7 @@ import numpy as np
 from ._validate import check_int, check_range
 from .analytic import closed_form
 from .config import Case
+from .errors import InputError
 from .geometry import Panel
 
 
@@ -48,7 +49,7 @@ class SearchSpace:
         for name in ("r_over_area", "b1_b2", "thickness", "strip_spacing"):
             values = getattr(self, name)
             if not values:
-                raise ValueError(f"search space {name} is empty")
+                raise InputError(f"search space {name} is empty")
             for v in values:
                 check_range(f"search {name}", float(v), lo=0.0, lo_inclusive=name != "r_over_area")
         check_int("search per_thickness", self.per_thickness, lo=1, hi=500)
@@ -106,7 +107,7 @@ def candidates(case: Case, space: SearchSpace) -> list[Panel]:
                 except ValueError:
                     continue  # e.g. too much rise for this angle: h would not be positive
     if not out:
-        raise ValueError("no valid panel in the search space at this inclination; lower r/A or raise θ1*")
+        raise InputError("no valid panel in the search space at this inclination; lower r/A or raise θ1*")
     return out
 
 

@@ -67,7 +67,7 @@ def run_case(case: Case, out: str | Path, quiet: bool = False, cells: int = 6, d
 
     def stage(name: str, start: float) -> None:
         stages[name] = time.perf_counter() - start
-        console.log(f"{name}: {stages[name] * 1e3:.1f} ms")
+        console.print(f"{name}: {stages[name] * 1e3:.1f} ms", highlight=False)
 
     s = time.perf_counter()
     geo = p.derived()

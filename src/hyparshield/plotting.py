@@ -6,6 +6,7 @@ from pathlib import Path
 from typing import Any
 
 from ._io import atomic_path
+from .errors import InputError
 
 _FORMATS = {".png", ".pdf", ".svg"}
 
@@ -16,7 +17,7 @@ def save_figure(fig: Any, path: str | Path, dpi: int = 150) -> Path:
 
     path = Path(path)
     if path.suffix.lower() not in _FORMATS:
-        raise ValueError(f"figure file {str(path)!r}: the extension must be one of {', '.join(sorted(_FORMATS))}")
+        raise InputError(f"figure file {str(path)!r}: the extension must be one of {', '.join(sorted(_FORMATS))}")
     with atomic_path(path) as tmp:
         fig.savefig(tmp, dpi=dpi, bbox_inches="tight", format=path.suffix.lower()[1:])
     plt.close(fig)

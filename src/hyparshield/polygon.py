@@ -31,6 +31,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from ._validate import check_range
+from .errors import InputError
 from .geometry import Panel, shield_points, soffit_points
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -122,7 +123,7 @@ def force_polygon(panel: Panel, hw: float, rho_w: float = 1000.0, rho_s: float =
     mg = fvg * panel.db
     fx, fz, m = wx, wz - weight, mw + mg
     if math.hypot(fx, fz) == 0.0:
-        raise ValueError(f"water.hw = {hw:g} m and a weightless panel: no load, no force polygon")
+        raise InputError(f"water.hw = {hw:g} m and a weightless panel: no load, no force polygon")
     hx, hz = panel.base_hinge_x(), 0.0
     vtx = panel.vertex_hinge()
     vx, vz = float(vtx[0]), float(vtx[2])

@@ -29,6 +29,7 @@ from typing import Any
 import numpy as np
 
 from ._validate import check_int, check_range
+from .errors import AnalysisError, InputError, InputTypeError
 
 #: ASTM A615/A706 bar designations: nominal diameter (m) and area (m²)
 BARS: dict[str, tuple[float, float]] = {
@@ -38,22 +39,18 @@ BARS: dict[str, tuple[float, float]] = {
 }
 
 
-class AnalysisError(RuntimeError):
-    """The sectional analysis could not find equilibrium."""
-
-
 def bar(designation: str) -> tuple[float, float]:
     """(diameter m, area m²) of an ASTM bar such as "#7"."""
     if designation not in BARS:
-        raise ValueError(f"bar {designation!r} is unknown; allowed: {', '.join(BARS)}")
+        raise InputError(f"bar {designation!r} is unknown; allowed: {', '.join(BARS)}")
     return BARS[designation]
 
 
 def _positive(name: str, value: Any, unit: str) -> None:
     if value is None:
-        raise ValueError(f"{name} is missing: give a value in {unit}")
+        raise InputError(f"{name} is missing: give a value in {unit}")
     if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise ValueError(f"{name} = {value!r} must be a number in {unit}")
+        raise InputError(f"{name} = {value!r} must be a number in {unit}")
     check_range(name, float(value), lo=0.0, lo_inclusive=False, unit=unit)
 
 
@@ -76,9 +73,9 @@ class Concrete:
             _positive("concrete.Ec", self.Ec, "Pa")
         check_range("concrete.ultimate_strain", self.ultimate_strain, lo=0.001, hi=0.02)
         if self.model not in ("popovics", "linear"):
-            raise ValueError(f"concrete.model = {self.model!r}: allowed values are popovics, linear")
+            raise InputError(f"concrete.model = {self.model!r}: allowed values are popovics, linear")
         if self.tension not in ("stiffening", "brittle", "none"):
-            raise ValueError(f"concrete.tension = {self.tension!r}: allowed values are stiffening, brittle, none")
+            raise InputError(f"concrete.tension = {self.tension!r}: allowed values are stiffening, brittle, none")
         if self.fcr is not None:
             check_range("concrete.fcr", self.fcr, lo=0.0, hi=0.5 * self.fc, unit="Pa")
         check_int("concrete.points", self.points, lo=4, hi=60)
@@ -159,7 +156,7 @@ class Steel:
         check_range("steel.esh", self.esh, lo=self.fy / self.Es, unit="", lo_name="fy/Es")
         check_range("steel.eu", self.eu, lo=self.esh, lo_inclusive=False, hi=0.5, lo_name="esh")
         if self.hardening not in ("power", "none"):
-            raise ValueError(f"steel.hardening = {self.hardening!r}: allowed values are power, none")
+            raise InputError(f"steel.hardening = {self.hardening!r}: allowed values are power, none")
 
     @property
     def ey(self) -> float:
@@ -216,18 +213,18 @@ class ColumnSection:
         _positive("column.bar_diameter", self.bar_diameter, "m")
         n = check_int("column.n_bars", self.n_bars, lo=4, hi=400)
         if n % 4:
-            raise ValueError(f"column.n_bars = {n} must be a multiple of 4 (bars evenly around the perimeter)")
+            raise InputError(f"column.n_bars = {n} must be a multiple of 4 (bars evenly around the perimeter)")
         check_range("column.tie_diameter", self.tie_diameter, lo=0.0, unit="m")
         _positive("column.tie_spacing", self.tie_spacing, "m")
         check_range("column.cover", self.cover, lo=0.0, unit="m")
         edge = self.edge_distance
         half = min(self.b, self.h) / 2
         if edge >= half:
-            raise ValueError(f"column.cover = {self.cover:g} m is larger than the section allows: cover + tie + "
+            raise InputError(f"column.cover = {self.cover:g} m is larger than the section allows: cover + tie + "
                              f"half a bar = {edge:g} m must be < half the smaller side = {half:g} m")
         if self.bar_area > 0.25 * math.pi * self.bar_diameter**2 * 1.5:
             circle = math.pi * self.bar_diameter**2 / 4
-            raise ValueError(f"column.bar_area = {self.bar_area:g} m² is inconsistent with bar_diameter = "
+            raise InputError(f"column.bar_area = {self.bar_area:g} m² is inconsistent with bar_diameter = "
                              f"{self.bar_diameter:g} m (area of that circle: {circle:g} m²)")
 
     @property
@@ -280,10 +277,10 @@ class StripSection:
         d = self.bar_depth
         r = self.bar_diameter / 2
         if not r < d < self.thickness - r:
-            raise ValueError(f"strip.depth = {d:g} m puts the bars outside the section: must be between "
+            raise InputError(f"strip.depth = {d:g} m puts the bars outside the section: must be between "
                              f"{r:g} and thickness − bar radius = {self.thickness - r:g} m")
         if self.bar_diameter >= self.spacing:
-            raise ValueError(f"strip.bar_diameter = {self.bar_diameter:g} m must be < spacing = {self.spacing:g} m")
+            raise InputError(f"strip.bar_diameter = {self.bar_diameter:g} m must be < spacing = {self.spacing:g} m")
 
     @property
     def bar_depth(self) -> float:
@@ -576,11 +573,11 @@ def moment_curvature(section: Section, axial_load: float = 0.0, growth: float = 
     any analysis) and :class:`AnalysisError` if equilibrium is lost.
     """
     if not isinstance(section, (ColumnSection, StripSection)):
-        raise TypeError(f"section must be a ColumnSection or StripSection, not {type(section).__name__}")
+        raise InputTypeError(f"section must be a ColumnSection or StripSection, not {type(section).__name__}")
     check_range("axial_load", float(axial_load), unit="N")
     n_max, n_min = squash_load(section)
     if not n_min < axial_load < n_max:
-        raise ValueError(f"axial_load = {axial_load / 1e3:,.1f} kN is beyond the section's capacity: must be "
+        raise InputError(f"axial_load = {axial_load / 1e3:,.1f} kN is beyond the section's capacity: must be "
                          f"between the tension limit {n_min / 1e3:,.1f} kN and the squash load "
                          f"{n_max / 1e3:,.1f} kN (compression positive)")
     check_range("growth", growth, lo=1.01, hi=3.0)

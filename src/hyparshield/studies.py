@@ -34,6 +34,7 @@ from . import __version__
 from ._io import write_text_atomic
 from ._validate import check_int, check_range
 from .config import Case, Material
+from .errors import InputError
 
 COMPONENTS = ("base_x", "base_z", "vertex_z", "half_y")
 
@@ -55,10 +56,10 @@ class FluidRun:
 
     def __post_init__(self) -> None:
         if self.model not in ("exact", "sph"):
-            raise ValueError(f"fluid model = {self.model!r}: allowed values are exact, sph")
+            raise InputError(f"fluid model = {self.model!r}: allowed values are exact, sph")
         if self.model == "sph":
             if self.dp is None:
-                raise ValueError("an SPH run needs dp (m)")
+                raise InputError("an SPH run needs dp (m)")
             check_range("dp", self.dp, lo=0.0, lo_inclusive=False, unit="m")
             check_range("delta", self.delta, lo=0.0, hi=1.0)
             check_range("fvb", self.fvb, lo=0.0, lo_inclusive=False)
@@ -84,16 +85,16 @@ class Study:
 
     def __post_init__(self) -> None:
         if not self.fluids:
-            raise ValueError("a study needs at least one fluid run")
+            raise InputError("a study needs at least one fluid run")
         if not self.cells:
-            raise ValueError("a study needs at least one cells-per-quadrant value")
+            raise InputError("a study needs at least one cells-per-quadrant value")
         for n in self.cells:
             check_int("cells", n, lo=1, hi=50)
         check_int("layers", self.layers, lo=1, hi=50)
         if self.base not in ("all", "pin"):
-            raise ValueError(f"base = {self.base!r}: allowed values are all, pin")
+            raise InputError(f"base = {self.base!r}: allowed values are all, pin")
         if self.load_point not in ("centre", "pressure"):
-            raise ValueError(f"load_point = {self.load_point!r}: allowed values are centre, pressure")
+            raise InputError(f"load_point = {self.load_point!r}: allowed values are centre, pressure")
 
     @property
     def size(self) -> int:
@@ -278,12 +279,12 @@ def _connect(scheduler: str) -> Any:
     from dask.distributed import Client
 
     if not re.match(r"^(tcp|tls|inproc|ucx|ws|wss)://[^\s/]+", scheduler):
-        raise ValueError(f"--scheduler {scheduler!r}: give 'sync' or a Dask scheduler address such as "
+        raise InputError(f"--scheduler {scheduler!r}: give 'sync' or a Dask scheduler address such as "
                          "tcp://host:8786")
     try:
         return Client(scheduler, timeout=SCHEDULER_TIMEOUT)
     except (OSError, TimeoutError) as exc:
-        raise ValueError(f"--scheduler {scheduler!r}: no Dask scheduler answered within {SCHEDULER_TIMEOUT:g} s "
+        raise InputError(f"--scheduler {scheduler!r}: no Dask scheduler answered within {SCHEDULER_TIMEOUT:g} s "
                          f"({type(exc).__name__}); check the address, or use 'sync'") from None
 
 

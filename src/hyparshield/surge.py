@@ -37,6 +37,7 @@ from typing import Any
 import numpy as np
 
 from ._validate import check_int, check_range
+from .errors import InputError
 
 #: the largest storm-surge height (m) a record may hold: the highest on record are about 13-15 m (the 1899
 #: Bathurst Bay / Mahina cyclone), Katrina's 8.5 m; above this a height is a unit error (mm, ft), not a surge
@@ -73,7 +74,7 @@ class SurgeRecord:
 
     def __post_init__(self) -> None:
         if not self.events:
-            raise ValueError(f"surge record {self.source!r} holds no events")
+            raise InputError(f"surge record {self.source!r} holds no events")
 
     @property
     def heights(self) -> np.ndarray:
@@ -160,7 +161,7 @@ def _parse_date(text: str) -> dt.date:
             return dt.datetime.strptime(t, fmt).date()
         except ValueError:
             continue
-    raise ValueError(f"date {t!r} is not YYYY-MM-DD, YYYY/MM/DD, YYYY-MM or YYYY")
+    raise InputError(f"date {t!r} is not YYYY-MM-DD, YYYY/MM/DD, YYYY-MM or YYYY")
 
 
 def _columns(header: list[str]) -> dict[str, int] | None:
@@ -171,7 +172,7 @@ def _columns(header: list[str]) -> dict[str, int] | None:
         return None
     missing = [k for k, v in found.items() if v is None]
     if missing:
-        raise ValueError(f"header row {header} lacks column(s) {', '.join(missing)}; expected date, name, "
+        raise InputError(f"header row {header} lacks column(s) {', '.join(missing)}; expected date, name, "
                          f"location, height (m)")
     return found  # type: ignore[return-value]
 
@@ -179,9 +180,9 @@ def _columns(header: list[str]) -> dict[str, int] | None:
 def parse_surge_csv(text: str, source: str = "<text>", strict: bool = False) -> SurgeRecord:
     """Parse a surge record from CSV text (see the module docstring for the format)."""
     if "\x00" in text:
-        raise ValueError(f"surge record {source}: not a text CSV file (NUL bytes)")
+        raise InputError(f"surge record {source}: not a text CSV file (NUL bytes)")
     if not text.strip():
-        raise ValueError(f"surge record {source} is empty: expected rows of date, name, location, height (m)")
+        raise InputError(f"surge record {source} is empty: expected rows of date, name, location, height (m)")
     rows = list(csv.reader(io.StringIO(text)))
     events: list[SurgeEvent] = []
     skipped: list[tuple[int, str]] = []
@@ -199,17 +200,17 @@ def parse_surge_csv(text: str, source: str = "<text>", strict: bool = False) -> 
             continue
         try:
             if len(row) < width:
-                raise ValueError(f"{len(row)} column(s), expected {width} (date, name, location, height)")
+                raise InputError(f"{len(row)} column(s), expected {width} (date, name, location, height)")
             date = _parse_date(row[cols["date"]])
             raw = row[cols["height"]].strip()
             try:
                 height = float(raw)
             except ValueError:
-                raise ValueError(f"height {raw!r} is not a number") from None
+                raise InputError(f"height {raw!r} is not a number") from None
             if not math.isfinite(height) or height < 0:
-                raise ValueError(f"height {raw!r} must be a finite number ≥ 0 m")
+                raise InputError(f"height {raw!r} must be a finite number ≥ 0 m")
             if height > MAX_SURGE:
-                raise ValueError(f"height {raw!r} m is above {MAX_SURGE:g} m, more than any storm surge on record "
+                raise InputError(f"height {raw!r} m is above {MAX_SURGE:g} m, more than any storm surge on record "
                                  f"(heights in mm or ft?): allowed 0 to {MAX_SURGE:g} m")
         except ValueError as exc:
             skipped.append((lineno, str(exc)))
@@ -217,10 +218,10 @@ def parse_surge_csv(text: str, source: str = "<text>", strict: bool = False) -> 
         events.append(SurgeEvent(date, row[cols["name"]].strip(), row[cols["location"]].strip(), height))
     if strict and skipped:
         lines = "; ".join(f"line {n}: {why}" for n, why in skipped[:10])
-        raise ValueError(f"surge record {source}: {len(skipped)} bad row(s): {lines}")
+        raise InputError(f"surge record {source}: {len(skipped)} bad row(s): {lines}")
     if not events:
         first = f" (line {skipped[0][0]}: {skipped[0][1]})" if skipped else ""
-        raise ValueError(f"surge record {source}: no readable row{first}")
+        raise InputError(f"surge record {source}: no readable row{first}")
     if skipped:
         warnings.warn(f"surge record {source}: skipped {len(skipped)} bad row(s): "
                       + "; ".join(f"line {n}: {why}" for n, why in skipped[:5]), stacklevel=2)
@@ -231,11 +232,11 @@ def read_surge_csv(path: str | Path, strict: bool = False) -> SurgeRecord:
     """Read a surge record CSV file (see :func:`parse_surge_csv`)."""
     path = Path(path)
     if not path.is_file():
-        raise ValueError(f"surge record {str(path)!r} does not exist")
+        raise InputError(f"surge record {str(path)!r} does not exist")
     try:
         text = path.read_text(encoding="utf-8-sig")
     except UnicodeDecodeError as exc:
-        raise ValueError(f"surge record {path}: not a UTF-8 text CSV file ({exc.reason})") from exc
+        raise InputError(f"surge record {path}: not a UTF-8 text CSV file ({exc.reason})") from exc
     return parse_surge_csv(text, str(path), strict)
 
 
@@ -248,7 +249,7 @@ def _dist(name: str) -> Any:
         return stats.gumbel_r
     if name == "gev":
         return stats.genextreme
-    raise ValueError(f"distribution = {name!r}: allowed values are gumbel, gev")
+    raise InputError(f"distribution = {name!r}: allowed values are gumbel, gev")
 
 
 def gumbel_mle(x: Any) -> tuple[np.ndarray, np.ndarray]:
@@ -353,12 +354,12 @@ def fit_return_levels(record: SurgeRecord, distribution: str = "gumbel", basis: 
     """
     dist = _dist(distribution)
     if basis not in ("events", "annual"):
-        raise ValueError(f"basis = {basis!r}: allowed values are events, annual")
+        raise InputError(f"basis = {basis!r}: allowed values are events, annual")
     check_range("confidence", confidence, lo=0.5, hi=0.999)
     n_boot = check_int("n_boot", n_boot, lo=0, hi=100_000)
     T = np.atleast_1d(np.asarray(return_periods, float))
     if np.any(~np.isfinite(T)) or np.any(T <= 1.0):
-        raise ValueError(f"return_periods = {T.tolist()} must all be > 1 year")
+        raise InputError(f"return_periods = {T.tolist()} must all be > 1 year")
     period = record.period_years if period_years is None else float(period_years)
     check_range("period_years", period, lo=1.0, unit="years")
     if basis == "events":
@@ -370,7 +371,7 @@ def fit_return_levels(record: SurgeRecord, distribution: str = "gumbel", basis: 
             by_year[e.date.year] = max(by_year.get(e.date.year, 0.0), e.height)
         x, rate = np.array(list(by_year.values())), 1.0
     if x.size < 5 or np.ptp(x) == 0:
-        raise ValueError(f"an extreme-value fit needs at least 5 distinct values; the record has {x.size} "
+        raise InputError(f"an extreme-value fit needs at least 5 distinct values; the record has {x.size} "
                          f"({basis} basis)")
     if distribution == "gumbel":
         mu, beta = gumbel_mle(x)

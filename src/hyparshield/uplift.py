@@ -36,6 +36,7 @@ import numpy as np
 
 from ._validate import check_int, check_range
 from .analytic import closed_form
+from .errors import InputError
 from .geometry import h_from_theta
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -52,20 +53,20 @@ def _tuple(name: str, values: Any, lo: float | None = None, hi: float | None = N
            increasing: bool = False, min_len: int = 1) -> tuple[float, ...]:
     """A validated tuple of floats (the name, value and bound in every message)."""
     if isinstance(values, (str, bytes)) or not np.iterable(values):
-        raise ValueError(f"uplift.{name} = {values!r} must be a list of numbers")
+        raise InputError(f"uplift.{name} = {values!r} must be a list of numbers")
     out = []
     for i, v in enumerate(values):
         if isinstance(v, bool) or not isinstance(v, (int, float, np.integer, np.floating)):
-            raise ValueError(f"uplift.{name}[{i}] = {v!r} must be a number")
+            raise InputError(f"uplift.{name}[{i}] = {v!r} must be a number")
         check_range(f"uplift.{name}[{i}]", float(v), lo=lo, hi=hi, lo_inclusive=lo_inclusive,
                     hi_inclusive=hi_inclusive, unit=unit)
         out.append(float(v))
     if len(out) < min_len:
-        raise ValueError(f"uplift.{name} has {len(out)} value(s): needs at least {min_len}")
+        raise InputError(f"uplift.{name} has {len(out)} value(s): needs at least {min_len}")
     if increasing and any(b <= a for a, b in itertools.pairwise(out)):
-        raise ValueError(f"uplift.{name} = {out} must be strictly increasing")
+        raise InputError(f"uplift.{name} = {out} must be strictly increasing")
     if len(set(out)) != len(out):
-        raise ValueError(f"uplift.{name} = {out} has repeated values")
+        raise InputError(f"uplift.{name} = {out} has repeated values")
     return tuple(out)
 
 
@@ -104,11 +105,11 @@ class UpliftStudy:
                                  ("g", 0.0, True)):
             v = getattr(self, name)
             if isinstance(v, bool) or not isinstance(v, (int, float, np.integer, np.floating)):
-                raise ValueError(f"uplift.{name} = {v!r} must be a number")
+                raise InputError(f"uplift.{name} = {v!r} must be a number")
             check_range(f"uplift.{name}", float(v), lo=lo, lo_inclusive=not strict)
             object.__setattr__(self, name, float(v))
         if not isinstance(self.self_weight, bool):
-            raise ValueError(f"uplift.self_weight = {self.self_weight!r} must be true or false")
+            raise InputError(f"uplift.self_weight = {self.self_weight!r} must be true or false")
         object.__setattr__(self, "M", check_int("uplift.M", self.M, lo=1, hi=100_000))
         object.__setattr__(self, "N", check_int("uplift.N", self.N, lo=1, hi=100_000))
         object.__setattr__(self, "b1_fraction", _tuple("b1_fraction", self.b1_fraction, 0.0, 1.0,
@@ -134,7 +135,7 @@ class UpliftStudy:
                    f"{h[i, j, k]:.4g} m, not > 0; the largest r is b1 tan θ1* − Δtp = "
                    f"{b1[0, j, 0] * math.tan(th[i, 0, 0]) - (self.tpv - self.tpe):.4g} m"
                    if h[i, j, k] <= 0.0 else "the panel stands vertical (db = 0); use θ1* < 90° or r > 0")
-            raise ValueError(f"uplift study geometry θ1* = {self.theta_deg[i]:g}°, b1 = {b1[0, j, 0]:.4g} m, "
+            raise InputError(f"uplift study geometry θ1* = {self.theta_deg[i]:g}°, b1 = {b1[0, j, 0]:.4g} m, "
                              f"r = {self.r[k]:g} m is invalid: {why}")
 
     # ---- derived quantities -------------------------------------------------
@@ -204,7 +205,7 @@ def parse_uplift_section(raw: dict[str, Any], section: str = "uplift") -> Uplift
     p = take(section, raw, _SECTION_SPEC)
     for a, b in (("length", "aspect"), ("b1_fraction", "b1_b2"), ("r", "r_over_A")):
         if p[a] is not None and p[b] is not None:
-            raise ValueError(f"[{section}] give at most one of {a} or {b}")
+            raise InputError(f"[{section}] give at most one of {a} or {b}")
     kw: dict[str, Any] = {"area": p["area"]}
     check_range(f"[{section}] area", p["area"], lo=0.0, lo_inclusive=False, unit="m²")
     if p["aspect"] is not None:
@@ -229,7 +230,7 @@ def parse_uplift_section(raw: dict[str, Any], section: str = "uplift") -> Uplift
     try:
         return UpliftStudy(**kw)
     except ValueError as exc:
-        raise ValueError(f"[{section}] {str(exc).removeprefix('uplift.')}") from exc
+        raise InputError(f"[{section}] {str(exc).removeprefix('uplift.')}") from exc
 
 
 # ----------------------------------------------------------------------------
@@ -374,7 +375,7 @@ class UpliftLines:
         for ln in self.lines:
             if math.isclose(ln.theta_deg, theta_deg) and math.isclose(ln.hw_ratio, hw_ratio):
                 return ln
-        raise ValueError(f"no line for θ1* = {theta_deg}°, hw/h* = {hw_ratio}; the study has "
+        raise InputError(f"no line for θ1* = {theta_deg}°, hw/h* = {hw_ratio}; the study has "
                          f"θ1* in {list(self.study.theta_deg)}, hw/h* in {list(self.study.hw_ratio)}")
 
     def lines_dict(self) -> dict[str, Any]:

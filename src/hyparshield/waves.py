@@ -64,6 +64,7 @@ import numpy as np
 
 from ._validate import check_int, check_range
 from .cells import QUADRANTS, CellForces, cell_grid
+from .errors import InputError
 from .geometry import Panel, bilinear_patch
 
 #: Allowed values of ``wavelength_depth``: the depth at which Goda's wavelength L is evaluated.
@@ -211,7 +212,7 @@ def goda(H: float, T: float, h: float, d: float | None = None, h_prime: float | 
     Engineering Manual, Table VI-5-53); any other value raises ``ValueError``.
     """
     if wavelength_depth not in WAVELENGTH_DEPTHS:
-        raise ValueError(f"waves.wavelength_depth = {wavelength_depth!r}: allowed values are "
+        raise InputError(f"waves.wavelength_depth = {wavelength_depth!r}: allowed values are "
                          f"{', '.join(WAVELENGTH_DEPTHS)}")
     check_range("waves.H", H, lo=0.0, lo_inclusive=False, unit="m")
     check_range("waves.h", h, lo=0.0, lo_inclusive=False, unit="m")
@@ -231,7 +232,7 @@ def goda(H: float, T: float, h: float, d: float | None = None, h_prime: float | 
     L = wavelength(T, hb if wavelength_depth == "hb" else h, g)
     kh = 2.0 * math.pi * h / L  # the depth here is h in both conventions; only L changes
     if H / L > MAX_STEEPNESS:
-        raise ValueError(f"waves H = {H:g} m, T = {T:g} s in h = {h:g} m: the steepness H/L = {H / L:.3g} exceeds "
+        raise InputError(f"waves H = {H:g} m, T = {T:g} s in h = {h:g} m: the steepness H/L = {H / L:.3g} exceeds "
                          f"{MAX_STEEPNESS:g}, the steepest wave there is (Miche's deep-water limit): no such wave; "
                          "use a longer period or a lower height")
     a1 = 0.6 + 0.5 * _x_over_sinh(2.0 * kh) ** 2

@@ -9,7 +9,9 @@ plain text (``rich_markup_mode=None``): Rich's markup would swallow the
 
 from __future__ import annotations
 
+import contextlib
 import importlib
+from typing import Any
 
 import typer
 
@@ -48,6 +50,38 @@ def _root(version: bool = typer.Option(False, "--version", callback=_version, is
     """hyparshield: deployable hypar umbrellas as coastal armour (SI units inside)."""
 
 
+def _quiet_exit() -> None:
+    """Silence what native libraries print after Python has finished (OpenSees' "Process 0 Terminating").
+
+    Registered with :mod:`atexit`: it runs after the command's own output, flushes it and points
+    stdout and stderr at /dev/null, so the C++ destructors that run afterwards print nowhere.
+    """
+    import os
+    import sys
+
+    for stream in (sys.stdout, sys.stderr):
+        with contextlib.suppress(Exception):
+            stream.flush()
+    with contextlib.suppress(OSError):
+        null = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(null, 1)
+        os.dup2(null, 2)
+
+
+def _one_line_warning(message: Warning | str, category: type[Warning], filename: str, lineno: int,
+                      file: Any = None, line: str | None = None) -> None:
+    """Show a warning as one readable line on stderr (no source file, line number or category)."""
+    import sys
+
+    text = " ".join(str(message).split())
+    print(f"warning: {text}", file=file or sys.stderr)
+
+
 def main() -> None:
-    """Console entry point."""
+    """Console entry point: warnings as one line, no native-library noise at exit."""
+    import atexit
+    import warnings
+
+    warnings.showwarning = _one_line_warning
+    atexit.register(_quiet_exit)
     app()

@@ -14,6 +14,7 @@ import numpy as np
 import typer
 
 from .._io import check_out_folder  # noqa: F401 (re-exported: the CLI commands take their output checks from here)
+from ..errors import AnalysisError, InputError
 
 
 def _default(o: Any) -> Any:
@@ -39,15 +40,60 @@ def print_json(obj: Any) -> None:
     typer.echo(json.dumps(_finite(json.loads(json.dumps(obj, default=_default))), indent=2))
 
 
+#: file-system errors that are bad input (a path that does not exist, is a folder, or may not be written)
+_PATH_ERRORS = (FileNotFoundError, IsADirectoryError, NotADirectoryError, PermissionError, FileExistsError)
+
+
+def _first_line(exc: BaseException) -> str:
+    text = str(exc)
+    return text.splitlines()[0] if text.strip() else type(exc).__name__
+
+
+def log_traceback(exc: BaseException) -> Path:
+    """Write ``exc``'s traceback to a new log file in the temporary folder; return its path."""
+    import os
+    import tempfile
+    import time
+    import traceback
+
+    from .. import __version__
+
+    fd, name = tempfile.mkstemp(prefix=f"hyparshield-{time.strftime('%Y%m%d-%H%M%S')}-", suffix=".log")
+    with os.fdopen(fd, "w", encoding="utf-8") as fh:
+        fh.write(f"hyparshield {__version__}: {' '.join(sys.argv)}\n\n")
+        fh.write("".join(traceback.format_exception(exc)))
+    return Path(name)
+
+
 @contextlib.contextmanager
 def guard() -> Iterator[None]:
-    """Turn bad input (ValueError, TypeError, FileNotFoundError) into a one-line message and exit 2."""
+    """Report what goes wrong inside a command in one line, with the exit code that says what it was.
+
+    * bad input (:class:`~hyparshield.errors.InputError`, a missing or unwritable
+      path): ``error: …``, exit 2;
+    * a failed analysis (:class:`~hyparshield.errors.AnalysisError`): ``error: …``
+      and the log file holding the traceback, exit 1;
+    * anything else (a defect, e.g. a ``ValueError`` from numpy deep in a computation):
+      ``internal error: …`` and the log file, exit 1 — never "bad input".
+    """
+    import click
+
     try:
         yield
-    except (ValueError, TypeError, FileNotFoundError) as exc:
-        msg = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
-        typer.echo(f"error: {msg}", err=True)
+    except (click.exceptions.Exit, click.exceptions.Abort, click.ClickException):
+        raise
+    except (InputError, *_PATH_ERRORS) as exc:
+        typer.echo(f"error: {_first_line(exc)}", err=True)
         raise typer.Exit(code=2) from None
+    except AnalysisError as exc:
+        log = log_traceback(exc)
+        typer.echo(f"error: {_first_line(exc)} (traceback: {log})", err=True)
+        raise typer.Exit(code=1) from None
+    except Exception as exc:
+        log = log_traceback(exc)
+        typer.echo(f"internal error: {type(exc).__name__}: {_first_line(exc)} (a defect of hyparshield, not of "
+                   f"the input; traceback: {log})", err=True)
+        raise typer.Exit(code=1) from None
 
 
 #: the figure formats the plot commands write
@@ -58,14 +104,14 @@ def check_out_file(out: Path, option: str = "--out", suffixes: tuple[str, ...] |
     """Raise ``ValueError`` (before any computation) when the output file ``out`` is a folder, its parent is a
     file, or its extension is not one of ``suffixes``."""
     if out.is_dir():
-        raise ValueError(f"{option} {str(out)!r} is a folder: give a file name")
+        raise InputError(f"{option} {str(out)!r} is a folder: give a file name")
     parent = out.parent
     while not parent.exists() and parent != parent.parent:
         parent = parent.parent
     if parent.exists() and not parent.is_dir():
-        raise ValueError(f"{option} {str(out)!r}: {str(parent)!r} is a file, not a folder")
+        raise InputError(f"{option} {str(out)!r}: {str(parent)!r} is a file, not a folder")
     if suffixes is not None and out.suffix.lower() not in suffixes:
-        raise ValueError(f"{option} {str(out)!r}: the extension must be one of {', '.join(suffixes)}")
+        raise InputError(f"{option} {str(out)!r}: the extension must be one of {', '.join(suffixes)}")
     return out
 
 

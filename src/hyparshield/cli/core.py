@@ -7,6 +7,7 @@ from typing import Annotated
 
 import typer
 
+from ..errors import InputError
 from ._common import FIGURE_SUFFIXES, check_out_file, check_out_folder, guard, kn, print_json, print_table
 
 
@@ -45,7 +46,7 @@ def reactions(case: Annotated[Path, typer.Argument(help="case file (TOML)")],
 
     with guard():
         if method not in ("analytic", "exact"):
-            raise ValueError(f"--method = {method!r}: allowed values are analytic, exact")
+            raise InputError(f"--method = {method!r}: allowed values are analytic, exact")
         c = load_case(case)
         from ..config import check_overtopping
 

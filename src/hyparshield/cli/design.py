@@ -7,6 +7,7 @@ from typing import Annotated
 
 import typer
 
+from ..errors import InputError
 from ._common import check_out_folder, guard, print_json
 
 
@@ -25,7 +26,8 @@ def design(case: Annotated[Path, typer.Argument(help="case file (TOML); its [des
     """Member design (METHOD §5): FEM demands, RC capacities, checks, uplift, surge and waves; HTML report.
 
     Exit codes: 0 when every check passes, 1 when any check fails (the report and
-    summary are written either way), 2 on bad input.
+    summary are written either way) or when the analysis itself fails (one line on
+    stderr, the traceback in a log file, no report), 2 on bad input.
     """
     from rich.console import Console
 
@@ -33,7 +35,6 @@ def design(case: Annotated[Path, typer.Argument(help="case file (TOML); its [des
     from ..design import parse_waves, run_design, summary_rows
     from ..plotting import use_headless_backend
     from ..report import write_report
-    from ..section import AnalysisError
 
     use_headless_backend()
     if optimise:
@@ -44,11 +45,8 @@ def design(case: Annotated[Path, typer.Argument(help="case file (TOML); its [des
         c = load_case(case)
         wv = parse_waves(waves) if waves is not None else None
         if surge is not None and not surge.is_file():
-            raise ValueError(f"--surge {str(surge)!r} does not exist")
-        try:
-            result = run_design(c, surge, wv, quiet=quiet or json_out)
-        except AnalysisError as exc:
-            raise ValueError(f"section analysis failed: {exc}") from exc
+            raise InputError(f"--surge {str(surge)!r} does not exist")
+        result = run_design(c, surge, wv, quiet=quiet or json_out)
         paths = write_report(result, out)
     if json_out:
         print_json(result.to_dict())

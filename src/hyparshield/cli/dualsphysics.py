@@ -7,6 +7,7 @@ from typing import Annotated, Any
 
 import typer
 
+from ..errors import InputError
 from ._common import check_out_file, check_out_folder, guard, kn, print_json
 
 dsph_app = typer.Typer(no_args_is_help=True, rich_markup_mode=None,
@@ -127,12 +128,12 @@ def _gencase_check(gencase: Path, manifest: Path | None) -> dict[str, Any]:
         base = gencase if gencase.is_dir() else gencase.parent
         found = sorted(base.parent.glob("*_hyparshield.json")) + sorted(base.glob("*_hyparshield.json"))
         if not found:
-            raise ValueError(f"--gencase {str(gencase)!r}: no *_hyparshield.json beside it; pass --manifest")
+            raise InputError(f"--gencase {str(gencase)!r}: no *_hyparshield.json beside it; pass --manifest")
         manifest = found[0]
     try:
         expected = json.loads(Path(manifest).read_text(encoding="utf-8"))["expected"]
     except (OSError, ValueError, KeyError) as exc:
-        raise ValueError(f"--manifest {str(manifest)!r}: not a hyparshield DualSPHysics manifest ({exc})") from None
+        raise InputError(f"--manifest {str(manifest)!r}: not a hyparshield DualSPHysics manifest ({exc})") from None
     return {"manifest": str(manifest), "got": got, "expected": {k: expected[k] for k in ("fluid", "freeboard",
                                                                                         "fluid_behind_panel")},
             "warnings": compare_counts(expected, got)}

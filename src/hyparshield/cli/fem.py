@@ -7,6 +7,7 @@ from typing import Annotated, Any
 
 import typer
 
+from ..errors import InputError
 from ._common import FIGURE_SUFFIXES, check_out_file, guard, print_json, stderr_is_tty
 
 
@@ -24,11 +25,11 @@ def _settings(case: Any, cells: int | None, layers: int | None, base: str | None
            "column_size": s.column_size, "vertex": s.vertex if vertex is None else vertex,
            "model": s.model if model is None else model, "zones": s.zones()}
     if out["model"] not in MODELS:
-        raise ValueError(f"--model = {out['model']!r}: allowed values are {', '.join(MODELS)}")
+        raise InputError(f"--model = {out['model']!r}: allowed values are {', '.join(MODELS)}")
     if out["vertex"] not in VERTICES:
-        raise ValueError(f"--vertex = {out['vertex']!r}: allowed values are {', '.join(VERTICES)}")
+        raise InputError(f"--vertex = {out['vertex']!r}: allowed values are {', '.join(VERTICES)}")
     if out["model"] == "shell" and layers is not None:
-        raise ValueError(f"--layers = {layers}: the shell model has no layers through the thickness (the brick "
+        raise InputError(f"--layers = {layers}: the shell model has no layers through the thickness (the brick "
                          "model has); leave --layers out with --model shell")
     if zones is not None:
         out["zones"] = parse_zones(zones)
@@ -45,7 +46,7 @@ def parse_zones(text: str) -> Any:
             raise ValueError
         b, v = float(parts[0]), float(parts[1])
     except ValueError:
-        raise ValueError(f"--zones {text!r} must be BASE,VERTEX in metres, e.g. 0.3,1.0") from None
+        raise InputError(f"--zones {text!r} must be BASE,VERTEX in metres, e.g. 0.3,1.0") from None
     return SupportZones(base=b, vertex=v)
 
 
@@ -67,11 +68,11 @@ def _run(case_path: Path, cells: int | None, layers: int | None, base: str | Non
 
     from ..cells import load_cell_forces
     from ..config import load_case
-    from ..fem import AnalysisError, ColumnSpring, check_loads, run_fem
+    from ..fem import ColumnSpring, check_loads, run_fem
     from ..fem.loads import LOAD_POINTS
 
     if load_point not in LOAD_POINTS:
-        raise ValueError(f"--load-point = {load_point!r}: allowed values are {', '.join(LOAD_POINTS)}")
+        raise InputError(f"--load-point = {load_point!r}: allowed values are {', '.join(LOAD_POINTS)}")
     c = load_case(case_path)
     s = _settings(c, cells, layers, base, column, vertex, model, zones)
     if loads not in ("exact", "none"):
@@ -87,16 +88,12 @@ def _run(case_path: Path, cells: int | None, layers: int | None, base: str | Non
         if not console.quiet else contextlib.nullcontext()
     common = {"cells": s["cells"], "base": s["base"], "vertex": s["vertex"], "column": col,
               "head_size": s["column_size"], "zones": s["zones"], "rho_g": c.material.rho * c.water.g}
-    try:
-        with status:
-            if s["model"] == "shell":
-                from ..fem.shell import run_shell
+    with status:
+        if s["model"] == "shell":
+            from ..fem.shell import run_shell
 
-                return c, run_shell(c.panel, lf, c.material, **common)
-            return c, run_fem(c.panel, lf, c.material, layers=s["layers"], load_point=load_point, **common)
-    except AnalysisError as exc:
-        typer.echo(f"error: {exc}", err=True)
-        raise typer.Exit(code=1) from None
+            return c, run_shell(c.panel, lf, c.material, **common)
+        return c, run_fem(c.panel, lf, c.material, layers=s["layers"], load_point=load_point, **common)
 
 
 def fem(case: Annotated[Path, typer.Argument(help="case file (TOML)")],
@@ -132,16 +129,16 @@ def fem(case: Annotated[Path, typer.Argument(help="case file (TOML)")],
 
     with guard():
         if vtk is not None and model == "shell":
-            raise ValueError("--vtk writes the brick model's mesh; leave it out with --model shell")
+            raise InputError("--vtk writes the brick model's mesh; leave it out with --model shell")
         if vtk is not None:
             check_out_file(vtk, "--vtk")
         if vtk is not None and vtk.suffix.lower() != ".vtu":
-            raise ValueError(f"--vtk {str(vtk)!r}: the extension must be .vtu")
+            raise InputError(f"--vtk {str(vtk)!r}: the extension must be .vtu")
         c, r = _run(case, cells, layers, base, column, loads, quiet=json_out, load_point=load_point, vertex=vertex,
                     model=model, zones=zones)
         if vtk is not None:
             if getattr(r, "model", "brick") == "shell":
-                raise ValueError("--vtk writes the brick model's mesh; leave it out with --model shell")
+                raise InputError("--vtk writes the brick model's mesh; leave it out with --model shell")
             write_vtk(r, vtk)
     if json_out:
         print_json(r.to_dict())
@@ -176,7 +173,7 @@ def plot_moments_cmd(case: Annotated[Path, typer.Argument(help="case file (TOML)
     with guard():
         check_out_file(out, "--out", FIGURE_SUFFIXES)
         if layers < 2:
-            raise ValueError(f"--layers = {layers}: moment maps need at least 2 layers")
+            raise InputError(f"--layers = {layers}: moment maps need at least 2 layers")
         use_headless_backend()
         _, r = _run(case, cells, None if model == "shell" else layers, base, column, loads, quiet=False,
                     vertex=vertex, model=model, zones=zones)

@@ -7,6 +7,7 @@ from typing import Annotated, Any
 
 import typer
 
+from ..errors import InputError
 from ._common import FIGURE_SUFFIXES, check_out_file, guard, print_json, print_table
 
 
@@ -38,7 +39,7 @@ def uplift(case: Annotated[Path | None, typer.Argument(help="case file (TOML); i
         study, c = _study_from(case)
         if query:
             if c is None:
-                raise ValueError("--query needs a CASE.toml (the panel and water height to query)")
+                raise InputError("--query needs a CASE.toml (the panel and water height to query)")
             from ..uplift_query import design_query
 
             q = design_query(c.panel, c.hw, c.water.rho, c.material.rho, c.water.g)
@@ -48,7 +49,7 @@ def uplift(case: Annotated[Path | None, typer.Argument(help="case file (TOML); i
                 print_table(f"{c.name}: uplift design query", q.rows())
             return
         if plot is not None and plot.suffix.lower() not in (".png", ".pdf", ".svg"):
-            raise ValueError(f"--plot {str(plot)!r}: the extension must be .png, .pdf or .svg")
+            raise InputError(f"--plot {str(plot)!r}: the extension must be .png, .pdf or .svg")
         from ..uplift import run_study
         from ._common import stderr_is_tty
 

@@ -7,6 +7,7 @@ from typing import Annotated
 
 import typer
 
+from ..errors import InputError
 from ._common import check_out_folder, guard, print_json
 
 
@@ -16,7 +17,7 @@ def _floats(text: str | None, name: str) -> tuple[float, ...]:
     try:
         return tuple(float(v) for v in text.split(",") if v.strip())
     except ValueError as exc:
-        raise ValueError(f"--{name} = {text!r}: give comma-separated numbers, e.g. 0.25,0.2") from exc
+        raise InputError(f"--{name} = {text!r}: give comma-separated numbers, e.g. 0.25,0.2") from exc
 
 
 def _cells(text: str) -> tuple[int, ...]:
@@ -26,7 +27,7 @@ def _cells(text: str) -> tuple[int, ...]:
             return tuple(range(lo, hi + 1))
         return tuple(int(v) for v in text.split(","))
     except ValueError as exc:
-        raise ValueError(f"--cells = {text!r}: give a range such as 1-7 or a list such as 2,4,6") from exc
+        raise InputError(f"--cells = {text!r}: give a range such as 1-7 or a list such as 2,4,6") from exc
 
 
 def validate(case: Annotated[Path, typer.Argument(help="case file (TOML)")],
@@ -63,7 +64,7 @@ def validate(case: Annotated[Path, typer.Argument(help="case file (TOML)")],
         fluids = [FluidRun("exact")] + [FluidRun("sph", d, delta, fvb, over) for d in dps for delta, fvb in combos]
         study = Study(c, tuple(fluids), _cells(cells), 1, base, load_point)
         if scheduler == "":
-            raise ValueError("--scheduler is empty: give an address such as tcp://127.0.0.1:8786, or sync")
+            raise InputError("--scheduler is empty: give an address such as tcp://127.0.0.1:8786, or sync")
         check_scheduler(scheduler)
     res = run_study(study, cache or out / "cache", scheduler=scheduler, workers=workers, quiet=quiet or json_out)
     write_table(res, out)

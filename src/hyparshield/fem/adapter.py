@@ -24,14 +24,12 @@ from typing import Any
 
 import numpy as np
 
+from ..errors import AnalysisError, InputError
+
 #: linear-equation solvers of OpenSees that suit this symmetric, sparse system
 SYSTEMS = ("BandSPD", "UmfPack", "SparseSYM", "BandGeneral", "ProfileSPD", "SuperLU")
 #: DOF numberers; "Plain" keeps the mesh's own banded order (k fastest, then i, then j)
 NUMBERERS = ("Plain", "RCM", "AMD")
-
-
-class AnalysisError(RuntimeError):
-    """OpenSees failed to build or solve the model."""
 
 
 @dataclass(frozen=True)
@@ -273,9 +271,9 @@ def solve(model: BrickModel, system: str | None = None, numberer: str | None = N
     system = system or default_solver(model)[0]
     numberer = numberer or default_solver(model)[1]
     if system not in SYSTEMS:
-        raise ValueError(f"system = {system!r}: allowed values are {', '.join(SYSTEMS)}")
+        raise InputError(f"system = {system!r}: allowed values are {', '.join(SYSTEMS)}")
     if numberer not in NUMBERERS:
-        raise ValueError(f"numberer = {numberer!r}: allowed values are {', '.join(NUMBERERS)}")
+        raise InputError(f"numberer = {numberer!r}: allowed values are {', '.join(NUMBERERS)}")
     with opensees_session() as (ops, log):
         t0 = time.perf_counter()
         lines = _build(ops, model)

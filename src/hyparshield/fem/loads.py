@@ -12,6 +12,7 @@ import warnings
 import numpy as np
 
 from ..cells import CellForces
+from ..errors import InputError, InputTypeError
 from ..geometry import Panel
 from .mesh import BrickMesh
 
@@ -25,9 +26,9 @@ def check_loads(loads: CellForces | None, panel: Panel, cells: int) -> None:
     if loads is None:
         return
     if not isinstance(loads, CellForces):
-        raise TypeError(f"loads must be a CellForces (or None), got {type(loads).__name__}")
+        raise InputTypeError(f"loads must be a CellForces (or None), got {type(loads).__name__}")
     if loads.n != cells:
-        raise ValueError(f"loads have {loads.n} cells per side per quadrant but the FEM mesh has cells = {cells}; "
+        raise InputError(f"loads have {loads.n} cells per side per quadrant but the FEM mesh has cells = {cells}; "
                          f"use cells = {loads.n} (or coarsen the loads with CellForces.coarsen)")
     loads.check_panel(panel)
     plus, minus = loads.half_total(1), loads.half_total(-1)
@@ -60,7 +61,7 @@ def nodal_cell_loads(mesh: BrickMesh, loads: CellForces | None, load_point: str 
     Π(λ_point)). Falls back to "centre" for loads without a centre of pressure.
     """
     if load_point not in LOAD_POINTS:
-        raise ValueError(f"load_point = {load_point!r}: allowed values are {', '.join(LOAD_POINTS)}")
+        raise InputError(f"load_point = {load_point!r}: allowed values are {', '.join(LOAD_POINTS)}")
     f = np.zeros((len(mesh.nodes), 3))
     if loads is None:
         return f

@@ -29,6 +29,7 @@ from typing import Any
 import numpy as np
 
 from .._validate import check_int
+from ..errors import InputError
 from ..geometry import Panel, panel_points
 
 #: monitor points on the upper panel (β = 2) as (λ1, λ2), all on the shield face (λ3 = 0).
@@ -126,7 +127,7 @@ class BrickMesh:
         """Shield node at the centre of the 2 × 2 brick group of cell (quadrant 0|1, i1, i2)."""
         q = np.asarray(quadrant, int)
         if np.any((q != 0) & (q != 1)):
-            raise ValueError("the half model holds quadrants 0 and 1 (y ≥ 0) only")
+            raise InputError("the half model holds quadrants 0 and 1 (y ≥ 0) only")
         n = 2 * self.cells
         i = self.line_i((2 * np.asarray(i1) + 1) / n)
         j = self.line_j(q + (2 * np.asarray(i2) + 1) / n)
@@ -153,7 +154,7 @@ def _line_index(lines: np.ndarray, values: Any, name: str) -> np.ndarray:
     v = np.asarray(values, float)
     idx = np.clip(np.searchsorted(lines, v - 1e-9), 0, len(lines) - 1)
     if np.any(np.abs(lines[idx] - v) > 1e-9):
-        raise ValueError(f"{name} = {v[np.abs(lines[idx] - v) > 1e-9].ravel()[0]:g} is not a node line of the mesh")
+        raise InputError(f"{name} = {v[np.abs(lines[idx] - v) > 1e-9].ravel()[0]:g} is not a node line of the mesh")
     return idx
 
 
@@ -176,7 +177,7 @@ def footprint_bounds(panel: Panel, size: float) -> tuple[float, float, float]:
     m2 = float(np.linalg.norm(panel_points(panel, 0.0, 2.0, 1.0) - panel_points(panel, 0.0, 1.0, 1.0)))
     half = 0.5 * size
     if half >= panel.c or half >= m1 or half >= m2:
-        raise ValueError(f"column head size = {size:g} m does not fit on the panel (half of it must be below "
+        raise InputError(f"column head size = {size:g} m does not fit on the panel (half of it must be below "
                          f"c = {panel.c:g} m and the soffit spine segments {m1:.3f} m, {m2:.3f} m)")
     return half / panel.c, 1.0 - half / m1, 1.0 + half / m2
 
@@ -219,7 +220,7 @@ def build_mesh(panel: Panel, cells: int = 6, layers: int = 1, x0: Any = (0.0, 0.
     n = check_int("cells", cells, lo=1, hi=100)
     nl = check_int("layers", layers, lo=1, hi=100)
     if panel.tpv <= 0.0 or panel.tpe <= 0.0:
-        raise ValueError(f"panel thickness tpv = {panel.tpv:g} m, tpe = {panel.tpe:g} m: the brick model "
+        raise InputError(f"panel thickness tpv = {panel.tpv:g} m, tpe = {panel.tpe:g} m: the brick model "
                          "needs both > 0")
     s1, s2 = mesh_lines(panel, n, head)
     l3 = np.arange(nl + 1) / nl
@@ -235,7 +236,7 @@ def build_mesh(panel: Panel, cells: int = 6, layers: int = 1, x0: Any = (0.0, 0.
     mesh = BrickMesh(n, nl, nodes, bricks, tuple(float(v) for v in np.asarray(x0, float)), s1, s2)
     jac = brick_jacobians(mesh)
     if np.any(jac <= 0.0):  # pragma: no cover - the (λ1, s2, λ3) map is right-handed for every valid panel
-        raise ValueError("the panel gives bricks with a non-positive Jacobian; check the geometry")
+        raise InputError("the panel gives bricks with a non-positive Jacobian; check the geometry")
     return mesh
 
 

@@ -24,6 +24,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..errors import InputError
 from .mesh import BrickMesh
 
 
@@ -136,7 +137,7 @@ def moment_field(mesh: BrickMesh, stress: np.ndarray, width: float = 1.0,
     :func:`~.zones.zone_mask` gives the support zones).
     """
     if mesh.layers < 2:
-        raise ValueError(f"layers = {mesh.layers}: bending moments need at least 2 brick layers through the "
+        raise InputError(f"layers = {mesh.layers}: bending moments need at least 2 brick layers through the "
                          "thickness (the paper uses 10)")
     G = mesh.grid(mesh.nodes)  # (ni, nj, nk, 3)
     mid = 0.5 * (G[:, :, 0] + G[:, :, -1])  # mid-surface nodes (ni, nj, 3): P25 is linear in λ3

@@ -10,6 +10,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from ..errors import InputError
 from .result import FemResult
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -66,10 +67,10 @@ def plot_moments(result: FemResult, component: str = "mu", ax: Axes | None = Non
     import matplotlib.pyplot as plt
 
     if component not in ("mu", "mv"):
-        raise ValueError(f"component = {component!r}: allowed values are mu, mv")
+        raise InputError(f"component = {component!r}: allowed values are mu, mv")
     mf = result.moments
     if mf is None:
-        raise ValueError(f"layers = {result.layers}: moment maps need at least 2 brick layers")
+        raise InputError(f"layers = {result.layers}: moment maps need at least 2 brick layers")
     if ax is None:
         _, ax = plt.subplots(figsize=(5, 5.5))
     c = result.mesh

@@ -16,6 +16,7 @@ import numpy as np
 
 from .._validate import check_int, check_range
 from ..cells import CellForces
+from ..errors import InputError, InputTypeError
 from ..geometry import Panel
 from .adapter import NUMBERERS, SYSTEMS, BrickModel, solve
 from .loads import check_loads, nodal_cell_loads
@@ -31,7 +32,7 @@ def check_material(material: Any) -> tuple[float, float, float]:
     """(E Pa, ν, ρ kg/m³) of ``material`` after checking E > 0, −1 < ν < 0.5, ρ ≥ 0."""
     for attr in ("E", "nu", "rho"):
         if not hasattr(material, attr):
-            raise TypeError(f"material must have E (Pa), nu and rho (kg/m³); {attr} is missing")
+            raise InputTypeError(f"material must have E (Pa), nu and rho (kg/m³); {attr} is missing")
     E, nu, rho = float(material.E), float(material.nu), float(material.rho)
     check_range("material.E", E, lo=0.0, lo_inclusive=False, unit="Pa")
     check_range("material.nu", nu, lo=-1.0, lo_inclusive=False, hi=0.5, hi_inclusive=False)
@@ -47,9 +48,9 @@ def check_inputs(panel: Panel, loads: CellForces | None, material: Any, cells: i
     layers = check_int("layers", layers, lo=1, hi=100)
     check_base(base, layers)
     if system is not None and system not in SYSTEMS:
-        raise ValueError(f"system = {system!r}: allowed values are {', '.join(SYSTEMS)}")
+        raise InputError(f"system = {system!r}: allowed values are {', '.join(SYSTEMS)}")
     if numberer is not None and numberer not in NUMBERERS:
-        raise ValueError(f"numberer = {numberer!r}: allowed values are {', '.join(NUMBERERS)}")
+        raise InputError(f"numberer = {numberer!r}: allowed values are {', '.join(NUMBERERS)}")
     cells = check_model_inputs(panel, loads, material, cells, vertex, column, rho_g, zones, head_size, "brick")
     return cells, layers
 
@@ -60,20 +61,20 @@ def check_model_inputs(panel: Panel, loads: CellForces | None, material: Any, ce
     """The checks the brick and the shell ``model`` share: the panel (thick enough to mesh), the vertex model
     and its column head (m), the material, the column, ρs g (N/m³), the zones and the loads. Returns cells."""
     if not isinstance(panel, Panel):
-        raise TypeError(f"panel must be a hyparshield.geometry.Panel, got {type(panel).__name__}")
+        raise InputTypeError(f"panel must be a hyparshield.geometry.Panel, got {type(panel).__name__}")
     cells = check_int("cells", cells, lo=1, hi=100)
     check_vertex(vertex)
     if zones is not None and not isinstance(zones, SupportZones):
-        raise TypeError(f"zones must be a SupportZones or None, got {type(zones).__name__}")
+        raise InputTypeError(f"zones must be a SupportZones or None, got {type(zones).__name__}")
     check_material(material)
     if column is not None and not isinstance(column, ColumnSpring):
-        raise TypeError(f"column must be a ColumnSpring or None, got {type(column).__name__}")
+        raise InputTypeError(f"column must be a ColumnSpring or None, got {type(column).__name__}")
     if rho_g is not None:
         check_range("rho_g", float(rho_g), lo=0.0, unit="N/m³")
     if head_size is not None:
         check_range("head_size", float(head_size), lo=0.0, lo_inclusive=False, unit="m")
     if panel.tpv <= 0.0 or panel.tpe <= 0.0:
-        raise ValueError(f"panel thickness tpv = {panel.tpv:g} m, tpe = {panel.tpe:g} m: the {model} model "
+        raise InputError(f"panel thickness tpv = {panel.tpv:g} m, tpe = {panel.tpe:g} m: the {model} model "
                          "needs both > 0")
     if vertex == "head":
         footprint_bounds(panel, head_size_of(head_size, column))

@@ -17,6 +17,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from .._validate import check_int, check_range
+from ..errors import InputError
 from .supports import BASES, VERTICES, ColumnSpring
 from .zones import SupportZones
 
@@ -42,11 +43,11 @@ class FemSettings:
         check_int("[fem] cells", self.cells, lo=1, hi=100)
         check_int("[fem] layers", self.layers, lo=1, hi=100)
         if self.base not in BASES:
-            raise ValueError(f"[fem] base = {self.base!r}: allowed values are {', '.join(BASES)}")
+            raise InputError(f"[fem] base = {self.base!r}: allowed values are {', '.join(BASES)}")
         if self.vertex not in VERTICES:
-            raise ValueError(f"[fem] vertex = {self.vertex!r}: allowed values are {', '.join(VERTICES)}")
+            raise InputError(f"[fem] vertex = {self.vertex!r}: allowed values are {', '.join(VERTICES)}")
         if self.model not in MODELS:
-            raise ValueError(f"[fem] model = {self.model!r}: allowed values are {', '.join(MODELS)}")
+            raise InputError(f"[fem] model = {self.model!r}: allowed values are {', '.join(MODELS)}")
         check_range("[fem] column_size", self.column_size, lo=0.0, lo_inclusive=False, hi=10.0, unit="m")
         for key in ("base_zone", "vertex_zone"):
             v = getattr(self, key)

@@ -62,6 +62,7 @@ import numpy as np
 
 from .._validate import check_int, check_range
 from ..cells import CellForces
+from ..errors import InputError, InputTypeError
 from ..geometry import Panel, panel_points
 from .mesh import MONITOR_POINTS, BrickMesh, build_mesh, footprint_bounds, mesh_lines
 from .moments import MomentField, averaged_field, stack_frames
@@ -83,11 +84,11 @@ def check_shell_inputs(panel: Panel, loads: CellForces | None, material: Any, ce
     """Validate everything :func:`run_shell` takes; returns ``cells`` as an int. Raises ValueError/TypeError."""
     check_base(base)
     if system not in SHELL_SYSTEMS:
-        raise ValueError(f"system = {system!r}: allowed values are {', '.join(SHELL_SYSTEMS)}")
+        raise InputError(f"system = {system!r}: allowed values are {', '.join(SHELL_SYSTEMS)}")
     if numberer not in SHELL_NUMBERERS:
-        raise ValueError(f"numberer = {numberer!r}: allowed values are {', '.join(SHELL_NUMBERERS)}")
+        raise InputError(f"numberer = {numberer!r}: allowed values are {', '.join(SHELL_NUMBERERS)}")
     if not isinstance(self_weight, (bool, np.bool_)):
-        raise TypeError(f"self_weight must be True or False, got {self_weight!r}")
+        raise InputTypeError(f"self_weight must be True or False, got {self_weight!r}")
     return check_model_inputs(panel, loads, material, cells, vertex, column, rho_g, zones, head_size, "shell")
 
 
@@ -292,7 +293,7 @@ def square_plate(a: float, h: float, n: int, q: float, E: float, nu: float) -> t
     """
     n = check_int("n", n, lo=2, hi=200)
     if n % 2:
-        raise ValueError(f"n = {n}: the plate needs an even number of elements per side (a node at the centre)")
+        raise InputError(f"n = {n}: the plate needs an even number of elements per side (a node at the centre)")
     for name, value in (("a", a), ("h", h), ("E", E)):
         check_range(name, float(value), lo=0.0, lo_inclusive=False)
     x = np.linspace(0.0, float(a), n + 1)

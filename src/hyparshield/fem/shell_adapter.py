@@ -43,6 +43,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..errors import InputError
 from .adapter import AnalysisError, analyse_static, opensees_session
 
 #: linear-equation solvers offered with the Transformation handler. Measured on the "pin"/"head" panel
@@ -154,9 +155,9 @@ def solve_shell(model: ShellModel, system: str = "UmfPack", numberer: str = "RCM
     OpenSees fails.
     """
     if system not in SHELL_SYSTEMS:
-        raise ValueError(f"system = {system!r}: allowed values are {', '.join(SHELL_SYSTEMS)}")
+        raise InputError(f"system = {system!r}: allowed values are {', '.join(SHELL_SYSTEMS)}")
     if numberer not in SHELL_NUMBERERS:
-        raise ValueError(f"numberer = {numberer!r}: allowed values are {', '.join(SHELL_NUMBERERS)}")
+        raise InputError(f"numberer = {numberer!r}: allowed values are {', '.join(SHELL_NUMBERERS)}")
     what = " on the shell model"
     with opensees_session(what) as (ops, log):
         t0 = time.perf_counter()

@@ -54,6 +54,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .._validate import check_range
+from ..errors import InputError
 from .adapter import HingeLines
 from .mesh import BrickMesh
 
@@ -143,16 +144,16 @@ def check_base(base: str, layers: int | None = None) -> None:
     """Raise ``ValueError`` for an unknown base model, or "hinge" with an odd brick layer count (``layers``;
     None for a model without layers, the shell)."""
     if base not in BASES:
-        raise ValueError(f"base = {base!r}: allowed values are {', '.join(BASES)}")
+        raise InputError(f"base = {base!r}: allowed values are {', '.join(BASES)}")
     if base == "hinge" and layers is not None and layers % 2:
-        raise ValueError(f"base = 'hinge' needs an even number of brick layers (the hinge is the mid-thickness "
+        raise InputError(f"base = 'hinge' needs an even number of brick layers (the hinge is the mid-thickness "
                          f"node line); layers = {layers}")
 
 
 def check_vertex(vertex: str) -> None:
     """Raise ``ValueError`` for an unknown vertex support model."""
     if vertex not in VERTICES:
-        raise ValueError(f"vertex = {vertex!r}: allowed values are {', '.join(VERTICES)}")
+        raise InputError(f"vertex = {vertex!r}: allowed values are {', '.join(VERTICES)}")
 
 
 def base_support_nodes(mesh: BrickMesh, base: str) -> np.ndarray:
@@ -208,7 +209,7 @@ def supports(mesh: BrickMesh, base: str = "all", spring_k: float = 0.0, E: float
     lines = None
     if base == "plate":
         if E is None:
-            raise ValueError("base = 'plate' needs the panel's modulus E (Pa) for its hinge plate")
+            raise InputError("base = 'plate' needs the panel's modulus E (Pa) for its hinge plate")
         lines = plate_lines(mesh, E)
         fix[lines.lines.ravel()] = False  # the tied nodes follow their chains (which keep the symmetry)
     return Supports(fix, b, v, float(spring_k), lines)

@@ -6,6 +6,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..errors import InputError
 from .result import FemResult
 
 
@@ -58,7 +59,7 @@ def write_vtk(result: FemResult, path: str | Path, full: bool = True) -> Path:
 
     path = Path(path)
     if path.suffix.lower() != ".vtu":
-        raise ValueError(f"VTK file {str(path)!r}: the extension must be .vtu")
+        raise InputError(f"VTK file {str(path)!r}: the extension must be .vtu")
     a = vtk_arrays(result, full)
     cell_data = {"stress": [a["stress"]], "von_mises": [a["von_mises"]]}
     if "Mu" in a:

@@ -24,6 +24,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .._validate import check_range
+from ..errors import InputError
 from .mesh import BrickMesh
 
 
@@ -80,12 +81,12 @@ def check_resolution(mesh: BrickMesh, zones: SupportZones) -> None:
     first = float(from_base[:, 0].min())
     if zones.base > 0.0 and zones.base <= first:
         need = int(np.floor(mesh.cells * first / zones.base)) + 1
-        raise ValueError(f"cells = {mesh.cells}: too coarse for the base support zone of {zones.base:g} m (the "
+        raise InputError(f"cells = {mesh.cells}: too coarse for the base support zone of {zones.base:g} m (the "
                          f"first row of bricks is centred {first:.3f} m from the base edge); use cells ≥ {need}")
     half = 0.5 * zones.vertex
     inside = (np.abs(y) < half) & (np.abs(from_spine) < half)
     if zones.vertex > 0.0 and not inside.any():
         nearest = float(np.min(np.maximum(np.abs(y), np.abs(from_spine))))
         need = int(np.floor(mesh.cells * nearest / half)) + 1
-        raise ValueError(f"cells = {mesh.cells}: too coarse for the vertex support zone of {zones.vertex:g} m "
+        raise InputError(f"cells = {mesh.cells}: too coarse for the vertex support zone of {zones.vertex:g} m "
                          f"(the nearest brick stack is centred {nearest:.3f} m from the vertex); use cells ≥ {need}")

@@ -14,6 +14,7 @@ import os
 from dataclasses import dataclass
 from typing import Any
 
+from ..errors import InputError
 from .settings import ARCHES, PRECISIONS
 
 os.environ.setdefault("ENABLE_TAICHI_HEADER_PRINT", "0")
@@ -68,11 +69,11 @@ def _has_cuda_driver() -> bool:
 def check_arch(arch: str) -> str:
     """Validate an arch name and resolve ``auto`` (CUDA when present, else CPU)."""
     if arch not in ARCHES:
-        raise ValueError(f"arch = {arch!r} is unknown; allowed: {', '.join(ARCHES)}")
+        raise InputError(f"arch = {arch!r} is unknown; allowed: {', '.join(ARCHES)}")
     if arch == "auto":
         return "cuda" if cuda_available() else "cpu"
     if arch == "cuda" and not cuda_available():
-        raise ValueError("arch = 'cuda' was asked for, but no CUDA device is visible to Taichi; "
+        raise InputError("arch = 'cuda' was asked for, but no CUDA device is visible to Taichi; "
                          "use arch = 'cpu' or 'auto'")
     return arch
 
@@ -81,11 +82,11 @@ def ensure_init(arch: str = "auto", precision: str = "f32") -> TiConfig:
     """Initialise Taichi once per process; raise ``ValueError`` if a later call asks for another setup."""
     global _CONFIG
     if precision not in PRECISIONS:
-        raise ValueError(f"precision = {precision!r} is unknown; allowed: {', '.join(PRECISIONS)}")
+        raise InputError(f"precision = {precision!r} is unknown; allowed: {', '.join(PRECISIONS)}")
     resolved = check_arch(arch)
     if _CONFIG is not None:
         if (resolved, precision) != (_CONFIG.arch, _CONFIG.precision):
-            raise ValueError(
+            raise InputError(
                 f"Taichi already runs with arch = {_CONFIG.arch!r}, precision = {_CONFIG.precision!r} in this "
                 f"process; arch = {arch!r}, precision = {precision!r} needs a new process (ti.init is global)")
         return _CONFIG

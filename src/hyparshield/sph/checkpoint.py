@@ -15,6 +15,7 @@ from typing import Any
 import numpy as np
 
 from .._io import atomic_path
+from ..errors import InputError
 
 CHECKPOINT_NAME = "checkpoint.npz"
 
@@ -38,17 +39,17 @@ def load_checkpoint(path: str | Path, expect: dict[str, Any] | None = None
     if path.is_dir():
         path = path / CHECKPOINT_NAME
     if not path.is_file():
-        raise ValueError(f"no checkpoint at {str(path)!r} (a run folder holds {CHECKPOINT_NAME})")
+        raise InputError(f"no checkpoint at {str(path)!r} (a run folder holds {CHECKPOINT_NAME})")
     try:
         with np.load(path, allow_pickle=False) as z:
             meta = json.loads(bytes(z["meta"]).decode())
             state = {k[2:]: _scalar(z[k]) for k in z.files if k.startswith("s_")}
             accum = {k[2:]: _scalar(z[k]) for k in z.files if k.startswith("a_")}
     except Exception as exc:  # numpy raises ValueError, OSError, BadZipFile, KeyError…: all mean "not ours"
-        raise ValueError(f"checkpoint {str(path)!r} cannot be read ({type(exc).__name__}): it is truncated or "
+        raise InputError(f"checkpoint {str(path)!r} cannot be read ({type(exc).__name__}): it is truncated or "
                          "not a hyparshield checkpoint; start a new run") from None
     if not isinstance(meta, dict) or "settings" not in meta or "nstep" not in state:
-        raise ValueError(f"checkpoint {str(path)!r} is not a hyparshield SPH checkpoint; start a new run")
+        raise InputError(f"checkpoint {str(path)!r} is not a hyparshield SPH checkpoint; start a new run")
     for k, v in (expect or {}).items():
         got = meta.get(k)
         if got == v:
@@ -57,9 +58,9 @@ def load_checkpoint(path: str | Path, expect: dict[str, Any] | None = None
             keys = sorted(key for key in set(got) | set(v) if got.get(key) != v.get(key))
             diff = ", ".join(f"{key} = {got.get(key)!r}" for key in keys)
             now = ", ".join(f"{key} = {v.get(key)!r}" for key in keys)
-            raise ValueError(f"checkpoint {path} was made with {diff}, this run has {now}; resume with the same "
+            raise InputError(f"checkpoint {path} was made with {diff}, this run has {now}; resume with the same "
                              "case and settings")
-        raise ValueError(f"checkpoint {path} was made with {k} = {got!r}, this run has {v!r}; "
+        raise InputError(f"checkpoint {path} was made with {k} = {got!r}, this run has {v!r}; "
                          "resume with the same case and settings")
     return state, accum, meta
 

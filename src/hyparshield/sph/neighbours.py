@@ -31,6 +31,8 @@ from typing import Any
 import numpy as np
 import taichi as ti
 
+from ..errors import InputError
+
 FLUID = -1
 WALL = -2
 DEAD = -3
@@ -77,7 +79,7 @@ def make_grid(lo: np.ndarray, hi: np.ndarray, hs: float, cell_mode: int = 1, xsp
     lo = np.asarray(lo, float)
     n = [max(1, math.ceil((float(b) - float(a)) / c)) for a, b, c in zip(lo, hi, (cs / xsplit, cs, cs), strict=True)]
     if n[0] * n[1] * n[2] > 2**31 - 4:
-        raise ValueError(f"the search grid would need {n[0] * n[1] * n[2]} cells; the domain is too large for dp")
+        raise InputError(f"the search grid would need {n[0] * n[1] * n[2]} cells; the domain is too large for dp")
     return CellGrid3((float(lo[0]), float(lo[1]), float(lo[2])), cs, n[0], n[1], n[2], cell_mode, xsplit)
 
 

@@ -30,6 +30,7 @@ import numpy as np
 from .. import __version__
 from .._io import atomic_path, write_text_atomic
 from ..cells import CellForces
+from ..errors import InputError
 from ..geometry import Panel
 from .checkpoint import CHECKPOINT_NAME, load_checkpoint, save_checkpoint
 from .forces import BinMap, cell_forces
@@ -180,11 +181,11 @@ def _check_resume_window(old: dict[str, Any], t: float, s: SphSettings) -> None:
     if start is None:  # a checkpoint from before 0.4.0 does not say; its settings were checked already
         return
     if abs(float(start) - s.t_avg_start) > 1e-9 and t > min(float(start), s.t_avg_start):
-        raise ValueError(f"--t-end = {s.t_end:g} s averages from t = {s.t_avg_start:g} s, but the checkpoint (at "
+        raise InputError(f"--t-end = {s.t_end:g} s averages from t = {s.t_avg_start:g} s, but the checkpoint (at "
                          f"t = {t:.4g} s) has averaged since t = {float(start):g} s (t_end = {old.get('t_end'):g} "
                          f"s): resume with --t-end {old.get('t_end'):g}, or start a new run")
     if t > s.t_end and float(old.get("t_end", s.t_end)) > s.t_end:
-        raise ValueError(f"--t-end = {s.t_end:g} s is before the checkpoint's time t = {t:.4g} s: a resume "
+        raise InputError(f"--t-end = {s.t_end:g} s is before the checkpoint's time t = {t:.4g} s: a resume "
                          "continues a run, it cannot shorten it")
 
 

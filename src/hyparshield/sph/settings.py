@@ -25,6 +25,7 @@ from dataclasses import asdict, dataclass, field, replace
 from typing import Any
 
 from .._validate import check_int, check_range
+from ..errors import InputError
 
 ARCHES = ("cpu", "cuda", "auto")
 PRECISIONS = ("f32", "f64")
@@ -80,7 +81,7 @@ class SphSettings:
         check_range("[sph] dp", self.dp, lo=0.0, lo_inclusive=False, hi=10.0, unit="m")
         check_range("[sph] coefh", self.coefh, lo=0.5, lo_inclusive=False, hi=3.0)
         if self.hs <= self.dp:
-            raise ValueError(f"[sph] coefh = {self.coefh:g} gives hs = {self.hs:g} m ≤ dp = {self.dp:g} m; "
+            raise InputError(f"[sph] coefh = {self.coefh:g} gives hs = {self.hs:g} m ≤ dp = {self.dp:g} m; "
                              "hs must exceed dp (coefh > 0.57735)")
         check_range("[sph] coefsound", self.coefsound, lo=1.0, hi=1000.0)
         check_range("[sph] cfl", self.cfl, lo=0.0, lo_inclusive=False, hi=1.0)
@@ -90,37 +91,37 @@ class SphSettings:
         check_range("[sph] gamma", self.gamma, lo=1.0, hi=20.0)
         check_int("[sph] verlet_steps", self.verlet_steps, lo=1, hi=10_000)
         if self.scheme not in SCHEMES:
-            raise ValueError(f"[sph] scheme = {self.scheme!r} is unknown; allowed: {', '.join(SCHEMES)}")
+            raise InputError(f"[sph] scheme = {self.scheme!r} is unknown; allowed: {', '.join(SCHEMES)}")
         check_range("[sph] rho_min", self.rho_min, lo=0.0, hi=1000.0, unit="kg/m³")
         check_range("[sph] rho_max", self.rho_max, lo=1000.0, unit="kg/m³")
         check_range("[sph] t_end", self.t_end, lo=0.0, lo_inclusive=False, unit="s")
         check_range("[sph] window", self.window, lo=0.0, lo_inclusive=False, unit="s")
         if self.t_end <= self.window:
-            raise ValueError(f"[sph] t_end = {self.t_end:g} s must exceed the averaging window = "
+            raise InputError(f"[sph] t_end = {self.t_end:g} s must exceed the averaging window = "
                              f"{self.window:g} s (the average is taken over the last window of the run)")
         if len(self.box) != 3:
-            raise ValueError(f"[sph] box = {self.box!r} must be [length, width, height] in m")
+            raise InputError(f"[sph] box = {self.box!r} must be [length, width, height] in m")
         for name, v in zip(("length", "width", "height"), self.box, strict=True):
             if v is not None:
                 check_range(f"[sph] box {name}", v, lo=0.0, lo_inclusive=False, hi=1000.0, unit="m")
         if len(self.x0) != 3:
-            raise ValueError(f"[sph] x0 = {self.x0!r} must be three coordinates in m")
+            raise InputError(f"[sph] x0 = {self.x0!r} must be three coordinates in m")
         check_int("[sph] cells", self.cells, lo=1, hi=50)
         check_int("[sph] force_every", self.force_every, lo=1, hi=100_000)
         check_range("[sph] series_every", self.series_every, lo=0.0, lo_inclusive=False, unit="s")
         check_range("[sph] settle_time", self.settle_time, lo=0.0, unit="s")
         if self.settle_time >= self.t_end:
-            raise ValueError(f"[sph] settle_time = {self.settle_time:g} s must be below t_end = {self.t_end:g} s")
+            raise InputError(f"[sph] settle_time = {self.settle_time:g} s must be below t_end = {self.t_end:g} s")
         check_range("[sph] settle_damping", self.settle_damping, lo=0.0, hi=1e4, unit="1/s")
         if self.until_converged is not None:
             check_range("[sph] until_converged", self.until_converged, lo=0.0, lo_inclusive=False, hi=1.0)
         check_range("[sph] converge_every", self.converge_every, lo=0.0, lo_inclusive=False, unit="s")
         if self.arch not in ARCHES:
-            raise ValueError(f"[sph] arch = {self.arch!r} is unknown; allowed: {', '.join(ARCHES)}")
+            raise InputError(f"[sph] arch = {self.arch!r} is unknown; allowed: {', '.join(ARCHES)}")
         if self.precision not in PRECISIONS:
-            raise ValueError(f"[sph] precision = {self.precision!r} is unknown; allowed: {', '.join(PRECISIONS)}")
+            raise InputError(f"[sph] precision = {self.precision!r} is unknown; allowed: {', '.join(PRECISIONS)}")
         if self.cell_mode not in (1, 2):
-            raise ValueError(f"[sph] cell_mode = {self.cell_mode!r}: 1 (cells of size 2hs) or 2 (size hs)")
+            raise InputError(f"[sph] cell_mode = {self.cell_mode!r}: 1 (cells of size 2hs) or 2 (size hs)")
         check_range("[sph] checkpoint_every", self.checkpoint_every, lo=0.0, lo_inclusive=False, unit="s")
         if self.vtk_every is not None:
             check_range("[sph] vtk_every", self.vtk_every, lo=0.0, lo_inclusive=False, unit="s")
@@ -171,11 +172,11 @@ def _floats(section: str, key: str, value: list[Any], allow_none: bool = False) 
         if v is None and allow_none:
             out.append(None)
         elif isinstance(v, bool) or not isinstance(v, (int, float)):
-            raise ValueError(f"[{section}] {key} = {value!r} must be a list of numbers (m)")
+            raise InputError(f"[{section}] {key} = {value!r} must be a list of numbers (m)")
         else:
             out.append(float(v))
     if len(out) != 3:
-        raise ValueError(f"[{section}] {key} = {value!r} must hold three numbers (m)")
+        raise InputError(f"[{section}] {key} = {value!r} must hold three numbers (m)")
     return tuple(out)
 
 

@@ -37,6 +37,7 @@ from typing import Any
 import numpy as np
 import taichi as ti
 
+from ..errors import AnalysisError
 from . import _ti, symmetric
 from .launch import LaunchPlan
 from .neighbours import DEAD, FLUID, PARTICLE_BUFFERS, CellGrid3, CellList, cell_of, make_grid, row_range
@@ -44,7 +45,7 @@ from .pair import delta_term, offset, pair_terms, tensile_coef
 from .symmetric import PAD
 
 
-class SphBlowUpError(RuntimeError):
+class SphBlowUpError(AnalysisError):
     """The simulation produced NaN or blew up; the message names the step and time."""
 
 

@@ -38,6 +38,7 @@ from typing import Any
 
 import numpy as np
 
+from ..errors import InputError
 from ..geometry import Panel, bilinear_patch, shield_area_vector, shield_points
 from .forces import BinMap
 from .neighbours import FLUID, WALL
@@ -133,31 +134,31 @@ def check_tank(panel: Panel, hw: float, s: SphSettings) -> tuple[float, float, f
     w = 2.0 * panel.c if w is None else w
     n, dp = s.cells, s.dp
     if not hw > 0:
-        raise ValueError(f"water hw = {hw:g} m must be > 0 for an SPH tank")
+        raise InputError(f"water hw = {hw:g} m must be > 0 for an SPH tank")
     zb = s.x0[2] + panel.tpe * math.cos(panel.theta_star)
     if hw > panel.h_star:
-        raise ValueError(f"water hw = {hw:g} m is above the top of the panel h* = {panel.h_star:g} m: the "
+        raise InputError(f"water hw = {hw:g} m is above the top of the panel h* = {panel.h_star:g} m: the "
                          "validation tank holds water in front of the shield only")
     if zb + hw >= lz:
-        raise ValueError(f"water hw = {hw:g} m reaches z = {zb + hw:g} m, above the tank height {lz:g} m")
+        raise InputError(f"water hw = {hw:g} m reaches z = {zb + hw:g} m, above the tank height {lz:g} m")
     if abs(w - 2.0 * panel.c) > 1e-9 * max(1.0, w):
-        raise ValueError(f"[sph] box width = {w:g} m must equal the panel width 2c = {2 * panel.c:g} m: "
+        raise InputError(f"[sph] box width = {w:g} m must equal the panel width 2c = {2 * panel.c:g} m: "
                          "the panel spans the tank, or water flows around it")
     if abs(s.x0[1]) > 1e-12 or abs(s.x0[2]) > 1e-12:
-        raise ValueError(f"[sph] x0 = {list(s.x0)}: the panel must stand on the floor, centred in y "
+        raise InputError(f"[sph] x0 = {list(s.x0)}: the panel must stand on the floor, centred in y "
                          "(x0 = (x, 0, 0))")
     min_side = min(panel.c, panel.b1, panel.b2) / n
     if dp > min_side:
-        raise ValueError(f"[sph] dp = {dp:g} m is larger than a cell ({n} × {n} per quadrant: the shortest "
+        raise InputError(f"[sph] dp = {dp:g} m is larger than a cell ({n} × {n} per quadrant: the shortest "
                          f"cell side is {min_side:.4g} m); use dp ≤ {min_side:.4g} m or fewer cells")
     resolve = min(panel.c, panel.b1, panel.b2, hw) / 4.0
     if dp > resolve:
-        raise ValueError(f"[sph] dp = {dp:g} m cannot resolve the panel and water (needs ≥ 4 particles "
+        raise InputError(f"[sph] dp = {dp:g} m cannot resolve the panel and water (needs ≥ 4 particles "
                          f"across min(c, b1, b2, hw)): use dp ≤ {resolve:.4g} m")
     corners = shield_corners(panel, s.x0)
     back = 2.0 * s.hs + dp
     if corners[:, 0].min() < dp or corners[:, 0].max() + back > lx or corners[:, 2].max() > lz:
-        raise ValueError(
+        raise InputError(
             f"the tank [0, {lx:g}] × [{-w / 2:g}, {w / 2:g}] × [0, {lz:g}] m does not contain the panel "
             f"(shield x from {corners[:, 0].min():.3f} to {corners[:, 0].max():.3f} m, at least dp = {dp:g} m "
             f"from the front wall, plus a {back:.3f} m backing layer; top z = {corners[:, 2].max():.3f} m): "
