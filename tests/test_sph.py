@@ -496,11 +496,17 @@ def test_cli_sph_bad_input_and_run(tmp_path):
     assert r.exit_code == 2 and "window" in r.output
     r = runner.invoke(app, ["sph", str(case), "--out", str(tmp_path / "o"), "--settle", "-1"])
     assert r.exit_code == 2 and "settle" in r.output
-    r = runner.invoke(app, ["sph", str(case), "--out", str(tmp_path / "o"), "--quiet", "--settle", "0.003"])
+    r = runner.invoke(app, ["sph", str(case), "--out", str(tmp_path / "o"), "--threads", "0"])
+    assert r.exit_code == 2 and "[sph] threads = 0" in r.output
+    r = runner.invoke(app, ["sph", str(case), "--out", str(tmp_path / "o"), "--t-end", "0.002", "--window", "0.003"])
+    assert r.exit_code == 2 and "must exceed the averaging window = 0.003 s" in r.output
+    r = runner.invoke(app, ["sph", str(case), "--out", str(tmp_path / "o"), "--quiet", "--settle", "0.003",
+                            "--window", "0.002", "--threads", "1"])
     assert r.exit_code == 0, r.output
     assert (tmp_path / "o" / "cell_forces.csv").exists() and (tmp_path / "o" / "summary.json").exists()
     assert (tmp_path / "o" / "fluid_timeseries.csv").exists() and "largest speed" in r.output
-    assert json.loads((tmp_path / "o" / "summary.json").read_text())["settings"]["settle_time"] == 0.003
+    settings = json.loads((tmp_path / "o" / "summary.json").read_text())["settings"]
+    assert settings["settle_time"] == 0.003 and settings["window"] == 0.002 and settings["threads"] == 1
 
 
 def test_spurious_flow_warning_names_the_speed_and_the_limit():

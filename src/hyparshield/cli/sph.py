@@ -14,6 +14,8 @@ def sph(case: Annotated[Path, typer.Argument(help="case file (TOML); its [sph] s
         out: Annotated[Path, typer.Option("--out", help="output folder")] = Path("sph_out"),
         dp: Annotated[float | None, typer.Option(help="particle spacing (m)")] = None,
         t_end: Annotated[float | None, typer.Option("--t-end", help="physical time to simulate (s)")] = None,
+        window: Annotated[float | None, typer.Option("--window", help="averaging window at the end of the run (s)")
+                          ] = None,
         cells: Annotated[int | None, typer.Option("--cells", help="cells per side per quadrant")] = None,
         arch: Annotated[str | None, typer.Option(help="cpu, cuda or auto")] = None,
         resume: Annotated[Path | None, typer.Option(help="continue from the checkpoint in this folder")] = None,
@@ -22,6 +24,7 @@ def sph(case: Annotated[Path, typer.Argument(help="case file (TOML); its [sph] s
         until_converged: Annotated[float | None, typer.Option(
             "--until-converged", help="stop once the running average changes by less than TOL")] = None,
         vtk_every: Annotated[float | None, typer.Option("--vtk-every", help="VTK snapshot interval (s)")] = None,
+        threads: Annotated[int | None, typer.Option("--threads", help="CPU threads (default: every core)")] = None,
         quiet: Annotated[bool, typer.Option("--quiet", help="no progress output")] = False,
         ) -> None:
     """Run the SPH tank and write cell_forces.csv, forces_timeseries.csv, fluid_timeseries.csv and summary.json
@@ -33,9 +36,9 @@ def sph(case: Annotated[Path, typer.Argument(help="case file (TOML); its [sph] s
         check_out_folder(out)
         c = load_case(case)
         s: SphSettings = c.sections.get("sph") or SphSettings()
-        changes = {k: v for k, v in (("dp", dp), ("t_end", t_end), ("cells", cells), ("arch", arch),
-                                     ("settle_time", settle), ("until_converged", until_converged),
-                                     ("vtk_every", vtk_every))
+        changes = {k: v for k, v in (("dp", dp), ("t_end", t_end), ("window", window), ("cells", cells),
+                                     ("arch", arch), ("settle_time", settle), ("until_converged", until_converged),
+                                     ("vtk_every", vtk_every), ("threads", threads))
                    if v is not None}
         s = s.with_(**changes)
         from ..sph.run import run_tank

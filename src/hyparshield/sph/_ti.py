@@ -78,8 +78,12 @@ def check_arch(arch: str) -> str:
     return arch
 
 
-def ensure_init(arch: str = "auto", precision: str = "f32") -> TiConfig:
-    """Initialise Taichi once per process; raise ``ValueError`` if a later call asks for another setup."""
+def ensure_init(arch: str = "auto", precision: str = "f32", threads: int | None = None) -> TiConfig:
+    """Initialise Taichi once per process; raise ``InputError`` if a later call asks for another setup.
+
+    ``threads``: CPU threads for the parallel loops (None: every core). It is fixed for the process at the
+    first call; a later call with another count keeps the first (the results do not depend on it).
+    """
     global _CONFIG
     if precision not in PRECISIONS:
         raise InputError(f"precision = {precision!r} is unknown; allowed: {', '.join(PRECISIONS)}")
@@ -93,7 +97,7 @@ def ensure_init(arch: str = "auto", precision: str = "f32") -> TiConfig:
     import taichi as ti
 
     fp = ti.f32 if precision == "f32" else ti.f64
-    threads = os.cpu_count() or 1
+    threads = int(threads) if threads is not None else (os.cpu_count() or 1)
     with contextlib.redirect_stdout(io.StringIO()):  # ti.init prints its arch unconditionally
         ti.init(arch=ti.cuda if resolved == "cuda" else ti.cpu, default_fp=fp, default_ip=ti.i32,
                 cpu_max_num_threads=threads, log_level=ti.ERROR, offline_cache=True, enable_fallback=False)

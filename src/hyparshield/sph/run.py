@@ -36,7 +36,7 @@ from .checkpoint import CHECKPOINT_NAME, load_checkpoint, save_checkpoint
 from .forces import BinMap, cell_forces
 from .settings import SphSettings
 
-_RESUMABLE = ("t_end", "until_converged", "converge_every", "checkpoint_every", "vtk_every", "arch")
+_RESUMABLE = ("t_end", "until_converged", "converge_every", "checkpoint_every", "vtk_every", "arch", "threads")
 
 
 #: A fluid speed above this fraction of sqrt(g·hw) in the averaging window of a tank that starts at rest marks
@@ -205,7 +205,7 @@ def run_tank(panel: Panel, hw: float, settings: SphSettings | None = None, rho0:
     s = settings or SphSettings()
     tank = build_tank(panel, hw, s, rho0, g)  # validates the case first
     _ti.check_arch(s.arch)
-    cfg = _ti.ensure_init(s.arch, s.precision)
+    cfg = _ti.ensure_init(s.arch, s.precision, s.threads)
     from .solver import Solver, SphBlowUpError
 
     out = Path(out) if out is not None else None

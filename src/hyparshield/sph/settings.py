@@ -39,7 +39,8 @@ class SphSettings:
     ``box`` is (length x, width y, height z) in m; a width of ``None`` means 2c
     (the panel spans the full width). ``cells`` is n for the main CellForces
     output (n × n per quadrant). ``force_every`` is k: the cell forces are
-    sampled every k steps. ``settle_time`` (s) applies a velocity-damping ramp
+    sampled every k steps. ``threads``: CPU threads of the solver (None: every
+    core; Taichi fixes it for the process at the first run). ``settle_time`` (s) applies a velocity-damping ramp
     of initial rate ``settle_damping`` (1/s) falling linearly to zero; 0 turns
     it off. ``until_converged`` ends the run once the running average of the
     cell forces changes by less than this relative tolerance between checks
@@ -75,6 +76,7 @@ class SphSettings:
     cell_mode: int = 1
     checkpoint_every: float = 300.0
     vtk_every: float | None = None
+    threads: int | None = None
     extra: dict[str, Any] = field(default_factory=dict, compare=False)
 
     def __post_init__(self) -> None:
@@ -125,6 +127,8 @@ class SphSettings:
         check_range("[sph] checkpoint_every", self.checkpoint_every, lo=0.0, lo_inclusive=False, unit="s")
         if self.vtk_every is not None:
             check_range("[sph] vtk_every", self.vtk_every, lo=0.0, lo_inclusive=False, unit="s")
+        if self.threads is not None:
+            check_int("[sph] threads", self.threads, lo=1, hi=1024)
 
     # ---- derived -------------------------------------------------------------
     @property
@@ -162,7 +166,7 @@ _SPEC: dict[str, tuple[type, Any]] = {
     "x0": (list, [0.5, 0.0, 0.0]), "cells": (int, 6), "force_every": (int, 1), "series_every": (float, 0.02),
     "settle_time": (float, 0.0), "settle_damping": (float, 5.0), "until_converged": (float, None),
     "converge_every": (float, 0.5), "arch": (str, "auto"), "precision": (str, "f32"), "cell_mode": (int, 1),
-    "checkpoint_every": (float, 300.0), "vtk_every": (float, None),
+    "checkpoint_every": (float, 300.0), "vtk_every": (float, None), "threads": (int, None),
 }
 
 
