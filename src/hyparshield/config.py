@@ -166,7 +166,7 @@ def _prefix(section: str, exc: ValueError) -> ValueError:
     msg = str(exc)
     if msg.startswith("panel."):
         msg = f"[{section}] " + msg[len("panel."):]
-    return ValueError(msg)
+    return InputError(msg)
 
 
 def parse_case(data: dict[str, Any], source: str | None = None) -> Case:
@@ -212,7 +212,23 @@ def load_case(path: str | Path) -> Case:
     if not path.is_file():
         raise InputError(f"case file {str(path)!r} does not exist")
     try:
-        data = tomllib.loads(path.read_text(encoding="utf-8"))
+        text = path.read_text(encoding="utf-8")
+    except UnicodeDecodeError as exc:
+        raise InputError(f"case file {str(path)!r} is not UTF-8 text (byte {exc.start}): a case file is TOML "
+                         "text") from exc
+    try:
+        data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
-        raise InputError(f"case file {path}: not valid TOML ({exc})") from exc
+        raise InputError(f"case file {path}: not valid TOML ({exc}{_toml_line(text, str(exc))})") from exc
     return parse_case(data, str(path))
+
+
+def _toml_line(text: str, message: str) -> str:
+    """'; line N reads: …' for a TOML error message that names a line, else ''."""
+    import re
+
+    m = re.search(r"at line (\d+)", message)
+    lines = text.splitlines()
+    if not m or not 1 <= int(m.group(1)) <= len(lines):
+        return ""
+    return f"; line {m.group(1)} reads {lines[int(m.group(1)) - 1].strip()!r}"

@@ -210,6 +210,10 @@ def case_xml(panel: Panel, hw: float, n: int, settings: SphSettings | None = Non
     if sub is None:
         longest = float(np.linalg.norm(grid.corners - np.roll(grid.corners, -1, axis=1), axis=-1).max())
         sub = max(1, math.ceil(longest / (4.0 * dp)))
+        if sub > 1000:
+            raise InputError(f"[sph] dp = {dp:g} m is too fine for a GenCase case of this panel: its cells "
+                             f"({longest:.3g} m) would need {sub} drawing steps a side (at most 1000, so dp ≥ "
+                             f"{longest / 4000.0:.3g} m)")
     sub = check_int("sub", sub, lo=1, hi=1000)
     t = L * dp  # wall thickness (m)
     length, width, height = box
@@ -533,6 +537,8 @@ def _collect(source: Any) -> dict[int, Path]:
     files: list[Path] = []
     for it in items:
         p = Path(it)
+        if not p.exists():
+            raise InputError(f"force files {str(p)!r}: no such file or folder")
         if p.is_dir():
             found = sorted(p.glob("*.csv"))
             if not found:
