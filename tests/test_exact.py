@@ -116,6 +116,30 @@ def test_cell_forces_round_trip(tmp_path, validation_panel: Panel) -> None:
     np.testing.assert_allclose(coarse.grid.corners, exact_cell_forces(validation_panel, 7.4, 3).grid.corners)
 
 
+def test_cell_force_csv_is_a_plain_table_with_a_sidecar(tmp_path, validation_panel: Panel) -> None:
+    """Issue 16: a saved CSV is a plain table (header first, numbers only) that a CSV reader or a spreadsheet
+    opens as it is; its metadata is in cells.meta.json; the loader reads it and the old inline format too."""
+    import csv
+
+    from hyparshield.cells import meta_path
+
+    cf = exact_cell_forces(validation_panel, 7.4, 2)
+    path = cf.save(tmp_path / "cells.csv")
+    assert meta_path(path) == tmp_path / "cells.meta.json" and meta_path(path).is_file()
+    rows = list(csv.DictReader(path.read_text().splitlines()))
+    assert len(rows) == 16 and float(rows[0]["fx"]) == cf.force[0, 0]
+    table = np.genfromtxt(path, delimiter=",", names=True)  # what pandas.read_csv does: header, then numbers
+    assert table.shape == (16,) and not np.isnan(table["fz"]).any()
+    np.testing.assert_allclose(table["fz"], cf.force[:, 2], rtol=1e-15)
+    inline = cf.save(tmp_path / "old.csv", inline_meta=True)
+    assert inline.read_text().startswith("# {") and not meta_path(inline).exists()
+    for p in (path, inline):
+        np.testing.assert_array_equal(load_cell_forces(p).force, cf.force)
+    meta_path(path).unlink()
+    with pytest.raises(ValueError, match=r"its metadata file .*cells\.meta\.json' does not exist"):
+        load_cell_forces(path)
+
+
 def test_bad_cell_files(tmp_path) -> None:
     bad = tmp_path / "bad.csv"
     bad.write_text("cell_id,fx\n0,1\n")

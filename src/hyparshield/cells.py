@@ -182,11 +182,16 @@ class CellForces:
                 c["lam_point"] = self.lam_point[i].tolist()
         return {**self._meta(), "cells": cells}
 
-    def to_csv_text(self) -> str:
-        """CSV text: a ``# {json metadata}`` line, a header, one row per cell (N, m)."""
+    def to_csv_text(self, inline_meta: bool = False) -> str:
+        """CSV text: a header and one row per cell (N, m); with ``inline_meta`` a ``# {json metadata}`` line first.
+
+        Without the metadata line the text is a plain table that ``pandas.read_csv`` and a spreadsheet open
+        as they are; :meth:`save` then writes the metadata beside it (:func:`meta_path`).
+        """
         g = self.grid
         buf = io.StringIO()
-        buf.write("# " + json.dumps(self._meta()) + "\n")
+        if inline_meta:
+            buf.write("# " + json.dumps(self._meta()) + "\n")
         w = csv.writer(buf, lineterminator="\n")
         extra = self.lam_point is not None
         w.writerow(_CSV_FIELDS + (_CSV_POINT if extra else []))
@@ -198,14 +203,27 @@ class CellForces:
                         *((repr(float(v)) for v in self.lam_point[i]) if extra else ())])
         return buf.getvalue()
 
-    def save(self, path: str | Path) -> Path:
-        """Write to ``path`` as CSV (.csv) or JSON (.json), atomically."""
+    def save(self, path: str | Path, inline_meta: bool = False) -> Path:
+        """Write to ``path`` as CSV (.csv) or JSON (.json), atomically.
+
+        A CSV is a plain table (``pandas.read_csv`` reads it as it is) with its metadata (model, n, panel,
+        x0, settings, units) in the JSON sidecar :func:`meta_path`, written first; ``inline_meta`` puts the
+        metadata in a ``# {json}`` first line instead (one file, the format before 0.5).
+        """
         path = Path(path)
         if path.suffix.lower() == ".json":
             return write_text_atomic(path, json.dumps(self.to_dict(), indent=1))
         if path.suffix.lower() == ".csv":
-            return write_text_atomic(path, self.to_csv_text())
+            if not inline_meta:
+                write_text_atomic(meta_path(path), json.dumps(self._meta(), indent=1) + "\n")
+            return write_text_atomic(path, self.to_csv_text(inline_meta))
         raise InputError(f"cell-force file {str(path)!r}: the extension must be .csv or .json")
+
+
+def meta_path(csv_path: str | Path) -> Path:
+    """The JSON sidecar holding a cell-force CSV's metadata: ``cells.csv`` → ``cells.meta.json``."""
+    p = Path(csv_path)
+    return p.with_name(p.stem + ".meta.json")
 
 
 def _grid_from_corners(cf: CellForces, m: int) -> CellGrid:
@@ -246,7 +264,8 @@ def _from_records(meta: dict[str, Any], rows: list[dict[str, Any]], source: str)
 
 
 def load_cell_forces(path: str | Path) -> CellForces:
-    """Read a CellForces file written by :meth:`CellForces.save` (CSV or JSON)."""
+    """Read a CellForces file written by :meth:`CellForces.save`: JSON, or CSV with its metadata in the
+    ``.meta.json`` sidecar (:func:`meta_path`) or in a ``# {json}`` first line."""
     path = Path(path)
     if not path.is_file():
         raise InputError(f"cell-force file {str(path)!r} does not exist")
@@ -267,18 +286,30 @@ def load_cell_forces(path: str | Path) -> CellForces:
         rows = [dict(c) for c in data.get("cells", [])]
         return _from_records(data, rows, str(path))
     lines = text.splitlines()
-    if not lines or not lines[0].startswith("# "):
-        raise InputError(f"{path}: the first line must be the '# {{json}}' metadata line of a CellForces CSV")
-    try:
-        meta = json.loads(lines[0][2:])
-    except json.JSONDecodeError as exc:
-        raise InputError(f"{path}: bad metadata line ({exc})") from exc
-    reader = csv.DictReader(lines[1:])
+    if lines and lines[0].startswith("# "):  # metadata inline (the format before 0.5)
+        try:
+            meta = json.loads(lines[0][2:])
+        except json.JSONDecodeError as exc:
+            raise InputError(f"{path}: bad metadata line ({exc})") from exc
+        lines, first = lines[1:], 3
+    else:
+        side = meta_path(path)
+        if not side.is_file():
+            raise InputError(f"{path}: its metadata file {str(side)!r} does not exist (a CellForces CSV keeps n, "
+                             "the panel and the units there, or in a '# {json}' first line)")
+        try:
+            meta = json.loads(side.read_text(encoding="utf-8"))
+        except (json.JSONDecodeError, UnicodeDecodeError) as exc:
+            raise InputError(f"{side}: not valid JSON ({exc})") from exc
+        if not isinstance(meta, dict):
+            raise InputError(f"{side}: the metadata must be a JSON object, not a {type(meta).__name__}")
+        first = 2
+    reader = csv.DictReader(lines)
     missing = set(_CSV_FIELDS) - set(reader.fieldnames or [])
     if missing:
         raise InputError(f"{path}: missing columns {sorted(missing)}")
     rows = []
-    for lineno, r in enumerate(reader, start=3):
+    for lineno, r in enumerate(reader, start=first):
         try:
             rows.append({
                 "cell_id": int(r["cell_id"]), "quadrant": int(r["quadrant"]), "side": int(r["side"]),
