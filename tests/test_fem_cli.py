@@ -124,6 +124,8 @@ def test_cli_fem_json_and_vtk(tmp_path):
     assert mesh.points.shape == (5 * 9 * 2 + 4 * 9 * 2, 3)  # full panel, spine nodes shared
     assert mesh.point_data["displacement"].shape == mesh.points.shape
     assert mesh.cell_data["stress"][0].shape == (2 * 4 * 8, 6)
+    for c, name in enumerate(("sigma_xx", "sigma_yy", "sigma_zz", "sigma_xy", "sigma_yz", "sigma_xz")):
+        np.testing.assert_array_equal(mesh.cell_data[name][0], mesh.cell_data["stress"][0][:, c])
     assert mesh.points[:, 1].min() == pytest.approx(-4.0)
 
 

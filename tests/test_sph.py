@@ -501,12 +501,20 @@ def test_cli_sph_bad_input_and_run(tmp_path):
     r = runner.invoke(app, ["sph", str(case), "--out", str(tmp_path / "o"), "--t-end", "0.002", "--window", "0.003"])
     assert r.exit_code == 2 and "must exceed the averaging window = 0.003 s" in r.output
     r = runner.invoke(app, ["sph", str(case), "--out", str(tmp_path / "o"), "--quiet", "--settle", "0.003",
-                            "--window", "0.002", "--threads", "1"])
+                            "--window", "0.002", "--threads", "1", "--vtk-every", "0.003"])
     assert r.exit_code == 0, r.output
     assert (tmp_path / "o" / "cell_forces.csv").exists() and (tmp_path / "o" / "summary.json").exists()
     assert (tmp_path / "o" / "fluid_timeseries.csv").exists() and "largest speed" in r.output
     settings = json.loads((tmp_path / "o" / "summary.json").read_text())["settings"]
     assert settings["settle_time"] == 0.003 and settings["window"] == 0.002 and settings["threads"] == 1
+    import meshio
+
+    snaps = sorted((tmp_path / "o" / "vtk").glob("particles_*.vtu"))
+    assert len(snaps) >= 2
+    m = meshio.read(snaps[-1])  # the particle fields are point data, as ParaView's particle filters expect
+    assert m.point_data["velocity"].shape == m.points.shape and set(m.point_data) >= {"density", "pressure", "type"}
+    pvd = (tmp_path / "o" / "vtk" / "particles.pvd").read_text()
+    assert pvd.count("<DataSet ") == len(snaps) and all(f'file="{s.name}"' in pvd for s in snaps)
 
 
 def test_spurious_flow_warning_names_the_speed_and_the_limit():

@@ -50,9 +50,14 @@ def vtk_arrays(result: FemResult, full: bool = True) -> dict[str, np.ndarray]:
     return out
 
 
+#: the six stress components, written one by one beside the 6-component ``stress`` array (Pa)
+STRESS_NAMES = ("sigma_xx", "sigma_yy", "sigma_zz", "sigma_xy", "sigma_yz", "sigma_xz")
+
+
 def write_vtk(result: FemResult, path: str | Path, full: bool = True) -> Path:
     """Write the mesh with point data ``displacement`` (m) and cell data ``stress`` (Pa, σxx σyy σzz
-    σxy σyz σxz), ``von_mises`` (Pa) and, with layers > 1, ``Mu``, ``Mv`` (N·m/m) to a .vtu file."""
+    σxy σyz σxz), the same six as ``sigma_xx`` … ``sigma_xz``, ``von_mises`` (Pa) and, with layers > 1,
+    ``Mu``, ``Mv`` (N·m/m) to a .vtu file."""
     import meshio
 
     from .._io import atomic_path
@@ -62,6 +67,8 @@ def write_vtk(result: FemResult, path: str | Path, full: bool = True) -> Path:
         raise InputError(f"VTK file {str(path)!r}: the extension must be .vtu")
     a = vtk_arrays(result, full)
     cell_data = {"stress": [a["stress"]], "von_mises": [a["von_mises"]]}
+    for c, name in enumerate(STRESS_NAMES):  # each component by name, as ParaView users look for them
+        cell_data[name] = [a["stress"][:, c]]
     if "Mu" in a:
         cell_data.update({"Mu": [a["Mu"]], "Mv": [a["Mv"]]})
     mesh = meshio.Mesh(a["points"], [("hexahedron", a["hexahedra"])], point_data={"displacement": a["displacement"]},

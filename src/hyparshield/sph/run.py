@@ -355,9 +355,10 @@ def cell_forces_from_run(out: str | Path, panel: Panel, n: int) -> CellForces:
 
 
 def _vtk(out: Path, solver: Any, k: int) -> None:
-    from .vtk import write_particles
+    from .vtk import write_collection, write_particles
 
     write_particles(out / "vtk" / f"particles_{k:05d}.vtu", solver.particles(), solver.t)
+    write_collection(out / "vtk")
 
 
 @contextlib.contextmanager
