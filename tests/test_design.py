@@ -234,8 +234,10 @@ def test_report_renders_in_a_real_browser(full_run, tmp_path):
       const imgs = [...document.images].map(i => [i.dataset.figure || i.alt, i.complete && i.naturalWidth > 0]);
       const secs = [...document.querySelectorAll('section')].map(s => [s.id, s.getBoundingClientRect().height]);
       const v = document.querySelector('.pass, .fail');
+      const toc = [...document.querySelectorAll('nav.toc a')].map(a => [a.getAttribute('href').slice(1),
+                                                                     !!document.getElementById(a.getAttribute('href').slice(1))]);
       const out = document.createElement('pre'); out.id = 'probe';
-      out.textContent = JSON.stringify({imgs, secs, verdict: v ? v.textContent : null,
+      out.textContent = JSON.stringify({imgs, secs, toc, verdict: v ? v.textContent : null,
                                         verdictVisible: v ? v.getBoundingClientRect().top < innerHeight : false});
       document.body.appendChild(out); });</script>"""
     page = tmp_path / "rep" / "probe.html"
@@ -252,6 +254,7 @@ def test_report_renders_in_a_real_browser(full_run, tmp_path):
     assert {name for name, ok in got["imgs"] if not ok} == set(), got["imgs"]
     assert {name for name, _ in got["imgs"]} >= set(expected_figures(full_run))
     assert [sid for sid, _ in got["secs"]] == list(SECTIONS) and all(h > 0 for _, h in got["secs"])
+    assert got["toc"] == [[sid, True] for sid in SECTIONS]  # a table of contents whose every link lands
     assert got["verdict"] in ("PASS", "FAIL") and got["verdictVisible"]
     shot = tmp_path / "rep" / "shot.png"
     subprocess.run([*args, f"--screenshot={shot}", (tmp_path / "rep" / "report.html").as_uri()],

@@ -11,6 +11,7 @@ check what a report holds without a browser: :data:`SECTIONS` and
 from __future__ import annotations
 
 import base64
+import dataclasses
 import datetime as dt
 import html
 import io
@@ -22,7 +23,7 @@ from typing import Any
 from . import __version__
 from ._io import write_text_atomic
 
-SECTIONS = ("summary", "panel", "uplift", "demands", "capacities", "surge", "waves", "method")
+SECTIONS = ("summary", "case", "panel", "uplift", "demands", "capacities", "surge", "waves", "method")
 _CSS = """
 body{font-family:system-ui,-apple-system,Segoe UI,Roboto,sans-serif;max-width:1100px;margin:2em auto;
 color:#222;line-height:1.45;padding:0 1em}
@@ -32,6 +33,8 @@ th{background:#f3f3f3}td:first-child,th:first-child{text-align:left}
 .pass{color:#0a6b2d;font-weight:bold}.fail{color:#b00020;font-weight:bold}
 figure{display:inline-block;margin:.6em;vertical-align:top}figure img{max-width:100%;border:1px solid #eee}
 figcaption{font-size:.9em;color:#555;max-width:520px}.note{color:#555;font-size:.92em}
+nav.toc{background:#f7f7f7;border:1px solid #ddd;padding:.5em 1em;display:inline-block}
+nav.toc ol{margin:.3em 0;padding-left:1.4em}
 """
 
 
@@ -286,30 +289,60 @@ def _waves(result: Any) -> str:
     return body
 
 
+def _case(result: Any) -> str:
+    """The inputs the design ran on (SI units shown as engineers read them)."""
+    p, s = result.panel, result.settings
+    geo = [("b1, b2, c (m)", f"{p.b1:g}, {p.b2:g}, {p.c:g}"), ("rise r (m)", f"{p.r:g}"),
+           ("vertex height h (m)", f"{p.h:g}"), ("projected thickness tpv, tpe (mm)",
+                                                 f"{p.tpv * 1e3:g}, {p.tpe * 1e3:g}"),
+           ("water height hw (m)", f"{result.hw:.3f} ({result.hw / p.h_star:.2f} h*)")]
+    d = dataclasses.asdict(s) if dataclasses.is_dataclass(s) else {}
+    skip = {"design_heights", "return_periods"}
+    rows = [(k, _setting(v)) for k, v in d.items() if k not in skip and v is not None]
+    return (_table(geo, ("panel and water", "value"))
+            + _table(rows, ("[design] setting (SI: m, Pa, m²)", "value"))
+            + '<p class="note">Settings not given in the case file take the defaults shown.</p>')
+
+
+def _setting(v: Any) -> str:
+    if isinstance(v, float):
+        return f"{v:.6g}"
+    if isinstance(v, (list, tuple)):
+        return ", ".join(_setting(x) for x in v)
+    return str(v)
+
+
 def _method(result: Any) -> str:
+    stages = [(k, f"{v:.2f}") for k, v in result.stages_s.items()]
     return ("<p>Demands from the OpenSees SSPbrick half-panel model under exact hydrostatic cell forces (plus "
             "Goda's wave pressure applied normal to the shield when waves are given), the column as a linear "
             "spring kv = 3EIc/h³ at the vertex. Capacities from moment–curvature analyses with concreteproperties: "
             "plane sections, perfect bond, Popovics–Thorenfeldt–Collins concrete, elastic–plateau–hardening steel; "
             "no confinement, no shear or tension stiffening by default. The differences from Response-2000 are "
             "listed in docs/section_analysis.md.</p>"
-            f'<p class="note">hyparshield {html.escape(__version__)}, '
-            f'{dt.datetime.now().isoformat(timespec="seconds")}; '
-            f"stage times (s): {html.escape(json.dumps({k: round(v, 2) for k, v in result.stages_s.items()}))}</p>")
+            f'<p class="note">Computed by hyparshield {html.escape(__version__)} on '
+            f'{dt.datetime.now().strftime("%Y-%m-%d at %H:%M")}; the time each stage took:</p>'
+            + _table(stages, ("stage", "time (s)")))
 
 
 def render_report(result: Any) -> str:
     """The whole report as one self-contained HTML string."""
-    parts = [("summary", "Summary", _summary), ("panel", "Panel", _panel), ("uplift", "Uplift check", _uplift),
+    parts = [("summary", "Summary", _summary), ("case", "The case", _case), ("panel", "Panel", _panel),
+             ("uplift", "Uplift check", _uplift),
              ("demands", "FEM demands", _demands), ("capacities", "Section capacities (moment–curvature)",
                                                     _capacities),
              ("surge", "Design water height from storm surges", _surge), ("waves", "Goda wave loads", _waves),
              ("method", "Method and provenance", _method)]
     body = "".join(_section(sid, title, fn(result)) for sid, title, fn in parts)
+    toc = ('<nav class="toc"><b>Contents</b><ol>'
+           + "".join(f'<li><a href="#{sid}">{html.escape(title)}</a></li>' for sid, title, _ in parts)
+           + "</ol></nav>")
     title = f"hyparshield design report: {result.case}"
     return (f'<!DOCTYPE html><html lang="en"><head><meta charset="utf-8"><title>{html.escape(title)}</title>'
             f"<style>{_CSS}</style></head><body><h1>{html.escape(title)}</h1>"
-            f"<p>hw = {result.hw:.3f} m ({result.hw / result.panel.h_star:.2f} h*)</p>{body}</body></html>")
+            f"<p>hw = {result.hw:.3f} m ({result.hw / result.panel.h_star:.2f} h*) — verdict: "
+            f'<span class="{result.verdict.lower()}">{html.escape(result.verdict)}</span></p>{toc}{body}'
+            "</body></html>")
 
 
 def write_report(result: Any, out: str | Path) -> dict[str, Path]:
