@@ -187,6 +187,7 @@ def _demands(result: Any) -> str:
     lc = result.hydrostatic
     f = lc.fem
     z = result.settings.zones()
+    cap = next((c.capacity for c in lc.checks if c.unit == "N·m/m"), None)  # the strip's, per metre
     rows = [("FEM mesh", f"{f.cells} × {f.cells} cells per quadrant, {f.layers} layers, "
                          f"{f.to_dict()['n_bricks']} bricks (half model), {f.runtime_s:.1f} s"),
             ("supports", f"base = {f.base}, vertex = {f.vertex}"
@@ -207,9 +208,10 @@ def _demands(result: Any) -> str:
                  f"({100 * (ps / pm - 1):+.1f} % against the brick's {_kn(pm)}).</p>")
     return (_table(rows, ("demand (hydrostatic)", "value")) + check
             + _figure("moments_mu", "Mu (across the panel), kN·m/m; hatched: the support zones left out of the "
-                      "design moment; ×: the 1 m-averaged peak", lambda: plot_moments(f, "mu"))
-            + _figure("moments_mv", "Mv (up the panel), kN·m/m; hatched: support zones; ×: peak",
-                      lambda: plot_moments(f, "mv")))
+                      "design moment; ×: the 1 m-averaged peak; black line: the strip's capacity",
+                      lambda: plot_moments(f, "mu", capacity=cap))
+            + _figure("moments_mv", "Mv (up the panel), kN·m/m; hatched: support zones; ×: peak; black line: "
+                      "capacity", lambda: plot_moments(f, "mv", capacity=cap)))
 
 
 def _capacities(result: Any) -> str:
@@ -234,7 +236,7 @@ def _capacities(result: Any) -> str:
             + _figure("mk_column", "Column moment–curvature under Nc (circle: first yield)",
                       lambda: result.hydrostatic.column_mc.plot())
             + _figure("mk_strip", "Panel strip moment–curvature per metre (circle: first yield)",
-                      lambda: result.strip_mc.plot()))
+                      lambda: result.strip_mc.plot(per_width=s.strip_width)))
 
 
 def _surge(result: Any) -> str:

@@ -411,27 +411,35 @@ class MomentCurvature:
                 f"failure ({self.failure}) at {self.ultimate_curvature:.4g} 1/m")
 
     def plot(self, ax: Any = None, **kwargs: Any) -> Any:
-        """Plot the curve (κ in rad/km, M in kN·m) with the first-yield and peak points; returns the Axes."""
+        """Plot the curve (κ in rad/km, M in kN·m, or kN·m/m with ``per_width`` m) with the first-yield and peak
+        points; returns the Axes."""
         return plot_moment_curvature(self, ax=ax, **kwargs)
 
 
 def plot_moment_curvature(result: MomentCurvature, ax: Any = None, label: str | None = None,
-                          color: str | None = None) -> Any:
-    """Moment–curvature curve with the first-yield point marked; returns the matplotlib Axes."""
+                          color: str | None = None, per_width: float | None = None) -> Any:
+    """Moment–curvature curve with the first-yield point marked; returns the matplotlib Axes.
+
+    κ in rad/km, M in kN·m; with ``per_width`` (m, a strip's width) M is shown per metre, in kN·m/m.
+    """
     import matplotlib.pyplot as plt
 
+    if per_width is not None:
+        check_range("per_width", per_width, lo=0.0, lo_inclusive=False, unit="m")
+    scale = 1e3 * (per_width or 1.0)
+    unit = "kN·m/m" if per_width is not None else "kN·m"
     if ax is None:
         _, ax = plt.subplots(figsize=(6, 4))
-    k, m = result.kappa * 1e3, result.moment / 1e3
+    k, m = result.kappa * 1e3, result.moment / scale
     (line,) = ax.plot(k, m, "-", color=color, label=label or result.label)
     if result.yield_index is not None:
         ax.plot(k[result.yield_index], m[result.yield_index], "o", color=line.get_color(), mfc="white",
-                label=f"first yield: {result.yield_moment / 1e3:,.1f} kN·m")
+                label=f"first yield: {result.yield_moment / scale:,.1f} {unit}")
     i = int(np.argmax(result.moment))
-    ax.plot(k[i], m[i], "^", color=line.get_color(), label=f"peak: {result.peak_moment / 1e3:,.1f} kN·m")
+    ax.plot(k[i], m[i], "^", color=line.get_color(), label=f"peak: {result.peak_moment / scale:,.1f} {unit}")
     ax.plot(k[-1], m[-1], "x", color=line.get_color(), label=f"failure ({result.failure})")
     ax.set_xlabel("curvature κ (rad/km)")
-    ax.set_ylabel("moment M (kN·m)")
+    ax.set_ylabel(f"moment M ({unit})")
     ax.set_title(f"{result.label}, N = {result.axial_load / 1e3:,.0f} kN")
     ax.grid(True, alpha=0.3)
     ax.set_xlim(left=0)

@@ -54,17 +54,28 @@ def plot_deformed(result: FemResult, ax: Axes | None = None, scale: float | None
     return ax
 
 
-def plot_moments(result: FemResult, component: str = "mu", ax: Axes | None = None, levels: int = 15,
-                 limit: float | None = None) -> Axes:
-    """Contour map of Mu or Mv (kN·m/m) over the full panel in (y, s2) coordinates.
+def spine_distance(mesh, s2: np.ndarray) -> np.ndarray:
+    """Distance (m) along the mid-surface spine (λ1 = 0) from the base edge to the points ``s2`` ∈ [0, 2]."""
+    G = mesh.grid(mesh.nodes)
+    spine = 0.5 * (G[0, :, 0] + G[0, :, -1])  # (nj, 3) mid-surface points on the spine's node lines
+    d = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(spine, axis=0), axis=1))])
+    return np.interp(np.asarray(s2, float), mesh.s2, d)
 
-    s2 runs from the base edge (0) over the transverse spine (1) to the top edge
-    (2); the support zones left out of the design moment are hatched (the colour
-    scale is set by the field outside them) and the 1 m-averaged peak is marked
-    ×. ``limit`` (kN·m/m) fixes the colour scale to ±limit (to compare two maps).
-    Needs a moment field (layers > 1).
+
+def plot_moments(result: FemResult, component: str = "mu", ax: Axes | None = None, levels: int = 15,
+                 limit: float | None = None, capacity: float | None = None) -> Axes:
+    """Contour map of Mu or Mv (kN·m/m) over the full panel, in metres: y across, the distance up the spine.
+
+    The vertical axis is the distance along the mid-surface spine from the base
+    edge (the dashed line is the transverse spine, s2 = 1, the top edge is s2 = 2);
+    the support zones left out of the design moment are hatched (the colour scale
+    is set by the field outside them) and the 1 m-averaged peak is marked ×.
+    ``limit`` (kN·m/m) fixes the colour scale to ±limit (to compare two maps);
+    ``capacity`` (N·m/m) draws the contour |M| = capacity (solid black) where the
+    field reaches it and names it in the legend. Needs a moment field (layers > 1).
     """
     import matplotlib.pyplot as plt
+    from matplotlib.lines import Line2D
 
     if component not in ("mu", "mv"):
         raise InputError(f"component = {component!r}: allowed values are mu, mv")
@@ -72,25 +83,38 @@ def plot_moments(result: FemResult, component: str = "mu", ax: Axes | None = Non
     if mf is None:
         raise InputError(f"layers = {result.layers}: moment maps need at least 2 brick layers")
     if ax is None:
-        _, ax = plt.subplots(figsize=(5, 5.5))
+        _, ax = plt.subplots(figsize=(5.2, 5.8))
     c = result.mesh
     field = getattr(mf, component) / 1e3
     y = np.concatenate([-mf.lam1[::-1], mf.lam1]) * _half_width(c)
+    v = spine_distance(c, mf.s2)
     F = np.concatenate([field[::-1], field], axis=0)  # (4n, 4n) over (y, s2)
     flag = np.concatenate([mf.flagged[::-1], mf.flagged], axis=0)
     lim = limit or float(np.nanmax(np.abs(np.where(flag, np.nan, F)))) or 1.0  # scale from outside the zones
-    cs = ax.contourf(y, mf.s2, F.T, levels=np.linspace(-lim, lim, levels), cmap="RdBu_r", extend="both")
+    cs = ax.contourf(y, v, F.T, levels=np.linspace(-lim, lim, levels), cmap="RdBu_r", extend="both")
     ax.figure.colorbar(cs, ax=ax, label=f"M{component[1]} (kN·m/m, + = shield in tension)")
     _hatch_zones(ax, c, mf.flagged)
     pk = mf.peaks()
     py = pk[f"max_{component}_lam1"] * _half_width(c)
-    ax.plot([-py, py], [pk[f"max_{component}_s2"]] * 2, "kx", ms=9, mew=2, label="1 m-averaged peak",
+    handles = [Line2D([], [], color="k", marker="x", ls="none", ms=8, mew=2, label="1 m-averaged peak")]
+    ax.plot([-py, py], [float(spine_distance(c, pk[f"max_{component}_s2"]))] * 2, "kx", ms=9, mew=2,
             clip_on=False)
+    if capacity is not None:
+        cap = float(capacity) / 1e3
+        outside = np.abs(np.where(flag, np.nan, F))  # the design field: the support zones left out
+        reached = float(np.nanmax(outside)) >= cap
+        if reached:
+            ax.contour(y, v, outside.T, levels=[cap], colors="k", linewidths=1.4)
+        handles.append(Line2D([], [], color="k", lw=1.4, label=f"|M| = capacity {cap:.2f} kN·m/m"
+                              + ("" if reached else " (not reached)")))
+    top = float(spine_distance(c, 2.0))
     ax.set_xlim(-_half_width(c), _half_width(c))
-    ax.set_ylim(0.0, 2.0)
-    ax.axhline(1.0, color="k", lw=0.6, ls="--")
+    ax.set_ylim(0.0, top)
+    ax.axhline(float(spine_distance(c, 1.0)), color="k", lw=0.6, ls="--")
     ax.set_xlabel("y (m)")
-    ax.set_ylabel("s2 (0 base edge, 1 spine, 2 top edge)")
+    ax.set_ylabel("distance up the spine from the base edge (m); dashed: transverse spine")
+    ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.11), ncol=2, fontsize="small",
+              frameon=False)
     name = "Mu (across)" if component == "mu" else "Mv (up the panel)"
     ax.set_title(f"{name}: max 1 m avg {getattr(result, 'max_' + component) / 1e3:.2f} kN·m/m\n"
                  f"(hatched: support zones, left out)", fontsize="medium")
@@ -103,12 +127,12 @@ def _hatch_zones(ax: Axes, mesh, flagged: np.ndarray) -> None:
     from matplotlib.patches import Rectangle
 
     c = _half_width(mesh)
-    y, s2 = mesh.l1 * c, mesh.s2
+    y, v = mesh.l1 * c, spine_distance(mesh, mesh.s2)
     rects = []
     for i, j in zip(*np.nonzero(flagged), strict=True):
         for sign in (1.0, -1.0):
             y0, y1 = sorted((sign * y[i], sign * y[i + 1]))
-            rects.append(Rectangle((y0, s2[j]), y1 - y0, s2[j + 1] - s2[j]))
+            rects.append(Rectangle((y0, v[j]), y1 - y0, v[j + 1] - v[j]))
     ax.add_collection(PatchCollection(rects, facecolor="none", edgecolor="k", hatch="///", linewidth=0.0))
 
 
