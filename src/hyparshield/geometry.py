@@ -478,7 +478,8 @@ def plot_panel(panel: Panel, ax: Axes | None = None, n: int = 12, show_soffit: b
     ax.plot([xb, xb], [-panel.c, panel.c], [0.0, 0.0], color="tab:red", lw=2.5, label="base hinge")
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
-    ax.set_zlabel("z (m)")
+    ax.zaxis.set_rotate_label(False)  # matplotlib turns the z label upside down in this view
+    ax.set_zlabel("z (m)", rotation=90)
     ax.set_title(f"hypar panel, θ1* = {math.degrees(panel.theta_star):.1f}°")
     pts = np.concatenate(span)
     ax.set_box_aspect(tuple(np.maximum(np.ptp(pts, axis=0), 1e-3)))  # true proportions
@@ -487,5 +488,6 @@ def plot_panel(panel: Panel, ax: Axes | None = None, n: int = 12, show_soffit: b
 
     for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
         axis.set_major_locator(MaxNLocator(4))
-    ax.legend(loc="upper left", fontsize="small")
+    # in the free corner right of the panel, clear of the tick labels
+    ax.legend(loc="upper right", bbox_to_anchor=(1.1, 0.92), fontsize="small", frameon=False)
     return ax

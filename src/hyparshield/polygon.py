@@ -164,23 +164,72 @@ def _triangle(ax: Axes, F: np.ndarray, V: np.ndarray, B: np.ndarray, colours: tu
     k = 1e-3
     pts = [np.zeros(2), F * k, (F + V) * k, (F + V + B) * k]
     turn = 1.0 if F[0] * V[1] - F[1] * V[0] >= 0.0 else -1.0  # +1: counter-clockwise, outward = right normal
+    room = [0.3, 0.3, 0.3, 0.3]  # padding left, right, below, above (× the triangle's size): widened for labels
+    labels = []
     for a, vec, c, name in zip(pts, (F, V, B), colours, ("F", "V", "B"), strict=False):
         _arrow(ax, a, vec * k, c, lw=2.6)
         mid = a + 0.5 * vec * k
         out = turn * np.array([vec[1], -vec[0]]) / max(np.linalg.norm(vec), 1e-30)
-        ax.annotate(f"{name} = {np.linalg.norm(vec) / 1e3:,.0f} kN", xy=tuple(mid), xytext=tuple(8 * out),
+        if out[0] > 0.3:
+            room[1] = 1.0
+        elif out[0] < -0.3:
+            room[0] = 1.0
+        if out[1] > 0.3:
+            room[3] = 0.6
+        elif out[1] < -0.3:
+            room[2] = 0.6
+        labels.append(ax.annotate(f"{name} = {np.linalg.norm(vec) / 1e3:,.0f} kN", xy=tuple(mid), xytext=tuple(8 * out),
                     textcoords="offset points", fontsize=9, color=c, ha="left" if out[0] > 0.3 else
                     "right" if out[0] < -0.3 else "center", va="bottom" if out[1] > 0.3 else
-                    "top" if out[1] < -0.3 else "center")
+                    "top" if out[1] < -0.3 else "center"))
     allp = np.array(pts)
     lo, hi = allp.min(axis=0), allp.max(axis=0)
-    pad = 0.3 * float(np.max(hi - lo))
-    ax.set_xlim(lo[0] - pad, hi[0] + pad)
-    ax.set_ylim(lo[1] - pad, hi[1] + pad)
+    size = float(np.max(hi - lo))
+    ax.set_xlim(lo[0] - room[0] * size, hi[0] + room[1] * size)  # the labels stay inside the frame
+    ax.set_ylim(lo[1] - room[2] * size, hi[1] + room[3] * size)
     ax.set_aspect("equal", adjustable="box")
     ax.set_xticks([])
     ax.set_yticks([])
     ax.set_title("force triangle (kN), F + V + B = 0", fontsize=9)
+    _keep_inside(ax, labels)
+
+
+def _keep_inside(ax: Axes, texts: list[Any]) -> None:
+    """Set the limits of an equal-aspect axes so that every annotation (offset in points) lies inside its frame.
+
+    Each label's extent in pixels around its anchor is measured once; the scale s (px per data unit)
+    is then the largest at which the box that holds the data and the labels still fits the axes'
+    available width and height, found by fixed-point iteration.
+    """
+    fig = ax.figure
+    if not hasattr(fig.canvas, "get_renderer"):  # pragma: no cover - every Agg-based canvas has one
+        return
+    fig.canvas.draw()  # lays out the axes (an inset's place is set at draw time) and the labels
+    renderer = fig.canvas.get_renderer()
+    (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
+    locator = ax.get_axes_locator()
+    place = locator(ax, renderer) if locator is not None else ax.get_position(original=True)
+    avail = place.transformed(fig.transFigure)  # the room the axes may take, in pixels
+    spans = []  # (anchor x, anchor y, px left, right, below, above)
+    for t in texts:
+        e = t.get_window_extent(renderer)
+        px, py = ax.transData.transform(t.xy)
+        spans.append((t.xy[0], t.xy[1], px - e.x0, e.x1 - px, py - e.y0, e.y1 - py))
+    pad = 4.0  # px between a label and the frame
+    scale = min(avail.width / (x1 - x0), avail.height / (y1 - y0))
+    lo_x, hi_x, lo_y, hi_y = x0, x1, y0, y1
+    for _ in range(100):
+        lo_x = min([x0, *(a - (left + pad) / scale for a, _, left, _, _, _ in spans)])
+        hi_x = max([x1, *(a + (right + pad) / scale for a, _, _, right, _, _ in spans)])
+        lo_y = min([y0, *(b - (below + pad) / scale for _, b, _, _, below, _ in spans)])
+        hi_y = max([y1, *(b + (above + pad) / scale for _, b, _, _, _, above in spans)])
+        new = min(avail.width / (hi_x - lo_x), avail.height / (hi_y - lo_y))
+        if abs(new - scale) <= 1e-9 * scale:
+            break
+        scale = new
+    ax.set_xlim(lo_x, hi_x)
+    ax.set_ylim(lo_y, hi_y)
+
 
 
 def plot_force_polygon(fp: ForcePolygon, ax: Axes | None = None) -> Axes:
