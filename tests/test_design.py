@@ -274,3 +274,14 @@ def test_outputs_are_checked_before_any_computation(tmp_path):
     for cmd in (["design", str(POC)], ["run", str(POC)]):
         res = CliRunner().invoke(app, [*cmd, "--out", str(blocker)])
         assert res.exit_code == 2 and "is an existing file" in res.output and "Traceback" not in res.output
+
+
+def test_metric_bars_are_accepted_and_reported_in_mm(poc_panel):
+    """Issue 16: bars by metric designation ("H12": Ø12 mm) as well as ASTM ("#4"); the report shows Ø in mm."""
+    from hyparshield.design import parse_design_section
+
+    s = parse_design_section({"strip_bar": "H12", "column_bar": "H25"})
+    strip = s.strip_section(poc_panel)
+    assert strip.bar_diameter == 0.012 and s.column_section().bar_diameter == 0.025
+    with pytest.raises(ValueError, match=r"\[design\] strip_bar = 'H13': allowed bars are H8, H10"):
+        parse_design_section({"strip_bar": "H13"})

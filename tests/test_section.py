@@ -118,6 +118,13 @@ def test_materials_and_curves():
     assert math.isclose(float(st.stress(st.eu)), st.fu) and math.isclose(float(st.stress(-st.esh)), -st.fy)
     assert math.isclose(float(st.stress(st.ey / 2)), st.fy / 2)
     assert bar("#7") == BARS["#7"] and ColumnSection().bar_positions().shape == (8, 2)
+    from hyparshield.section import bar_label
+
+    d, a = bar("H12")  # metric bars by nominal diameter (issue 16: SI designations)
+    assert d == 0.012 and math.isclose(a, math.pi * 0.012**2 / 4)
+    assert bar_label("#4") == "Ø12.7 mm (#4)" and bar_label("H16") == "Ø16 mm (H16)"
+    with pytest.raises(ValueError, match=r"bar 'H13' is unknown; allowed: H8, H10"):
+        bar("H13")
     assert StripSection().n_bars == 6 and math.isclose(StripSection().steel_area, 129e-6 / 0.17)
 
 

@@ -46,7 +46,8 @@ DEFAULT_DESIGN_HEIGHTS = (0.5, 0.75, 1.0)
 
 @dataclass(frozen=True)
 class DesignSettings:
-    """The ``[design]`` section, SI units (m, Pa). Bars by ASTM designation or explicit area (m²)."""
+    """The ``[design]`` section, SI units (m, Pa). Bars by metric designation ("H8" … "H40", the nominal
+    diameter in mm), ASTM designation ("#3" … "#11", the paper's) or explicit area (m²)."""
 
     cells: int = 6
     layers: int = 10
@@ -94,11 +95,11 @@ class DesignSettings:
                              ("surge_distribution", ("gumbel", "gev"))):
             if getattr(self, key) not in allowed:
                 raise InputError(f"[design] {key} = {getattr(self, key)!r}: allowed values are {', '.join(allowed)}")
-        from .section import BARS
+        from .section import ALL_BARS
 
         for key in ("column_bar", "tie_bar", "strip_bar"):
-            if getattr(self, key) not in BARS:
-                raise InputError(f"[design] {key} = {getattr(self, key)!r}: allowed bars are {', '.join(BARS)}")
+            if getattr(self, key) not in ALL_BARS:
+                raise InputError(f"[design] {key} = {getattr(self, key)!r}: allowed bars are {', '.join(ALL_BARS)}")
         for key in ("column_bar_area", "strip_bar_area", "strip_thickness", "column_height", "strip_depth",
                     "surge_period_years"):
             v = getattr(self, key)

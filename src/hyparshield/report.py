@@ -225,10 +225,15 @@ def _capacities(result: Any) -> str:
                      f"{mc.yield_curvature * 1e3:.2f}" if math.isfinite(mc.yield_curvature) else "—",
                      f"{_kn(mc.peak_moment)} {unit}", f"{mc.ultimate_curvature * 1e3:.2f}", mc.failure,
                      f"{mc.runtime_s:.1f} s"))
+    from .section import bar_label
+
     s = result.settings
-    text = (f"<p>Column {s.column_size * 1e3:.0f} mm square, {s.column_bars} {s.column_bar} bars, {s.tie_bar} ties at "
+    col_bar = bar_label(s.column_bar) if s.column_bar_area is None else f"{s.column_bar_area * 1e6:.0f} mm²"
+    strip_bar = bar_label(s.strip_bar) if s.strip_bar_area is None else f"{s.strip_bar_area * 1e6:.0f} mm²"
+    text = (f"<p>Column {s.column_size * 1e3:.0f} mm square, {s.column_bars} {col_bar} bars, "
+            f"{bar_label(s.tie_bar)} ties at "
             f"{s.tie_spacing * 1e3:.0f} mm, {s.cover * 1e3:.0f} mm clear cover; strip "
-            f"{s.strip_width:g} m wide, {s.strip_bar} at "
+            f"{s.strip_width:g} m wide, {strip_bar} bars at "
             f"{s.strip_spacing * 1e3:.0f} mm at mid-depth. f'c = {s.fc / 1e6:g} MPa (Popovics–Thorenfeldt–Collins), "
             f"steel fy = {s.fy / 1e6:g} MPa, fu = {s.fu / 1e6:g} MPa, εsh = {s.esh:g}, εu = {s.eu:g}.</p>")
     return (text + _table(rows, ("section", "N (kN)", "first yield My", "κy (rad/km)", "peak M", "κu (rad/km)",

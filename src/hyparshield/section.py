@@ -39,11 +39,25 @@ BARS: dict[str, tuple[float, float]] = {
 }
 
 
+#: metric bars by nominal diameter (EN 10080 / BS 4449 sizes, "H" for high-yield): diameter (m), area π d²/4 (m²)
+METRIC_BARS: dict[str, tuple[float, float]] = {
+    f"H{d}": (d * 1e-3, math.pi * (d * 1e-3) ** 2 / 4.0) for d in (8, 10, 12, 16, 20, 25, 32, 40)
+}
+#: every bar designation :func:`bar` knows
+ALL_BARS: dict[str, tuple[float, float]] = {**METRIC_BARS, **BARS}
+
+
 def bar(designation: str) -> tuple[float, float]:
-    """(diameter m, area m²) of an ASTM bar such as "#7"."""
-    if designation not in BARS:
-        raise InputError(f"bar {designation!r} is unknown; allowed: {', '.join(BARS)}")
-    return BARS[designation]
+    """(diameter m, area m²) of a metric bar such as "H12" or an ASTM bar such as "#7"."""
+    if designation not in ALL_BARS:
+        raise InputError(f"bar {designation!r} is unknown; allowed: {', '.join(ALL_BARS)}")
+    return ALL_BARS[designation]
+
+
+def bar_label(designation: str) -> str:
+    """The bar as an engineer reads it in SI: "Ø12.7 mm (#4)", "Ø12 mm (H12)"."""
+    d, _ = bar(designation)
+    return f"Ø{d * 1e3:.3g} mm ({designation})"
 
 
 def _positive(name: str, value: Any, unit: str) -> None:
