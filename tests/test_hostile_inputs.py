@@ -93,6 +93,8 @@ HOSTILE = [
      "checkpoint"),
     ("sph: resume from a foreign .npz", ["sph", "{small}", "--out", "{out}", "--resume", "{foreign}"],
      "checkpoint"),
+    ("sph: resume from an empty checkpoint", ["sph", "{small}", "--out", "{out}", "--resume", "{empty}"],
+     "truncated or not a hyparshield checkpoint"),
     ("dualsphysics write: dp 1e-6", ["dualsphysics", "write", POC, "--out", "{out}", "--dp", "1e-6"],
      "dp = 1e-06 m is too fine"),
     ("dualsphysics read: no folder", ["dualsphysics", "read", POC, "{tmp}/nothing", "--cells", "6", "--out",
@@ -128,6 +130,11 @@ def _fill(arg: str, tmp: Path) -> str:
         d = tmp / "trunc"
         d.mkdir(exist_ok=True)
         (d / "checkpoint.npz").write_bytes(b"PK\x03\x04 truncated")
+        return str(d)
+    if arg == "{empty}":
+        d = tmp / "empty"
+        d.mkdir(exist_ok=True)
+        (d / "checkpoint.npz").write_bytes(b"")
         return str(d)
     if arg == "{foreign}":
         d = tmp / "foreign"
