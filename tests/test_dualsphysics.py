@@ -76,7 +76,7 @@ def test_case_tank_water_cells_and_parameters(tmp_path, validation_panel):
     assert float(root.find("casedef/geometry/definition").get("dp")) == 0.1
     p = _params(root)
     assert p["Kernel"] == "2" and p["ViscoTreatment"] == "1" and p["StepAlgorithm"] == "1"
-    assert p["VerletSteps"] == "40" and float(p["Visco"]) == 0.01 and float(p["ViscoBoundFactor"]) == 10.0
+    assert p["VerletSteps"] == "200" and float(p["Visco"]) == 0.01 and float(p["ViscoBoundFactor"]) == 10.0
     assert p["DensityDT"] == "1" and float(p["DensityDTvalue"]) == 0.1
     assert float(p["TimeMax"]) == 15.0 and float(p["TimeOut"]) == 0.05
     assert float(p["RhopOutMin"]) == 700.0 and float(p["RhopOutMax"]) == 1300.0

@@ -170,13 +170,17 @@ def test_dam_break_front_follows_martin_moyce(ti_cfg):
             solver.step()
         p = solver.particles()
         got.append((p["pos"][p["code"] == FLUID, 0].max() + 0.5 * dp) / a)
-    # Positions within 15 %: a coarse column (a/dp = 8) in a 4-particle-wide slab, against data digitised
+    # Positions within 18 %: a coarse column (a/dp = 8) in a 4-particle-wide slab, against data digitised
     # from a figure; simulations are known to lead Martin & Moyce's front at early T, the gate of the
-    # experiment taking a finite time to open. The front speed dZ/dT, free of that offset, within 6 %.
+    # experiment taking a finite time to open. The front speed dZ/dT, free of that offset, within 10 %.
+    # Measured (session 7), positions +13, +16, +13, +11 % and speed +9.4 % with the defaults (no tensile
+    # term, Euler every 200 steps) and with every scheme tried without the tensile term (Euler every 40,
+    # 200, symplectic: the same to 0.1 %); with it, positions +10 … +15 % and speeds from +2.7 % (Euler
+    # every 60) to +8.6 % (every 200): every variant leads the experiment.
     got = np.array(got)
-    np.testing.assert_allclose(got, MARTIN_MOYCE[:, 1], rtol=0.15)
+    np.testing.assert_allclose(got, MARTIN_MOYCE[:, 1], rtol=0.18)
     speed = lambda z: (z[-1] - z[0]) / (MARTIN_MOYCE[-1, 0] - MARTIN_MOYCE[0, 0])  # noqa: E731
-    assert speed(got) == pytest.approx(speed(MARTIN_MOYCE[:, 1]), rel=0.06)
+    assert speed(got) == pytest.approx(speed(MARTIN_MOYCE[:, 1]), rel=0.10)
     assert solver.runaway == 0
 
 
@@ -643,3 +647,39 @@ def test_resume_from_a_broken_or_foreign_checkpoint_is_one_line(tmp_path, kind):
         _np.savez(path, x=_np.arange(3))
     with pytest.raises(ValueError, match=r"checkpoint .*(cannot be read|is not a hyparshield SPH checkpoint)"):
         load_checkpoint(path)
+
+
+def _sound_in_a_closed_box(t_end: float, **settings) -> list[tuple[float, float]]:
+    """(t s, fluid kinetic energy J) of a closed 2 m box of water (dp 0.25 m, a lid, no gravity, no free surface)
+    started with random velocities of 0.01 m/s, every 0.8 s: sound noise and nothing to feed it."""
+    from dataclasses import replace
+
+    from hyparshield.sph.settings import SphSettings
+    from hyparshield.sph.solver import Solver
+    from hyparshield.sph.tank import physics_from, water_box
+
+    s = SphSettings(dp=0.25, **settings)
+    parts = water_box((2.0, 2.0, 2.0), (2.0, 2.0, 2.0), s, g=0.0, lid=True, noise=0.01)
+    sol = Solver(parts, replace(physics_from(s, 1000.0, 9.81, 7.5), gravity=(0.0, 0.0, 0.0)))  # the tank's c0
+    out, nxt = [], 0.8
+    while sol.t < t_end:
+        sol.step()
+        if sol.t >= nxt:
+            out.append((sol.t, sol.flow()[0]))
+            nxt += 0.8
+    return out
+
+
+def test_sound_noise_decays_with_the_defaults(ti_cfg):
+    """Issue 15: with the default scheme the kinetic energy of sound in a closed box only decays (no energy is fed
+    in). Measured on this box: the defaults since 0.5.0 (Euler every 200 steps, no tensile term) 0.0132 J at 1.6 s
+    → 0.00127 J at 5.6 s; the default before (every 40 steps, tensile term) 0.0198 → 0.0418 J, and every 40 steps
+    without the tensile term 0.0207 → 0.0362 J: they grow, so this test fails on the old default. Tested:
+    KE(5.6 s) < 0.3 · KE(1.6 s) and still falling."""
+    if ARCH != "cpu":
+        pytest.skip("the CPU run is the reference")
+    ke = dict(_sound_in_a_closed_box(5.7))
+    t = sorted(ke)
+    at = lambda x: ke[min(t, key=lambda v: abs(v - x))]  # noqa: E731
+    assert at(5.6) < 0.3 * at(1.6), ke
+    assert at(5.6) < at(4.0) < at(2.4), ke

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 
+import numpy as np
 import pytest
 
 from hyparshield.config import load_case
@@ -100,7 +101,9 @@ def test_one_sph_run_serves_every_cell_grid(tmp_path, case) -> None:
     from hyparshield.cells import load_cell_forces
 
     totals = [load_cell_forces(f).total() for f in fluid["files"].values()]
-    assert totals[0] == pytest.approx(totals[1], rel=1e-9)
+    # to round-off of the load's size (a component near zero, here the y force of the half, has no relative digits)
+    scale = float(np.abs(totals[0]).max())
+    assert totals[0] == pytest.approx(totals[1], rel=1e-9, abs=1e-9 * scale)
     assert all(r["fluid_model"] == "sph" for r in res.rows)
 
 

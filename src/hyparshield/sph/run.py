@@ -317,8 +317,9 @@ def spurious_flow_warning(summary: dict[str, Any]) -> str | None:
     """The warning for a run flagged ``spurious_flow`` in its summary (None for a calm run)."""
     if not summary.get("spurious_flow"):
         return None
-    hint = ("; for water at rest set scheme = \"symplectic\" or verlet_steps = 200 in [sph] (the Verlet scheme's "
-            "Euler steps feed the noise), or use --settle 1 --until-converged 0.002 to end the run before it grows")
+    hint = ("; for water at rest set scheme = \"symplectic\" in [sph], or verlet_steps = 200 if it was lowered "
+            "(the Verlet scheme's Euler steps feed the noise), or use --settle 1 --until-converged 0.002 to end the "
+            "run before it grows")
     if float(summary.get("settings", {}).get("delta", 0.0)) > 0:
         hint = "; delta-SPH makes water at rest less stable under the Verlet scheme: try delta = 0" + hint
     return (f"the fluid reached {summary['fluid_max_speed_in_window']:.3g} m/s in the averaging window (limit "

@@ -1,21 +1,35 @@
 """Settings of an SPH run: the ``[sph]`` section of a case file (METHOD §4.1, §4.2).
 
-Every default follows DualSPHysics or the paper: dp = 0.1 m, coefh = 0.866025
+Every default follows DualSPHysics or the paper — dp = 0.1 m, coefh = 0.866025
 (hs = coefh·sqrt(3 dp²) = 1.5 dp), coefsound = 20 (c0 = coefsound·sqrt(g·hswl)),
 CFL = 0.2, Monaghan viscosity α = 0.01 (×fvb for fluid–boundary pairs),
-δΦ = 0 (delta-SPH off), Verlet with a full Euler step every 40 steps,
-t_end = 15 s averaged over the last 7.5 s, the tank 6 × 8 × 10 m with the
-panel at x0 = (0.5, 0, 0). Nothing here imports Taichi.
+δΦ = 0 (delta-SPH off), t_end = 15 s averaged over the last 7.5 s, the tank
+6 × 8 × 10 m with the panel at x0 = (0.5, 0, 0), and no tensile correction —
+but one: the Verlet scheme's full Euler step comes every **200** steps, not
+DualSPHysics' 40. Nothing here imports Taichi.
 
-With δΦ = 0 and α = 0.01 the Euler step every 40 steps feeds sound noise about
-as fast as the viscosity removes it (benchmarks/bench_sph_stability.py
-acoustic); a still tank then grows spurious motion after ~12 s at dp = 0.25 m.
-δ-SPH (delta = 0.1) is no cure under this integrator: its diffusion needs the
-Euler step often (the leapfrog step alone cannot integrate it stably), and the
-still tank blows up sooner with it (bench_sph_stability.py still). For long runs
-of water at rest set scheme = "symplectic" (DualSPHysics' predictor–corrector,
-two interactions a step, no Euler step) or verlet_steps = 200: either keeps the
-validation tank calm to 15 s. Or end the run with ``until_converged``.
+No tensile correction (``tensile = false``): METHOD §4.1 lists Monaghan's (1999)
+correction, but DualSPHysics, which ran the paper's cases, applies it only with
+the cubic-spline kernel (``tker == KERNEL_Cubic`` in its momentum equation), never
+with the Wendland kernel the paper used; ``tensile = true`` adds it (with
+DualSPHysics' coefficients) to our Wendland runs.
+
+Why 200 (issue 15, benchmarks/RESULTS.md "SPH — the paper's 15 s recipe"): with
+δΦ = 0 and α = 0.01 the Euler step every 40 steps feeds sound noise faster than
+the viscosity removes it (in a closed box of water the noise's kinetic energy
+grows, 0.020 → 0.041 J from 1.6 to 5.6 s; every 200 steps it decays, 0.015 →
+0.0012 J), and the validation tank run by the paper's recipe (no settling, 15 s)
+blows up from about 10 s at dp = 0.25 m (largest speed 1.69 m/s at 15 s, kinetic
+energy doubling every 0.3 s; without the tensile term too, 1.57 m/s). Every 200
+steps the same run stays calm to 15 s at the same cost: largest speed 0.035 m/s
+at 15 s without the tensile term (0.078 m/s with it), its reactions those of the
+40-step run within 0.1 % of the closed form. The symplectic scheme (``scheme =
+"symplectic"``: DualSPHysics' predictor–corrector, two interactions a step, no
+Euler step) is calm too (0.053 m/s with the tensile term) at twice the cost.
+``verlet_steps = 40`` gives DualSPHysics' default back. δ-SPH (delta = 0.1) is no
+cure under the Verlet scheme: its diffusion needs the Euler step often, and the
+still tank blows up sooner with it (bench_sph_stability.py still). Or end a run
+with ``until_converged``.
 """
 
 from __future__ import annotations
@@ -54,9 +68,9 @@ class SphSettings:
     alpha: float = 0.01
     fvb: float = 1.0
     delta: float = 0.0
-    tensile: bool = True
+    tensile: bool = False
     gamma: float = 7.0
-    verlet_steps: int = 40
+    verlet_steps: int = 200
     scheme: str = "verlet"
     rho_min: float = 700.0
     rho_max: float = 1300.0
@@ -159,8 +173,8 @@ class SphSettings:
 
 _SPEC: dict[str, tuple[type, Any]] = {
     "dp": (float, 0.1), "coefh": (float, 0.866025), "coefsound": (float, 20.0), "cfl": (float, 0.2),
-    "alpha": (float, 0.01), "fvb": (float, 1.0), "delta": (float, 0.0), "tensile": (bool, True),
-    "gamma": (float, 7.0), "verlet_steps": (int, 40), "scheme": (str, "verlet"),
+    "alpha": (float, 0.01), "fvb": (float, 1.0), "delta": (float, 0.0), "tensile": (bool, False),
+    "gamma": (float, 7.0), "verlet_steps": (int, 200), "scheme": (str, "verlet"),
     "rho_min": (float, 700.0), "rho_max": (float, 1300.0),
     "t_end": (float, 15.0), "window": (float, 7.5), "box": (list, [6.0, None, 10.0]),
     "x0": (list, [0.5, 0.0, 0.0]), "cells": (int, 6), "force_every": (int, 1), "series_every": (float, 0.02),

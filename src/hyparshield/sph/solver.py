@@ -5,9 +5,10 @@ dvi/dt = −Σj mj (Pj/ρj² + Pi/ρi² + Rij fij⁴ + Γij) ∇iWij + g (fluid 
 dρi/dt = Σj mj vij·∇iWij (+ the delta-SPH term of Molteni & Colagrossi 2009),
 with the Wendland quintic kernel, Monaghan's artificial viscosity
 Γij = −α c̄ij hs (vij·rij)/(rij² + η²)/ρ̄ij for vij·rij < 0 (α·fvb between fluid
-and boundary), η² = 0.01 hs², and Monaghan's (1999) tensile correction
+and boundary), η² = 0.01 hs², and, with ``tensile`` (off by default, as in
+DualSPHysics with the Wendland kernel), Monaghan's (1999) tensile correction
 fij = W(rij)/W(dp), Rij = Ri + Rj, Ri = 0.01 Pi/ρi² for Pi > 0 and −0.2 Pi/ρi²
-for Pi < 0 (DualSPHysics' coefficients). Pressure follows Tait,
+for Pi < 0 (DualSPHysics' coefficients, which it applies to the cubic kernel only). Pressure follows Tait,
 P = (c0² ρ0/γ)[(ρ/ρ0)^γ − 1], sound speed ci = c0 (ρi/ρ0)³.
 
 Boundary particles (dynamic boundary conditions, Crespo et al. 2007) see only
@@ -63,9 +64,9 @@ class Physics:
     alpha: float = 0.01
     fvb: float = 1.0
     delta: float = 0.0
-    tensile: bool = True
+    tensile: bool = False
     cfl: float = 0.2
-    verlet_steps: int = 40
+    verlet_steps: int = 200
     scheme: str = "verlet"
     rho_min: float = 700.0
     rho_max: float = 1300.0

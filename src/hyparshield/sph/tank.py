@@ -303,10 +303,12 @@ def build_tank(panel: Panel, hw: float, s: SphSettings, rho0: float = 1000.0, g:
 
 # ---- small set-ups for tests and benchmarks ---------------------------------------
 def water_box(size: tuple[float, float, float], fluid: tuple[float, float, float], s: SphSettings,
-              rho0: float = 1000.0, g: float = 9.81, lid: bool = False) -> ParticleSet:
+              rho0: float = 1000.0, g: float = 9.81, lid: bool = False, noise: float = 0.0,
+              seed: int = 1) -> ParticleSet:
     """A box [0, size] (m) with walls and a block of water [0, fluid] (m) at rest, hydrostatic.
 
-    With g = 0 the density is uniform ρ0. Returns the particles; see :func:`physics_from`.
+    With g = 0 the density is uniform ρ0. ``noise`` (m/s): the fluid starts with random velocities of this
+    standard deviation (seeded by ``seed``) instead of at rest. Returns the particles; see :func:`physics_from`.
     """
     dp = s.dp
     nf = [max(1, round(f / dp)) for f in fluid]
@@ -319,4 +321,7 @@ def water_box(size: tuple[float, float, float], fluid: tuple[float, float, float
     margin = 2.0 * s.hs
     lo = pos.min(axis=0) - margin
     hi = pos.max(axis=0) + margin
-    return ParticleSet(pos, np.zeros_like(pos), rho, code, lo, hi)
+    vel = np.zeros_like(pos)
+    if noise > 0.0:
+        vel[: len(fl)] = np.random.default_rng(seed).normal(0.0, float(noise), (len(fl), 3))
+    return ParticleSet(pos, vel, rho, code, lo, hi)
