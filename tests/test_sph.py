@@ -683,3 +683,19 @@ def test_sound_noise_decays_with_the_defaults(ti_cfg):
     at = lambda x: ke[min(t, key=lambda v: abs(v - x))]  # noqa: E731
     assert at(5.6) < 0.3 * at(1.6), ke
     assert at(5.6) < at(4.0) < at(2.4), ke
+
+
+def test_a_new_run_clears_the_old_runs_outputs_first(ti_cfg, tmp_path):
+    """Issue 16 (defect 3): a new run in a folder that holds a finished run removes that run's outputs before its
+    first step, so a new run killed half-way never sits beside an old summary.json that says 'finished'."""
+    from hyparshield.sph.run import RUN_OUTPUTS, SphInterrupted, run_tank
+
+    s = _small_settings()
+    out = tmp_path / "o"
+    run_tank(SMALL, 0.6, s, out=out, quiet=True)
+    assert all((out / name).is_file() for name in RUN_OUTPUTS)
+    (out / "notes.txt").write_text("mine\n")
+    with pytest.raises(SphInterrupted):
+        run_tank(SMALL, 0.6, s, out=out, quiet=True, stop_after_steps=5)
+    assert not any((out / name).exists() for name in RUN_OUTPUTS)
+    assert (out / "checkpoint.npz").is_file() and (out / "notes.txt").read_text() == "mine\n"

@@ -229,6 +229,8 @@ def run_tank(panel: Panel, hw: float, settings: SphSettings | None = None, rho0:
         acc.load(a)
         wall_before, steps_before = float(old.get("wall", 0.0)), int(state["nstep"])
     ckpt = (out / CHECKPOINT_NAME) if out is not None else None
+    if out is not None and resume is None:
+        clear_previous_run(out)
     vtk_next = (math.floor(solver.t / s.vtk_every) + 1) * s.vtk_every if s.vtk_every else math.inf
     if s.vtk_every and out is not None and solver.nstep == 0:
         _vtk(out, solver, 0)
@@ -324,6 +326,26 @@ def spurious_flow_warning(summary: dict[str, Any]) -> str | None:
         hint = "; delta-SPH makes water at rest less stable under the Verlet scheme: try delta = 0" + hint
     return (f"the fluid reached {summary['fluid_max_speed_in_window']:.3g} m/s in the averaging window (limit "
             f"{summary['spurious_flow_limit']:.3g} m/s): the SPH run went unstable{hint}")
+
+
+#: the files a finished run leaves in its folder (summary.json, written last, says it finished)
+RUN_OUTPUTS = ("summary.json", "cell_forces.csv", "cell_forces.meta.json", "forces_timeseries.csv",
+               "fluid_timeseries.csv", "panel_bins.npz")
+
+
+def clear_previous_run(out: str | Path) -> None:
+    """Remove an earlier run's outputs (:data:`RUN_OUTPUTS`, its VTK snapshots and checkpoint) from ``out`` before a
+    new run starts there, so that a new run killed half-way never sits beside an old ``summary.json`` that says
+    "finished". Only these names are touched; other files stay."""
+    out = Path(out)
+    for name in (*RUN_OUTPUTS, CHECKPOINT_NAME):
+        with contextlib.suppress(FileNotFoundError):
+            (out / name).unlink()
+    vtk = out / "vtk"
+    if vtk.is_dir():
+        for f in (*vtk.glob("particles_*.vtu"), vtk / "particles.pvd"):
+            with contextlib.suppress(FileNotFoundError):
+                f.unlink()
 
 
 def write_outputs(out: str | Path, r: SphResult) -> None:
