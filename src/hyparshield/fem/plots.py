@@ -45,9 +45,14 @@ def plot_deformed(result: FemResult, ax: Axes | None = None, scale: float | None
                     shade=False)
     sm = cm.ScalarMappable(norm=norm, cmap="viridis")
     ax.figure.colorbar(sm, ax=ax, shrink=0.6, label="|u| (mm)")
+    from matplotlib.ticker import MaxNLocator
+
+    for axis in (ax.xaxis, ax.yaxis, ax.zaxis):  # a short axis (x: 3.5 m) would print its ticks over each other
+        axis.set_major_locator(MaxNLocator(4))
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
-    ax.set_zlabel("z (m)")
+    ax.zaxis.set_rotate_label(False)  # matplotlib turns the z label upside down in this view
+    ax.set_zlabel("z (m)", rotation=90)
     ax.set_title(f"deformed shield (displacements × {scale:.3g}), base = {result.base}", fontsize="medium")
     ax.set_box_aspect(tuple(np.maximum(np.ptp(D.reshape(-1, 3), axis=0), 1e-3)))  # true proportions
     ax.view_init(elev=18, azim=-140)  # from the water side
