@@ -109,3 +109,26 @@ def test_overtopped_shield_is_refused_by_every_command(tmp_path):
                  ["fem", str(case), "--cells", "2"], ["reactions", "examples/validation.toml", "--hw", "100"]):
         res = CliRunner().invoke(app, args)
         assert res.exit_code == 2 and "above the shield's top h* = 7.427 m" in res.output, (args, res.output)
+
+
+def test_settings_sections_take_their_keys_from_the_dataclass_fields():
+    """Issue 17 (item 5): one place per setting. The [sph] and [fem] schemas are the dataclasses' fields, so an
+    empty section parses to the defaults and every field (but SphSettings.extra) is a key."""
+    from dataclasses import dataclass, fields
+
+    from hyparshield.config import spec_of
+    from hyparshield.fem.settings import FemSettings, parse_fem_section
+    from hyparshield.sph.settings import SphSettings, parse_sph
+
+    assert parse_sph({}) == SphSettings() and parse_fem_section({}) == FemSettings()
+    spec = spec_of(SphSettings, exclude=("extra",))
+    assert set(spec) == {f.name for f in fields(SphSettings)} - {"extra"}
+    assert spec["box"] == (list, [6.0, None, 10.0]) and spec["threads"] == (int, None)
+    assert spec["verlet_steps"] == (int, SphSettings.verlet_steps)
+
+    @dataclass(frozen=True)
+    class Needs:
+        depth: float
+        label: str = "x"
+
+    assert spec_of(Needs) == {"depth": (float, ...), "label": (str, "x")}

@@ -44,6 +44,41 @@ def _number(section: str, key: str, value: Any) -> float:
     return v
 
 
+#: TOML value type of each annotation a settings dataclass uses (``X | None`` takes X's)
+_TOML_TYPES = {"float": float, "int": int, "bool": bool, "str": str}
+
+
+def spec_of(cls: type, exclude: tuple[str, ...] = ()) -> dict[str, tuple[type, Any]]:
+    """The :func:`take` spec {key: (type, default)} of a settings dataclass, read from its fields.
+
+    One place for each setting: its name, type and default are the dataclass field's. ``X | None`` fields take
+    X's type and may be left out (None); ``tuple[...]``/``list[...]`` fields are TOML lists (default as a list);
+    a field without a default is required. ``exclude`` names fields that are not TOML keys.
+    """
+    import dataclasses
+
+    out: dict[str, tuple[type, Any]] = {}
+    for f in dataclasses.fields(cls):
+        if f.name in exclude:
+            continue
+        ann = str(f.type).replace(" ", "")
+        if ann.startswith(("tuple", "list")):
+            typ: type = list
+        else:
+            base = ann.split("|")[0]
+            if base not in _TOML_TYPES:  # pragma: no cover - a programming error in a settings class
+                raise InputTypeError(f"{cls.__name__}.{f.name}: annotation {f.type!r} has no TOML type")
+            typ = _TOML_TYPES[base]
+        if f.default is not dataclasses.MISSING:
+            default = f.default
+        elif f.default_factory is not dataclasses.MISSING:
+            default = f.default_factory()
+        else:
+            default = ...
+        out[f.name] = (typ, list(default) if typ is list and default is not ... else default)
+    return out
+
+
 def take(section: str, raw: dict[str, Any], spec: dict[str, tuple[type, Any]]) -> dict[str, Any]:
     """Check ``raw`` against ``spec`` {key: (type, default)}; a default of ``...`` means required.
 

@@ -65,14 +65,10 @@ class FemSettings:
         return ColumnSpring.default(E, self.column_size) if self.column else None
 
 
-_SPEC: dict[str, tuple[type, Any]] = {
-    "cells": (int, 6), "layers": (int, 1), "base": (str, "all"), "vertex": (str, "point"), "column": (bool, False),
-    "column_size": (float, 0.5), "base_zone": (float, None), "vertex_zone": (float, None), "model": (str, "brick"),
-}
 
 
 def parse_fem_section(raw: dict[str, Any], section: str = "fem") -> FemSettings:
     """Parse the ``[fem]`` table of a case file (registered in ``config.SECTION_PARSERS``)."""
-    from ..config import take
+    from ..config import spec_of, take
 
-    return FemSettings(**take(section, raw, _SPEC))
+    return FemSettings(**take(section, raw, spec_of(FemSettings)))  # keys, types and defaults: the fields

@@ -171,17 +171,6 @@ class SphSettings:
         return d
 
 
-_SPEC: dict[str, tuple[type, Any]] = {
-    "dp": (float, 0.1), "coefh": (float, 0.866025), "coefsound": (float, 20.0), "cfl": (float, 0.2),
-    "alpha": (float, 0.01), "fvb": (float, 1.0), "delta": (float, 0.0), "tensile": (bool, False),
-    "gamma": (float, 7.0), "verlet_steps": (int, 200), "scheme": (str, "verlet"),
-    "rho_min": (float, 700.0), "rho_max": (float, 1300.0),
-    "t_end": (float, 15.0), "window": (float, 7.5), "box": (list, [6.0, None, 10.0]),
-    "x0": (list, [0.5, 0.0, 0.0]), "cells": (int, 6), "force_every": (int, 1), "series_every": (float, 0.02),
-    "settle_time": (float, 0.0), "settle_damping": (float, 5.0), "until_converged": (float, None),
-    "converge_every": (float, 0.5), "arch": (str, "auto"), "precision": (str, "f32"), "cell_mode": (int, 1),
-    "checkpoint_every": (float, 300.0), "vtk_every": (float, None), "threads": (int, None),
-}
 
 
 def _floats(section: str, key: str, value: list[Any], allow_none: bool = False) -> tuple[Any, ...]:
@@ -200,9 +189,9 @@ def _floats(section: str, key: str, value: list[Any], allow_none: bool = False) 
 
 def parse_sph(raw: dict[str, Any], section: str = "sph") -> SphSettings:
     """Parse the ``[sph]`` section of a case file into :class:`SphSettings` (rejects unknown keys)."""
-    from ..config import take
+    from ..config import spec_of, take
 
-    d = take(section, raw, _SPEC)
+    d = take(section, raw, spec_of(SphSettings, exclude=("extra",)))  # keys, types, defaults: the fields
     d["box"] = _floats(section, "box", d["box"], allow_none=True)
     d["x0"] = _floats(section, "x0", d["x0"])
     return SphSettings(**d)
