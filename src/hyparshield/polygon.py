@@ -164,29 +164,21 @@ def _triangle(ax: Axes, F: np.ndarray, V: np.ndarray, B: np.ndarray, colours: tu
     k = 1e-3
     pts = [np.zeros(2), F * k, (F + V) * k, (F + V + B) * k]
     turn = 1.0 if F[0] * V[1] - F[1] * V[0] >= 0.0 else -1.0  # +1: counter-clockwise, outward = right normal
-    room = [0.3, 0.3, 0.3, 0.3]  # padding left, right, below, above (× the triangle's size): widened for labels
     labels = []
     for a, vec, c, name in zip(pts, (F, V, B), colours, ("F", "V", "B"), strict=False):
         _arrow(ax, a, vec * k, c, lw=2.6)
         mid = a + 0.5 * vec * k
         out = turn * np.array([vec[1], -vec[0]]) / max(np.linalg.norm(vec), 1e-30)
-        if out[0] > 0.3:
-            room[1] = 1.0
-        elif out[0] < -0.3:
-            room[0] = 1.0
-        if out[1] > 0.3:
-            room[3] = 0.6
-        elif out[1] < -0.3:
-            room[2] = 0.6
-        labels.append(ax.annotate(f"{name} = {np.linalg.norm(vec) / 1e3:,.0f} kN", xy=tuple(mid), xytext=tuple(8 * out),
-                    textcoords="offset points", fontsize=9, color=c, ha="left" if out[0] > 0.3 else
-                    "right" if out[0] < -0.3 else "center", va="bottom" if out[1] > 0.3 else
-                    "top" if out[1] < -0.3 else "center"))
+        labels.append(ax.annotate(
+            f"{name} = {np.linalg.norm(vec) / 1e3:,.0f} kN", xy=tuple(mid), xytext=tuple(8 * out),
+            textcoords="offset points", fontsize=9, color=c,
+            ha="left" if out[0] > 0.3 else "right" if out[0] < -0.3 else "center",
+            va="bottom" if out[1] > 0.3 else "top" if out[1] < -0.3 else "center"))
     allp = np.array(pts)
     lo, hi = allp.min(axis=0), allp.max(axis=0)
-    size = float(np.max(hi - lo))
-    ax.set_xlim(lo[0] - room[0] * size, hi[0] + room[1] * size)  # the labels stay inside the frame
-    ax.set_ylim(lo[1] - room[2] * size, hi[1] + room[3] * size)
+    pad = 0.3 * float(np.max(hi - lo))
+    ax.set_xlim(lo[0] - pad, hi[0] + pad)
+    ax.set_ylim(lo[1] - pad, hi[1] + pad)
     ax.set_aspect("equal", adjustable="box")
     ax.set_xticks([])
     ax.set_yticks([])
@@ -229,7 +221,6 @@ def _keep_inside(ax: Axes, texts: list[Any]) -> None:
         scale = new
     ax.set_xlim(lo_x, hi_x)
     ax.set_ylim(lo_y, hi_y)
-
 
 
 def plot_force_polygon(fp: ForcePolygon, ax: Axes | None = None) -> Axes:

@@ -23,7 +23,6 @@ from typing import Any
 from . import __version__
 from ._io import write_text_atomic
 
-SECTIONS = ("summary", "case", "panel", "uplift", "demands", "capacities", "surge", "waves", "method")
 _CSS = """
 body{font-family:system-ui,-apple-system,Segoe UI,Roboto,sans-serif;max-width:1100px;margin:2em auto;
 color:#222;line-height:1.45;padding:0 1em}
@@ -332,17 +331,21 @@ def _method(result: Any) -> str:
             + _table(stages, ("stage", "time (s)")))
 
 
+#: the report's sections in order: (id, title, the function that writes its body)
+_PARTS = (("summary", "Summary", _summary), ("case", "The case", _case), ("panel", "Panel", _panel),
+          ("uplift", "Uplift check", _uplift), ("demands", "FEM demands", _demands),
+          ("capacities", "Section capacities (moment–curvature)", _capacities),
+          ("surge", "Design water height from storm surges", _surge), ("waves", "Goda wave loads", _waves),
+          ("method", "Method and provenance", _method))
+#: the section ids, in order (what a rendered report must hold)
+SECTIONS = tuple(sid for sid, _, _ in _PARTS)
+
+
 def render_report(result: Any) -> str:
     """The whole report as one self-contained HTML string."""
-    parts = [("summary", "Summary", _summary), ("case", "The case", _case), ("panel", "Panel", _panel),
-             ("uplift", "Uplift check", _uplift),
-             ("demands", "FEM demands", _demands), ("capacities", "Section capacities (moment–curvature)",
-                                                    _capacities),
-             ("surge", "Design water height from storm surges", _surge), ("waves", "Goda wave loads", _waves),
-             ("method", "Method and provenance", _method)]
-    body = "".join(_section(sid, title, fn(result)) for sid, title, fn in parts)
+    body = "".join(_section(sid, title, fn(result)) for sid, title, fn in _PARTS)
     toc = ('<nav class="toc"><b>Contents</b><ol>'
-           + "".join(f'<li><a href="#{sid}">{html.escape(title)}</a></li>' for sid, title, _ in parts)
+           + "".join(f'<li><a href="#{sid}">{html.escape(title)}</a></li>' for sid, title, _ in _PARTS)
            + "</ol></nav>")
     title = f"hyparshield design report: {result.case}"
     return (f'<!DOCTYPE html><html lang="en"><head><meta charset="utf-8"><title>{html.escape(title)}</title>'

@@ -162,6 +162,7 @@ def _build_hinge_lines(ops, model: BrickModel, first_ground: int, first_element:
     """
     h = model.hinge_lines
     assert h is not None
+    st = _stride(model)  # brick node i has tag st·(i + 1); the two tags below it are the chains'
     ops.model("basic", "-ndm", 3, "-ndf", 6)
     E, a = float(h.modulus), float(h.size)
     area, inertia, torsion = a * a, a**4 / 12.0, a**4 / 6.0
@@ -177,11 +178,11 @@ def _build_hinge_lines(ops, model: BrickModel, first_ground: int, first_element:
         s_pivot = float((pivot - pts[0]) @ axis)
         tol = 1e-9 * max(float(along[-1]), 1e-12)
         # (position along the line, brick node or -1 for the pivot, tag)
-        chain = [(float(d), int(n), 3 * (int(n) + 1) - 1) for d, n in zip(along, line, strict=True)]
+        chain = [(float(d), int(n), st * (int(n) + 1) - 1) for d, n in zip(along, line, strict=True)]
         chain.sort(key=lambda c: c[0])
         if not np.any(np.abs(along - s_pivot) <= tol):
             after = next(c for c in chain if c[0] > s_pivot)
-            chain.append((s_pivot, -1, 3 * (after[1] + 1) - 2))
+            chain.append((s_pivot, -1, st * (after[1] + 1) - 2))
             chain.sort(key=lambda c: c[0])
         # a local y axis off the line: the global axis least aligned with it, made normal to it
         other = np.eye(3)[int(np.argmin(np.abs(axis)))]
@@ -192,7 +193,7 @@ def _build_hinge_lines(ops, model: BrickModel, first_ground: int, first_element:
         for _, node, t in chain:
             ops.node(t, *(model.nodes[node] if node >= 0 else pivot).tolist())
             if node >= 0:
-                ops.equalDOF(t, 3 * (node + 1), 1, 2, 3)
+                ops.equalDOF(t, st * (node + 1), 1, 2, 3)
         for t0, t1 in itertools.pairwise(tags):
             ele += 1
             ops.element("elasticBeamColumn", ele, t0, t1, area, E, G, torsion, inertia, inertia, r + 1)
@@ -268,8 +269,8 @@ def solve(model: BrickModel, system: str | None = None, numberer: str | None = N
     benchmarks/RESULTS.md, "FEM"). Raises :class:`AnalysisError` (chained) when
     OpenSees fails.
     """
-    system = system or default_solver(model)[0]
-    numberer = numberer or default_solver(model)[1]
+    default_system, default_numberer = default_solver(model)
+    system, numberer = system or default_system, numberer or default_numberer
     if system not in SYSTEMS:
         raise InputError(f"system = {system!r}: allowed values are {', '.join(SYSTEMS)}")
     if numberer not in NUMBERERS:

@@ -113,7 +113,7 @@ def run_fem(panel: Panel, loads: CellForces | None, material: Any, cells: int = 
     vertex node); ``column``: a vertex spring in x;
     ``rho_g``: unit weight ρs g (N/m³), default material.rho × 9.81; ``system``,
     ``numberer``: the OpenSees linear solver and DOF numberer (None: BandSPD/Plain,
-    or UmfPack/RCM for the "plate" base, :func:`~.adapter.default_solver`); ``load_point``:
+    or SparseSYM/Plain for the "plate" base, :func:`~.adapter.default_solver`); ``load_point``:
     "centre" (each cell force at its centre node, the paper's choice) or
     "pressure" (at the cell's centre of pressure, when the loads carry it).
     Raises ``ValueError``/``TypeError`` on bad input
