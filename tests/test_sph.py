@@ -359,7 +359,7 @@ def test_tank_bins_cells_and_hydrostatic_start():
     assert d_panel.max() <= (t.panel_layers + 1) * s.dp  # the layer, and the wedge behind a seam
     d_water, _ = cKDTree(pos[code >= 0]).query(pos[code == FLUID])
     assert d_water.min() >= s.dp * (1 - 1e-9) and t.n_fluid > 0
-    assert t.bins.size == t.n_panel
+    assert t.bins.size == t.n_panel + t.n_floor_bins and t.n_floor_bins > 0
     for n in (1, 2):
         idx, w = t.bins.weights(n)
         np.testing.assert_allclose(w.sum(axis=1), 1.0)
@@ -577,12 +577,13 @@ def test_float64_runs_both_passes_with_and_without_the_graph():
     assert r["once_vs_gather"] < 1e-12
 
 
-@pytest.mark.parametrize("dp", [0.25, 0.2, 0.1])
+@pytest.mark.parametrize("dp", [0.25, 0.2, 0.1, 0.3])
 def test_free_surface_stands_at_hw_for_every_dp(dp):
     """Issue 15: the validation tank (METHOD §4.2, hw = 7.4 m) puts its free surface hw above the shield
     base at every dp (before: rounded to whole layers from the floor, 7.367 m at dp = 0.1 m): the top water
-    layer lies dp/2 below the surface, the panel moved by at most dp/2, and the tank is still one lattice
-    (no two particles closer than dp)."""
+    layer lies dp/2 below the surface, the shield base stands 0 ≤ zb < dp above the floor face (on it where
+    dp divides hw, with the corner's floor bins), and the tank is still one lattice (no two particles
+    closer than dp)."""
     from scipy.spatial import cKDTree
 
     from hyparshield.geometry import Panel
@@ -594,14 +595,51 @@ def test_free_surface_stands_at_hw_for_every_dp(dp):
     s = SphSettings(dp=dp)
     t = build_tank(panel, 7.4, s)
     assert t.hw_particles == pytest.approx(7.4, abs=1e-9)
-    assert abs(t.panel_shift) <= dp / 2 + 1e-12
     zf = t.parts.pos[t.parts.code == FLUID, 2]
     assert zf.max() == pytest.approx(t.z_surface - dp / 2, abs=1e-9)
     zb = s.x0[2] + t.panel_shift + panel.tpe * math.cos(panel.theta_star)
     assert t.z_surface - zb == pytest.approx(7.4, abs=1e-9)
+    assert -1e-12 <= zb < dp  # never below the floor face (0.5 let it sink up to dp/2 − 33 mm)
+    if abs(7.4 / dp - round(7.4 / dp)) < 1e-9:
+        assert zb == pytest.approx(0.0, abs=1e-12) and t.n_floor_bins > 0  # on the floor: the corner's bins
+    else:
+        assert t.n_floor_bins == 0  # on a plinth
     if dp >= 0.2:  # the lattice test is cheap only at the coarse spacings
         dist, _ = cKDTree(t.parts.pos).query(t.parts.pos, k=2)
         assert dist[:, 1].min() == pytest.approx(dp, rel=1e-9)
+
+
+def test_floor_bins_stand_behind_the_shield_and_give_it_their_horizontal_force_only():
+    """Issue 15: the floor particles behind the shield's plane at its base are force bins (the water in the
+    corner pushes them toward the shield); they lie below the floor face, behind the plane, within the
+    kernel's reach (2hs) of the base edge, in the bottom row of β = 1 cells, and only their horizontal force is the shield's.
+    (dp = 0.2 m divides hw = 7.4 m, so the shield base stands on the floor face.)"""
+    from hyparshield.geometry import Panel
+    from hyparshield.sph.settings import SphSettings
+    from hyparshield.sph.tank import _base_distance, _shield_foot, build_tank
+
+    panel = Panel(b1=4.0, b2=4.0, c=4.0, r=1.92, h=3.0, tpv=0.089, tpe=0.089)
+    s = SphSettings(dp=0.2, cells=6)
+    t = build_tank(panel, 7.4, s)
+    b = t.bins
+    fl = b.on_floor
+    assert fl.sum() == t.n_floor_bins > 0 and not fl[: t.n_panel].any()
+    pos = np.empty((b.size, 3))
+    m = t.parts.code >= 0
+    pos[t.parts.code[m]] = t.parts.pos[m]
+    assert pos[fl, 2].max() < 0.0 and pos[~fl, 2].min() > 0.0
+    from dataclasses import replace
+
+    s2 = replace(s, x0=(s.x0[0], 0.0, t.panel_shift))
+    d = _shield_foot(panel, s2, pos[fl])[1].d
+    assert d.min() >= 0.0 and _base_distance(panel, s2, pos[fl]).max() < 2.0 * s.hs  # within the kernel's reach
+    assert set(b.quadrant[fl]) <= {0, 2}  # β = 1: the quadrants with the base edge
+    idx, w = b.weights(6)
+    assert np.all(idx[fl][w[fl] > 0] % 6 == 0)  # i2 = 0: the bottom row
+    f = np.tile([1.0, 2.0, 3.0], (b.size, 1))
+    sf = b.shield_force(f)
+    np.testing.assert_array_equal(sf[~fl], f[~fl])
+    np.testing.assert_array_equal(sf[fl], np.tile([1.0, 0.0, 0.0], (fl.sum(), 1)))
 
 
 def test_resume_refuses_a_changed_averaging_window(ti_cfg, tmp_path):

@@ -11,6 +11,19 @@ force exactly, and a cell edge no longer counts whole lattice columns on one
 side or the other (which made cells a few dp across lumpy by ±1 column).
 The cells are never narrower than dp (the tank checks it), so a bin meets
 at most 2 × 2 cells.
+
+Floor particles behind the shield's plane at its base are bins too. The
+kernel reaches them from the water in the corner between floor and shield,
+and the pair forces there run diagonally: the panel's lowest particles take
+some of the floor's vertical load and the floor particles behind the plane
+some of the shield's horizontal load. A floor carries no horizontal force, so
+the horizontal (x) force of those floor bins is the shield's (``floor``;
+:meth:`BinMap.shield_force`) and their vertical force the floor's. Measured
+on the validation tank at dp = 0.1 m (RESULTS, issue 15): the floor bins add
+0.87 % to the shield's horizontal force, which came out 1.38 % low without
+them, and the bottom row's force then points as the exact pressure's does
+(Fz/Fx −0.726 against −0.709; adding their whole force, or their horizontal
+force along the shield's normal, tilts it to −0.79 and −0.77).
 """
 
 from __future__ import annotations
@@ -45,11 +58,27 @@ class BinMap:
     lam2: np.ndarray  # (B,) λ2 of the foot
     half1: np.ndarray  # (B,) half the share's width along λ1 (dp / 2 / |∂Π/∂λ1|)
     half2: np.ndarray  # (B,) half the share's width along λ2
+    floor: np.ndarray | None = None  # (B,) bool: floor particles, whose horizontal force only is the shield's
 
     @property
     def size(self) -> int:
         """Number of bins."""
         return int(self.quadrant.size)
+
+    @property
+    def on_floor(self) -> np.ndarray:
+        """(B,) bool: the bins that are floor particles (all False when ``floor`` is None)."""
+        return np.zeros(self.size, dtype=bool) if self.floor is None else np.asarray(self.floor, bool)
+
+    def shield_force(self, bin_force: np.ndarray) -> np.ndarray:
+        """The shield's part of each bin's force (B, 3) N: all of it for panel bins, (f_x, 0, 0) for floor bins."""
+        f = np.asarray(bin_force, float)
+        m = self.on_floor
+        if not m.any():
+            return f
+        out = f.copy()
+        out[m, 1:] = 0.0
+        return out
 
     def weights(self, n: int) -> tuple[np.ndarray, np.ndarray]:
         """(cell ids (B, 4), weights (B, 4)) of each bin for n × n cells per quadrant; rows sum to 1."""
@@ -68,19 +97,21 @@ class BinMap:
         return csr_matrix((w.ravel(), (idx.ravel(), cols)), shape=(4 * n * n, self.size))
 
     def to_cells(self, bin_force: np.ndarray, n: int) -> np.ndarray:
-        """Sum bin forces (B, 3) N into the 4n² cells, (4n², 3) N."""
-        return np.asarray(self.matrix(n) @ np.asarray(bin_force, float))
+        """Sum the shield's part of bin forces (B, 3) N into the 4n² cells, (4n², 3) N."""
+        return np.asarray(self.matrix(n) @ self.shield_force(bin_force))
 
 
 def cell_forces(binmap: BinMap, bin_force: np.ndarray, panel: Panel, n: int, x0: Any,
                 settings: dict[str, Any]) -> CellForces:
-    """CellForces (model "sph") for n × n cells per quadrant from averaged bin forces (N).
+    """CellForces (model "sph") for n × n cells per quadrant from averaged bin forces (N, raw: the shield's
+    part is taken here, :meth:`BinMap.shield_force`).
 
     Each cell's centre of pressure (``lam_point``) is the |f|-weighted mean of its bins' feet (λ1, λ2).
     """
     grid = cell_grid(panel, n, x0)
     mat = binmap.matrix(n)
-    w = np.linalg.norm(np.asarray(bin_force, float), axis=1)
+    bin_force = binmap.shield_force(bin_force)
+    w = np.linalg.norm(bin_force, axis=1)
     tot = mat @ w
     centre = np.stack([grid.lam1.mean(axis=1), grid.lam2.mean(axis=1)], axis=1)
     with np.errstate(invalid="ignore", divide="ignore"):

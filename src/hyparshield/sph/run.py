@@ -215,7 +215,7 @@ def run_tank(panel: Panel, hw: float, settings: SphSettings | None = None, rho0:
     ncell = 4 * n_main * n_main
 
     def to_cells(fb: np.ndarray) -> np.ndarray:
-        return np.asarray(cell_mat @ fb)
+        return np.asarray(cell_mat @ tank.bins.shield_force(fb))
 
     acc = _Accum(tank.bins.size, ncell, s)
     meta = _meta(s, tank.parts.n, panel, hw)
@@ -279,9 +279,9 @@ def run_tank(panel: Panel, hw: float, settings: SphSettings | None = None, rho0:
     if not acc.flow or acc.flow[-1][0] != solver.t:
         acc.flow.append((solver.t, *solver.flow()))  # the state at the end, whatever the series interval
     avg = acc.average()
-    cf_settings = {**s.to_dict(), "hw": hw, "hw_particles": tank.hw_particles, "arch": cfg.arch,
-                   "precision": cfg.precision, "averaged_from": s.t_avg_start, "averaged_to": solver.t,
-                   "status": status}
+    cf_settings = {**s.to_dict(), "hw": hw, "hw_particles": tank.hw_particles,
+                   "arch": cfg.arch, "precision": cfg.precision, "averaged_from": s.t_avg_start,
+                   "averaged_to": solver.t, "status": status}
     cf = cell_forces(tank.bins, avg, panel, n_main, s.x0, cf_settings)
     series = np.array(acc.rows) if acc.rows else np.zeros((0, 4 + 3 * ncell))
     header = ["t", "fx", "fy", "fz"] + [f"c{i}_{a}" for i in range(ncell) for a in ("fx", "fy", "fz")]
@@ -293,7 +293,8 @@ def run_tank(panel: Panel, hw: float, settings: SphSettings | None = None, rho0:
     summary = {
         "version": __version__, "status": status, "particles": tank.parts.n, "fluid": tank.n_fluid,
         "wall": tank.n_wall, "panel": tank.n_panel, "panel_layers": tank.panel_layers, "bins": tank.bins.size,
-        "steps": solver.nstep, "steps_this_run": steps, "physical_time": solver.t,
+        "floor_bins": tank.n_floor_bins, "steps": solver.nstep, "steps_this_run": steps,
+        "physical_time": solver.t,
         "wall_time": wall_before + wall, "wall_time_this_run": wall,
         "particle_steps_per_s": tank.parts.n * steps / wall if wall > 0 else math.nan,
         "bytes_per_particle": solver.nbytes / tank.parts.n, "runaway": solver.runaway,
@@ -360,7 +361,7 @@ def write_outputs(out: str | Path, r: SphResult) -> None:
     write_text_atomic(out / "fluid_timeseries.csv", "\n".join(lines) + "\n")
     with atomic_path(out / "panel_bins.npz") as tmp, open(tmp, "wb") as fh:
         np.savez(fh, quadrant=r.bins.quadrant, lam1=r.bins.lam1, lam2=r.bins.lam2, half1=r.bins.half1,
-                 half2=r.bins.half2, force=r.bin_force)
+                 half2=r.bins.half2, floor=r.bins.on_floor, force=r.bin_force)
     write_text_atomic(out / "summary.json", json.dumps(r.summary, indent=1))
 
 
@@ -372,7 +373,8 @@ def cell_forces_from_run(out: str | Path, panel: Panel, n: int) -> CellForces:
     base = load_cell_forces(out / "cell_forces.csv")
     base.check_panel(panel)
     with np.load(out / "panel_bins.npz") as z:
-        bins = BinMap(z["quadrant"], z["lam1"], z["lam2"], z["half1"], z["half2"])
+        bins = BinMap(z["quadrant"], z["lam1"], z["lam2"], z["half1"], z["half2"],
+                      z["floor"] if "floor" in z.files else None)
         force = z["force"]
     return cell_forces(bins, force, panel, n, base.x0, {k: v for k, v in base.settings.items() if k != "cells"})
 

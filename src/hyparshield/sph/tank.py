@@ -13,15 +13,21 @@ closer than dp. Fluid and boundary start from hydrostatic density and
 pressure.
 
 The free surface lies exactly hw above the shield base at every dp: the water
-fills whole lattice layers from the floor (its surface is nz·dp, the top layer
-dp/2 below it), and the panel is set up or down by the remainder
-(``Tank.panel_shift``, at most dp/2) so that the shield base stands nz·dp − hw
-above the floor. Lattice points under the shield base that are neither water
-nor panel become wall particles (a plinth), so no gap opens under the panel.
-The shift moves the panel against the floor only; the loads on the shield
-depend on the depth below the free surface, which is now exact. (Before,
-the panel stood on the floor and the surface was rounded to whole layers:
-at dp = 0.1 m the validation tank's water stood 33 mm low, hw = 7.367 m.)
+fills whole lattice layers from the floor (its surface is nz·dp with nz =
+ceil(hw/dp), the top layer dp/2 below it), and the panel is set so that the
+shield base stands zb = nz·dp − hw above the floor face (``Tank.panel_shift``
+from x0; 0 ≤ zb < dp, and zb = 0 whenever dp divides hw). Lattice points
+under the shield base that are neither water nor panel become wall particles
+(a plinth whose face is the shield's plane continued), so no gap opens under
+the panel. The loads on the shield depend on the depth below the free surface,
+which is exact. (Until 0.5 the water stood 33 mm low at dp = 0.1 m; in 0.5 the
+shield base could stand up to dp/2 − 33 mm below the floor face.)
+
+The corner at the shield's base: where the base stands on the floor face
+(zb = 0), the floor particles behind the shield's plane are force bins as well
+as the panel's own, and their horizontal force is the shield's
+(:mod:`hyparshield.sph.forces`). On a plinth (zb > 0) the floor meets the
+plinth's face, not the shield, and the floor's share is the plinth's.
 
 (Until session 3 the panel's particles lay on the shield itself, on a λ grid
 aligned with the cells and so denser than dp, each with the fluid's mass: the
@@ -58,10 +64,11 @@ class Tank:
     bins: BinMap
     z_surface: float  # still-water level of the particles (m above the floor)
     hw_particles: float  # that level above the shield base (m): hw, to round-off
-    panel_shift: float  # how far the panel was set up (+) or down (−) from x0 so that it is (m, |·| ≤ dp/2)
+    panel_shift: float  # how far the panel was set up (+) or down (−) from x0 so that it is (m)
     n_fluid: int
-    n_wall: int
+    n_wall: int  # wall and floor particles, the floor bins among them
     n_panel: int
+    n_floor_bins: int  # floor particles behind the shield's plane that are force bins (0 on a plinth)
     panel_layers: int  # lattice spacings behind the shield that the panel's particles fill
 
 
@@ -248,15 +255,22 @@ def _panel_bins(panel: Panel, s: SphSettings, samples: dict[str, np.ndarray], id
     return BinMap(q.astype(np.int64), l1, l2, h1, h2)
 
 
-def level(panel: Panel, hw: float, s: SphSettings) -> tuple[int, float]:
-    """Water layers nz and the panel's vertical shift (m) that put the free surface hw above the shield base.
+def _base_distance(panel: Panel, s: SphSettings, pts: np.ndarray) -> np.ndarray:
+    """Distance (m) of points (N, 3) from the shield's base edge (λ2 = 0 of the β = 1 quadrants, straight)."""
+    out = np.full(len(pts), np.inf)
+    for side in (1, -1):
+        pa = bilinear_patch(panel, 1, side, "shield", s.x0)
+        t = np.clip((pts - pa.p00) @ pa.a / (pa.a @ pa.a), 0.0, 1.0)
+        out = np.minimum(out, np.linalg.norm(pts - pa.p00 - t[:, None] * pa.a, axis=1))
+    return out
 
-    The surface is nz·dp above the floor with nz = round((zb + hw)/dp), zb the shield base's nominal
-    height; the panel moves by nz·dp − hw − zb (|shift| ≤ dp/2).
-    """
-    zb = s.x0[2] + panel.tpe * math.cos(panel.theta_star)
-    nz = max(1, round((zb + hw) / s.dp))
-    return nz, nz * s.dp - hw - zb
+
+def level(panel: Panel, hw: float, s: SphSettings) -> tuple[int, float]:
+    """Water layers nz = ceil(hw/dp) and the panel's vertical shift (m) that put the free surface hw above
+    the shield base: the base then stands zb = nz·dp − hw above the floor face (0 ≤ zb < dp)."""
+    nz = max(1, math.ceil(hw / s.dp - 1e-9))
+    zb = max(0.0, nz * s.dp - hw)
+    return nz, zb - (s.x0[2] + panel.tpe * math.cos(panel.theta_star))
 
 
 def build_tank(panel: Panel, hw: float, s: SphSettings, rho0: float = 1000.0, g: float = 9.81) -> Tank:
@@ -280,8 +294,6 @@ def build_tank(panel: Panel, hw: float, s: SphSettings, rho0: float = 1000.0, g:
     samples, foot = _shield_foot(panel, s, pts)
     behind = (foot.d >= 0.0) & (foot.d < thick) & ((foot.tang < 0.5 * dp) | ~samples["outer"][foot.idx])
     ppos = pts[behind]
-    bins = _panel_bins(panel, s, samples, foot.idx[behind])
-    pcode = np.arange(len(ppos), dtype=np.int32)
     water = (foot.d < 0.0) & (pts[:, 2] < z_surface)
     fl = pts[water]
     x_max = float(ppos[:, 0].max())
@@ -289,16 +301,32 @@ def build_tank(panel: Panel, hw: float, s: SphSettings, rho0: float = 1000.0, g:
                  & (pts[:, 0] <= x_max + dp)]
     walls = box_walls((lx, w, lz), dp, WALL_LAYERS, y0=-w / 2)
     walls = np.concatenate([walls[(walls[:, 0] <= x_max + 2.0 * s.hs) & (walls[:, 2] <= lz)], plinth])
+    # with the base on the floor face, the floor behind the shield's plane (within the panel's depth) are
+    # bins whose horizontal force is the shield's
+    on_floor = zb < 1e-9 * max(1.0, dp)
+    under = np.flatnonzero((walls[:, 2] < 0.0) & (np.abs(walls[:, 1]) < 0.5 * w) & (walls[:, 0] > 0.0) & on_floor)
+    fsamp, ffoot = _shield_foot(panel, s, walls[under])
+    fmask = (ffoot.d >= 0.0) & (_base_distance(panel, s, walls[under]) < 2.0 * s.hs)  # within the kernel's reach
+    fidx = under[fmask]
+    pbins = _panel_bins(panel, s, samples, foot.idx[behind])
+    fbins = _panel_bins(panel, s, fsamp, ffoot.idx[fmask])
+    fbins = replace(fbins, lam2=np.zeros(fbins.size))  # they stand for the bottom strip: on the base edge
+    bins = BinMap(*(np.concatenate([getattr(pbins, k), getattr(fbins, k)])
+                  for k in ("quadrant", "lam1", "lam2", "half1", "half2")),
+                  np.arange(pbins.size + fbins.size) >= pbins.size)
+    wcode = np.full(len(walls), WALL, dtype=np.int32)
+    wcode[fidx] = len(ppos) + np.arange(fidx.size, dtype=np.int32)
     phys = physics_from(s, rho0, g, z_surface)
     pos = np.concatenate([fl, walls, ppos])
-    code = np.concatenate([np.full(len(fl), FLUID), np.full(len(walls), WALL), pcode]).astype(np.int32)
+    code = np.concatenate([np.full(len(fl), FLUID), wcode, np.arange(len(ppos), dtype=np.int32)])
     rho = hydrostatic_density(phys, pos[:, 2], z_surface, g)
     margin = 2.0 * s.hs
     lo = pos.min(axis=0) - margin
     hi = pos.max(axis=0) + margin
     hi[2] = max(hi[2], lz + margin)
-    parts = ParticleSet(pos, np.zeros_like(pos), rho, code, lo, hi)
-    return Tank(parts, phys, bins, z_surface, z_surface - zb, shift, len(fl), len(walls), len(ppos), layers)
+    parts = ParticleSet(pos, np.zeros_like(pos), rho, code.astype(np.int32), lo, hi)
+    return Tank(parts, phys, bins, z_surface, z_surface - zb, shift, len(fl), len(walls), len(ppos), fidx.size,
+                layers)
 
 
 # ---- small set-ups for tests and benchmarks ---------------------------------------
