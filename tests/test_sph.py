@@ -737,3 +737,24 @@ def test_a_new_run_clears_the_old_runs_outputs_first(ti_cfg, tmp_path):
         run_tank(SMALL, 0.6, s, out=out, quiet=True, stop_after_steps=5)
     assert not any((out / name).exists() for name in RUN_OUTPUTS)
     assert (out / "checkpoint.npz").is_file() and (out / "notes.txt").read_text() == "mine\n"
+
+
+def test_kernel_parameter_slots_are_named_and_filled(ti_cfg):
+    """Issue 17, item 6: the kernels read their constants through named slots (sph/params.py), each
+    I_<NAME> the index of its name, and the solver fills every slot from its physics."""
+    from hyparshield.sph import params as pm
+    from hyparshield.sph.solver import Solver
+    from hyparshield.sph.tank import physics_from, water_box
+
+    assert len(set(pm.NAMES)) == len(pm.NAMES) == 29
+    for name, i in pm.INDEX.items():
+        assert getattr(pm, f"I_{name.upper()}") == i
+    s = _small_settings()
+    parts = water_box((0.4, 0.4, 0.4), (0.2, 0.4, 0.2), s)
+    phys = physics_from(s, 1000.0, 9.81, 0.2)
+    vals = Solver(parts, phys, 0)._params()
+    assert vals.shape == (len(pm.NAMES),)
+    assert vals[pm.I_MASS] == pytest.approx(phys.mass, rel=1e-6)
+    assert vals[pm.I_GZ] == pytest.approx(-9.81, rel=1e-6)
+    assert vals[pm.I_INV_RHO0] == pytest.approx(1e-3, rel=1e-6)
+    assert vals[pm.I_H] == pytest.approx(phys.hs, rel=1e-6)

@@ -40,6 +40,7 @@ import taichi as ti
 
 from ..errors import AnalysisError
 from . import _ti, symmetric
+from . import params as pm
 from .launch import LaunchPlan
 from .neighbours import DEAD, FLUID, PARTICLE_BUFFERS, CellGrid3, CellList, cell_of, make_grid, row_range
 from .pair import delta_term, offset, pair_terms, tensile_coef
@@ -117,24 +118,20 @@ class ParticleSet:
 
 
 # index of each constant in the parameter array handed to the kernels
-_P = {k: i for i, k in enumerate((
-    "h", "mass", "rho0", "c0", "alpha", "fvb", "delta2hc0", "eta2", "awen", "bwen", "ovwdp", "lo0", "lo1", "lo2",
-    "inv_cs", "gx", "gy", "gz", "four_h2", "bpress", "gamma", "rho_min", "rho_max", "hi0", "hi1", "hi2",
-    "inv_rho0", "inv_csx", "cs"))}
 
 
 @ti.func
 def _press(rho, prm: ti.template()):
     """Tait's P = B((ρ/ρ0)^γ − 1) (Pa); the default γ = 7 by multiplication (a pow call per particle was
     most of the update kernel's time)."""
-    x = rho * prm[26]
+    x = rho * prm[pm.I_INV_RHO0]
     xg = x
-    if prm[20] == 7.0:
+    if prm[pm.I_GAMMA] == 7.0:
         x2 = x * x
         xg = x2 * x2 * x2 * x
     else:
-        xg = ti.pow(x, prm[20])
-    return prm[19] * (xg - 1.0)
+        xg = ti.pow(x, prm[pm.I_GAMMA])
+    return prm[pm.I_BPRESS] * (xg - 1.0)
 
 
 @functools.cache
@@ -162,11 +159,11 @@ def _gather_pass(posp: ti.template(), velrho: ti.template(), code: ti.template()
         stats[0] = 0.0
         stats[1] = 0.0
         stats[2] = ti.cast(starts[2 * nx * ny * nz], ti.f64)
-    h, mass, c0 = prm[0], prm[1], prm[3]
-    alpha, fvb, d2hc0, eta2 = prm[4], prm[5], prm[6], prm[7]
-    awen, bwen, ovwdp = prm[8], prm[9], prm[10]
-    lo0, lo1, lo2, inv_cs = prm[11], prm[12], prm[13], prm[14]
-    four_h2, inv_rho0, inv_csx, cs = prm[18], prm[26], prm[27], prm[28]
+    h, mass, c0 = prm[pm.I_H], prm[pm.I_MASS], prm[pm.I_C0]
+    alpha, fvb, d2hc0, eta2 = prm[pm.I_ALPHA], prm[pm.I_FVB], prm[pm.I_DELTA2HC0], prm[pm.I_ETA2]
+    awen, bwen, ovwdp = prm[pm.I_AWEN], prm[pm.I_BWEN], prm[pm.I_OVWDP]
+    lo0, lo1, lo2, inv_cs = prm[pm.I_LO0], prm[pm.I_LO1], prm[pm.I_LO2], prm[pm.I_INV_CS]
+    four_h2, inv_rho0, inv_csx, cs = prm[pm.I_FOUR_H2], prm[pm.I_INV_RHO0], prm[pm.I_INV_CSX], prm[pm.I_CS]
     inv_h = 1.0 / h
     ncells = nx * ny * nz
     n = starts[2 * ncells]
@@ -228,9 +225,9 @@ def _gather_pass(posp: ti.template(), velrho: ti.template(), code: ti.template()
                                             dsum += delta_term(drx, dry, drz, frx, fry, frz, r2, rhoi, rhoj, d2hc0,
                                                                eta2, mass)
         if not boundi:
-            ax += prm[15]
-            ay += prm[16]
-            az += prm[17]
+            ax += prm[pm.I_GX]
+            ay += prm[pm.I_GY]
+            az += prm[pm.I_GZ]
             ti.atomic_max(stats[0], ti.cast(ax * ax + ay * ay + az * az, ti.f64))
             if ti.static(use_delta):  # noqa: SIM102 (static branch)
                 if nearb == 0:
@@ -257,8 +254,8 @@ def _set_fluid_state(i, vx, vy, vz, rho_new, px, py, pz, velrho: ti.template(), 
     if rho_new != rho_new or px != px or py != py or pz != pz:
         ti.atomic_add(counters[1], 1)
         code[i] = DEAD
-    elif (rho_new < prm[21] or rho_new > prm[22] or px < prm[11] or px > prm[23] or py < prm[12]
-          or py > prm[24] or pz < prm[13] or pz > prm[25]):
+    elif (rho_new < prm[pm.I_RHO_MIN] or rho_new > prm[pm.I_RHO_MAX] or px < prm[pm.I_LO0] or px > prm[pm.I_HI0]
+          or py < prm[pm.I_LO1] or py > prm[pm.I_HI1] or pz < prm[pm.I_LO2] or pz > prm[pm.I_HI2]):
         ti.atomic_add(counters[0], 1)
         code[i] = DEAD
 
@@ -269,7 +266,7 @@ def _set_boundary_density(i, rho_new, velrho: ti.template(), posp: ti.template()
     """A boundary particle's new density, raised to ρ0 (DualSPHysics), and its pressure; NaN counted."""
     if rho_new != rho_new:
         ti.atomic_add(counters[1], 1)
-    rho_b = ti.max(rho_new, prm[2])
+    rho_b = ti.max(rho_new, prm[pm.I_RHO0])
     velrho[i][3] = rho_b
     posp[i][3] = _press(rho_b, prm)
 
@@ -478,7 +475,7 @@ class Solver:
         self.flow_buf = ti.ndarray(ti.f64, shape=2)
         self.bins = ti.ndarray(ti.f64, shape=(max(1, self.nbins), 3))
         self.cells = CellList(self.grid, n, self.stable)
-        self.prm = ti.ndarray(fp, shape=len(_P))
+        self.prm = ti.ndarray(fp, shape=len(pm.NAMES))
         self.prm.from_numpy(self._params())
         self.t = 0.0
         self.nstep = 0
@@ -504,8 +501,8 @@ class Solver:
                 "gz": p.gravity[2], "four_h2": 4.0 * p.hs**2, "bpress": p.b_press, "gamma": p.gamma,
                 "rho_min": p.rho_min, "rho_max": p.rho_max, "hi0": self.hi[0], "hi1": self.hi[1],
                 "hi2": self.hi[2], "inv_rho0": 1.0 / p.rho0, "inv_csx": 1.0 / g.csx, "cs": g.cs}
-        out = np.zeros(len(_P), dtype=self.cfg.np_dtype)
-        for k, i in _P.items():
+        out = np.zeros(len(pm.NAMES), dtype=self.cfg.np_dtype)
+        for i, k in enumerate(pm.NAMES):
             out[i] = vals[k]
         return out
 

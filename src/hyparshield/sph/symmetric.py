@@ -44,6 +44,7 @@ from collections.abc import Callable
 
 import taichi as ti
 
+from . import params as pm
 from .neighbours import FLUID, row_range
 from .pair import delta_term, offset, pair_terms, tensile_coef
 
@@ -112,9 +113,9 @@ def _batch(jb: ti.template(), cnt, ox: ti.template(), oy: ti.template(), oz: ti.
     these local arrays and its maximum is an integer one (a float max reduction keeps LLVM from
     vectorising), so the loop runs on SIMD lanes with gathered loads.
     """
-    h, mass, c0 = prm[0], prm[1], prm[3]
-    alpha, fvb, d2hc0, eta2 = prm[4], prm[5], prm[6], prm[7]
-    awen, bwen, ovwdp, inv_rho0 = prm[8], prm[9], prm[10], prm[26]
+    h, mass, c0 = prm[pm.I_H], prm[pm.I_MASS], prm[pm.I_C0]
+    alpha, fvb, d2hc0, eta2 = prm[pm.I_ALPHA], prm[pm.I_FVB], prm[pm.I_DELTA2HC0], prm[pm.I_ETA2]
+    awen, bwen, ovwdp, inv_rho0 = prm[pm.I_AWEN], prm[pm.I_BWEN], prm[pm.I_OVWDP], prm[pm.I_INV_RHO0]
     inv_h = 1.0 / h
     rhoi = vi[3]
     prsi = pi[3] / (rhoi * rhoi)
@@ -204,9 +205,9 @@ def colour_pass(nd: int, precision: str, use_delta: bool, use_tensile: bool) -> 
         vectorisable loop (:func:`_batch`) when it may overflow and at the end. ``ity`` is the integer
         type of the float precision (i32 for f32, i64 for f64).
         """
-        h = prm[0]
-        lo0, lo1, lo2 = prm[11], prm[12], prm[13]
-        four_h2, inv_csx, cs = prm[18], prm[27], prm[28]
+        h = prm[pm.I_H]
+        lo0, lo1, lo2 = prm[pm.I_LO0], prm[pm.I_LO1], prm[pm.I_LO2]
+        four_h2, inv_csx, cs = prm[pm.I_FOUR_H2], prm[pm.I_INV_CSX], prm[pm.I_CS]
         ncells = nx * ny * nz
         sz = nd + 1
         bw = 2 * ndx  # x cells per block
@@ -345,9 +346,9 @@ def finish(acerho: ti.types.ndarray(ndim=1), aux: ti.types.ndarray(ndim=1), code
         for i in range(b * block, ti.min(b * block + block, n)):
             if code[i] == FLUID:
                 a = acerho[i]
-                ax = a[0] + prm[15]
-                ay = a[1] + prm[16]
-                az = a[2] + prm[17]
+                ax = a[0] + prm[pm.I_GX]
+                ay = a[1] + prm[pm.I_GY]
+                az = a[2] + prm[pm.I_GZ]
                 ar = a[3]
                 if use_delta:  # noqa: SIM102 (aux holds one entry only without δ-SPH)
                     if aux[i][1] == 0.0:
