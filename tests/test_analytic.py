@@ -132,3 +132,27 @@ def test_bad_water_inputs(validation_panel: Panel) -> None:
         reactions(validation_panel, math.nan)
     with pytest.raises(ValueError, match="integration points"):
         reactions(validation_panel, 1.0, M=0)
+
+
+def test_one_relative_error_convention_everywhere():
+    """Issue 17, item 4: one convention, value/reference − 1, positive when the value is larger in
+    magnitude, whatever the component's sign; the pipeline's comparison, the FEM stage's and the studies'
+    error columns all use it (before, the studies gave −0.047 % where the others gave +0.047 %)."""
+    from hyparshield.pipeline import compare
+    from hyparshield.reactions import ForceSet, relative_error
+    from hyparshield.studies import _with_errors
+
+    assert relative_error(-2150e3, -2149e3) == pytest.approx(1.0 / 2149.0)
+    assert relative_error(2150e3, 2149e3) == pytest.approx(1.0 / 2149.0)
+    assert relative_error(5.0, 0.0) == 0.0
+    np.testing.assert_allclose(relative_error(np.array([1.1, -1.1]), np.array([1.0, -1.0])), [0.1, 0.1])
+    ref = {"base_x": -2149e3, "base_z": 700e3, "vertex_z": 2000e3, "half_y": 300e3}
+    val = {"base_x": -2150e3, "base_z": 693e3, "vertex_z": 2020e3, "half_y": 300e3}
+    want = {k: val[k] / ref[k] - 1.0 for k in ref}
+    got_set = ForceSet(**val).relative_to(ref)
+    got_pipe = {k: v["rel"] for k, v in compare(ref, val).items()}
+    row = _with_errors(val, ref, ref)
+    for k in ref:
+        assert got_set[k] == pytest.approx(want[k]) and got_pipe[k] == pytest.approx(want[k])
+        assert row[f"err_{k}"] == pytest.approx(want[k]) and row[f"err_exact_{k}"] == pytest.approx(want[k])
+    assert got_set["base_x"] > 0  # larger in magnitude

@@ -612,8 +612,8 @@ def test_free_surface_stands_at_hw_for_every_dp(dp):
 def test_floor_bins_stand_behind_the_shield_and_give_it_their_horizontal_force_only():
     """Issue 15: the floor particles behind the shield's plane at its base are force bins (the water in the
     corner pushes them toward the shield); they lie below the floor face, behind the plane, within the
-    kernel's reach (2hs) of the base edge, in the bottom row of β = 1 cells, and only their horizontal force is the shield's.
-    (dp = 0.2 m divides hw = 7.4 m, so the shield base stands on the floor face.)"""
+    kernel's reach (2hs) of the base edge, in the bottom row of β = 1 cells, and only their horizontal
+    force is the shield's. (dp = 0.2 m divides hw = 7.4 m, so the shield base stands on the floor face.)"""
     from hyparshield.geometry import Panel
     from hyparshield.sph.settings import SphSettings
     from hyparshield.sph.tank import _base_distance, _shield_foot, build_tank

@@ -18,7 +18,7 @@ from .analytic import reactions as closed_form_reactions
 from .config import Case
 from .exact import exact_cell_forces, exact_reactions
 from .geometry import export_vtk
-from .reactions import COMPONENTS, LABELS
+from .reactions import COMPONENTS, LABELS, relative_error
 
 
 def compare(a: dict[str, float], b: dict[str, float]) -> dict[str, dict[str, float]]:
@@ -26,7 +26,7 @@ def compare(a: dict[str, float], b: dict[str, float]) -> dict[str, dict[str, flo
     out = {}
     for k in COMPONENTS:
         diff = b[k] - a[k]
-        out[k] = {"a": a[k], "b": b[k], "diff": diff, "rel": diff / a[k] if a[k] else 0.0}
+        out[k] = {"a": a[k], "b": b[k], "diff": diff, "rel": relative_error(b[k], a[k])}
     return out
 
 

@@ -24,6 +24,19 @@ _LABELS = {
 }
 
 
+def relative_error(value: Any, reference: Any) -> Any:
+    """The relative difference value/reference − 1 (dimensionless; 0 where the reference is 0).
+
+    The one convention of hyparshield: positive when the value is larger *in magnitude* than a reference of
+    the same sign, whatever the sign of the component (Base-X is negative). So −2150 kN against −2149 kN is
+    +0.047 %, the same as 2150 against 2149. Broadcasts over arrays.
+    """
+    v, r = np.asarray(value, float), np.asarray(reference, float)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        out = np.where(r != 0.0, v / np.where(r != 0.0, r, 1.0) - 1.0, 0.0)
+    return float(out) if out.ndim == 0 else out
+
+
 def _plain(v: Any) -> Any:
     if isinstance(v, np.ndarray):
         return v.item() if v.ndim == 0 else v.tolist()
@@ -47,6 +60,11 @@ class ForceSet:
     def to_dict(self) -> dict[str, Any]:
         """Components in N (lists for batches)."""
         return {k: _plain(getattr(self, k)) for k in _COMPONENTS}
+
+    def relative_to(self, reference: ForceSet | dict[str, Any]) -> dict[str, Any]:
+        """Each component's :func:`relative_error` against ``reference`` (a ForceSet, Reactions or dict)."""
+        get = reference.get if isinstance(reference, dict) else (lambda k: getattr(reference, k))
+        return {k: relative_error(getattr(self, k), get(k)) for k in _COMPONENTS}
 
 
 @dataclass(frozen=True)
@@ -93,6 +111,10 @@ class Reactions:
         out["method"] = self.method
         return out
 
+    def relative_to(self, reference: ForceSet | Reactions | dict[str, Any]) -> dict[str, Any]:
+        """The totals' :func:`relative_error` against ``reference``, per component."""
+        return self.totals.relative_to(reference.totals if isinstance(reference, Reactions) else reference)
+
     def table(self) -> str:
         """A plain-text table in kN (display units)."""
         if np.ndim(self.base_x) != 0:
@@ -111,4 +133,4 @@ class Reactions:
 
 COMPONENTS = _COMPONENTS
 LABELS = _LABELS
-__all__ = ["COMPONENTS", "LABELS", "ForceSet", "Reactions"]
+__all__ = ["COMPONENTS", "LABELS", "ForceSet", "Reactions", "relative_error"]

@@ -35,9 +35,7 @@ from ._io import write_text_atomic
 from ._validate import check_int, check_range
 from .config import Case, Material
 from .errors import InputError
-
-COMPONENTS = ("base_x", "base_z", "vertex_z", "half_y")
-
+from .reactions import COMPONENTS, relative_error
 
 # ----------------------------------------------------------------------------
 # Run specifications
@@ -261,12 +259,13 @@ class StudyResult:
 
 
 def _with_errors(row: dict[str, Any], ref: dict[str, float], ref_exact: dict[str, float]) -> dict[str, Any]:
-    """Relative errors against the closed form (err_*, the paper's reference) and against the exact
-    integration (err_exact_*, which also integrates the self-weight exactly)."""
+    """Relative errors (:func:`~hyparshield.reactions.relative_error`, value/reference − 1) against the
+    closed form (err_*, the paper's reference) and against the exact integration (err_exact_*, which also
+    integrates the self-weight exactly)."""
     out = {k: v for k, v in row.items() if k != "cached"}
     for k in COMPONENTS:
-        out[f"err_{k}"] = (row[k] - ref[k]) / abs(ref[k]) if ref[k] else 0.0
-        out[f"err_exact_{k}"] = (row[k] - ref_exact[k]) / abs(ref_exact[k]) if ref_exact[k] else 0.0
+        out[f"err_{k}"] = relative_error(row[k], ref[k])
+        out[f"err_exact_{k}"] = relative_error(row[k], ref_exact[k])
     return out
 
 

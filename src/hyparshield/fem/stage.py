@@ -19,7 +19,7 @@ from typing import Any
 
 from .._io import write_text_atomic
 from ..cells import CellForces
-from ..reactions import COMPONENTS, LABELS
+from ..reactions import COMPONENTS, LABELS, relative_error
 from .run import run_fem
 from .vtk import write_vtk
 
@@ -56,7 +56,7 @@ def fem_stage(case: Any, loads: CellForces, out: str | Path, closed: Any, quiet:
         write_text_atomic(out / f"fem_{base}.json", json.dumps(d, indent=2))
         if base == "pin":
             write_vtk(r, out / "fem_pin.vtu")
-        rel = {k: (getattr(r, k) / ref[k] - 1.0) if ref[k] else 0.0 for k in COMPONENTS}
+        rel = {k: relative_error(getattr(r, k), ref[k]) for k in COMPONENTS}
         entry[base] = {"reactions": r.reactions(), "rel_to_closed_form": rel, "gamma_c": r.gamma_c,
                        "monitor": {k: list(v) for k, v in r.monitor.items()}, "runtime_s": r.runtime_s}
         for k in COMPONENTS:
