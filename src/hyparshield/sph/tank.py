@@ -20,20 +20,13 @@ from x0; 0 ≤ zb < dp, and zb = 0 whenever dp divides hw). Lattice points
 under the shield base that are neither water nor panel become wall particles
 (a plinth whose face is the shield's plane continued), so no gap opens under
 the panel. The loads on the shield depend on the depth below the free surface,
-which is exact. (Until 0.5 the water stood 33 mm low at dp = 0.1 m; in 0.5 the
-shield base could stand up to dp/2 − 33 mm below the floor face.)
+which is exact.
 
 The corner at the shield's base: where the base stands on the floor face
 (zb = 0), the floor particles behind the shield's plane are force bins as well
 as the panel's own, and their horizontal force is the shield's
 (:mod:`hyparshield.sph.forces`). On a plinth (zb > 0) the floor meets the
 plinth's face, not the shield, and the floor's share is the plinth's.
-
-(Until session 3 the panel's particles lay on the shield itself, on a λ grid
-aligned with the cells and so denser than dp, each with the fluid's mass: the
-validation panel at dp = 0.25 m, 7 cells, then weighed 1.56 times the water it
-replaced, the first step put 56 % too much force on it, and the tank was never
-at rest; at coarse spacings it went unstable after some seconds.)
 """
 
 from __future__ import annotations
