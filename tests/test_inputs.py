@@ -112,15 +112,19 @@ def test_overtopped_shield_is_refused_by_every_command(tmp_path):
 
 
 def test_settings_sections_take_their_keys_from_the_dataclass_fields():
-    """Issue 17 (item 5): one place per setting. The [sph] and [fem] schemas are the dataclasses' fields, so an
-    empty section parses to the defaults and every field (but SphSettings.extra) is a key."""
+    """Issue 17 (item 5): one place per setting. The [sph], [fem] and [design] schemas are the dataclasses'
+    fields, so an empty section parses to the defaults and every field (but SphSettings.extra) is a key."""
     from dataclasses import dataclass, fields
 
     from hyparshield.config import spec_of
+    from hyparshield.design import DesignSettings, parse_design_section
     from hyparshield.fem.settings import FemSettings, parse_fem_section
     from hyparshield.sph.settings import SphSettings, parse_sph
 
     assert parse_sph({}) == SphSettings() and parse_fem_section({}) == FemSettings()
+    assert parse_design_section({}) == DesignSettings()
+    assert set(spec_of(DesignSettings)) == {f.name for f in fields(DesignSettings)}
+    assert parse_design_section({"return_periods": [20, 200]}).return_periods == (20.0, 200.0)
     spec = spec_of(SphSettings, exclude=("extra",))
     assert set(spec) == {f.name for f in fields(SphSettings)} - {"extra"}
     assert spec["box"] == (list, [6.0, None, 10.0]) and spec["threads"] == (int, None)

@@ -25,7 +25,7 @@
    under hydrostatic + wave load.
 
 The ``[design]`` case-file section (all keys optional) sets the FEM mesh,
-the materials and the sections; see :data:`_SPEC` and
+the materials and the sections; see :class:`DesignSettings` (its fields are the keys) and
 docs/section_analysis.md.
 """
 
@@ -164,25 +164,18 @@ class DesignSettings:
                             spacing=self.strip_spacing, depth=self.strip_depth, concrete=conc, steel=steel)
 
 
-_FLOATS = ("base_zone", "vertex_zone", "fc", "ultimate_strain", "fy", "fu", "Es", "esh", "eu", "column_size",
-           "column_height",
-           "column_bar_area", "tie_spacing", "cover", "strip_width", "strip_thickness", "strip_bar_area",
-           "strip_spacing", "strip_depth", "surge_period_years", "wave_height", "wave_period")
-_SPEC: dict[str, tuple[type, Any]] = {
-    **{k: (float, getattr(DesignSettings, k)) for k in _FLOATS},
-    **{k: (int, getattr(DesignSettings, k)) for k in ("cells", "layers", "column_bars")},
-    **{k: (str, getattr(DesignSettings, k)) for k in ("base", "vertex", "capacity", "tension", "column_bar", "tie_bar",
-                                                       "strip_bar", "surge_distribution")},
-    "design_heights": (list, list(DEFAULT_DESIGN_HEIGHTS)),
-    "return_periods": (list, [10.0, 25.0, 50.0, 100.0, 500.0]),
-}
+def _spec() -> dict[str, tuple[type, Any]]:
+    """The ``[design]`` schema: keys, TOML types and defaults read from :class:`DesignSettings`' fields."""
+    from .config import spec_of
+
+    return spec_of(DesignSettings)
 
 
 def parse_design_section(raw: dict[str, Any], section: str = "design") -> DesignSettings:
     """Parse the ``[design]`` table (registered in ``config.SECTION_PARSERS``)."""
     from .config import take
 
-    v = take(section, raw, _SPEC)
+    v = take(section, raw, _spec())
     for key in ("design_heights", "return_periods"):
         if not v[key] or not all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in v[key]):
             raise InputError(f"[{section}] {key} = {v[key]!r} must be a non-empty list of numbers")
