@@ -26,9 +26,9 @@ import numpy as np
 
 from hyparshield.analytic import reactions as closed_form
 from hyparshield.config import Material
-from hyparshield.exact import exact_cell_forces, exact_reactions
-from hyparshield.fem import ColumnSpring, run_fem
+from hyparshield.fluid.exact import exact_cell_forces, exact_reactions
 from hyparshield.geometry import Panel
+from hyparshield.structure.fem import ColumnSpring, run_fem
 
 PEERS = [("BandSPD", "Plain"), ("UmfPack", "RCM"), ("SparseSYM", "RCM"), ("BandGeneral", "RCM")]
 

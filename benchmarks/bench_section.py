@@ -1,4 +1,5 @@
-"""Moment–curvature timing: hyparshield.section's stepping vs concreteproperties' own driver, and the design command.
+"""Moment–curvature timing: hyparshield.structure.section's stepping vs concreteproperties' own driver, and the
+design command.
 
 Same section, same materials, same library integration in both routes; only the
 curvature stepping differs. Prints the times, the peak moments and the ratio, then
@@ -16,7 +17,7 @@ import tempfile
 import time
 from pathlib import Path
 
-from hyparshield.section import ColumnSection, StripSection, _build, moment_curvature
+from hyparshield.structure.section import ColumnSection, StripSection, _build, moment_curvature
 
 ROOT = Path(__file__).resolve().parents[1]
 CLI = str(Path(sys.executable).parent / "hyparshield")

@@ -23,11 +23,11 @@ import numpy as np
 
 from _bench import cpu_name
 from hyparshield.config import Material
-from hyparshield.exact import exact_cell_forces
-from hyparshield.fem import ColumnSpring, run_fem
-from hyparshield.fem.shell import run_shell
-from hyparshield.fem.zones import SupportZones
+from hyparshield.fluid.exact import exact_cell_forces
 from hyparshield.geometry import Panel
+from hyparshield.structure.fem import ColumnSpring, run_fem
+from hyparshield.structure.fem.shell import run_shell
+from hyparshield.structure.fem.zones import SupportZones
 
 MAT = Material(rho=2400.0, E=30e9, nu=0.15)
 ZONES = SupportZones(base=0.3, vertex=1.0)
@@ -79,7 +79,7 @@ def figure(b, s, path: Path) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from hyparshield.fem import plot_moments
+    from hyparshield.structure.fem import plot_moments
 
     fig, axes = plt.subplots(2, 2, figsize=(11.5, 11), layout="constrained")
     for row, comp in enumerate(("mu", "mv")):
@@ -99,10 +99,18 @@ def normal_line_brick(p: Panel, loads, n: int) -> float:
     """Peak Mv (N·m/m) of a 10-layer brick mesh whose nodes lie on the mid-surface normals (same normal thickness)."""
     from dataclasses import replace
 
-    from hyparshield.fem import BrickModel, build_mesh, moment_field, nodal_cell_loads, self_weight, solve, supports
-    from hyparshield.fem.mesh import footprint_bounds
-    from hyparshield.fem.supports import HEAD_STIFFNESS, head_bricks
-    from hyparshield.fem.zones import zone_mask
+    from hyparshield.structure.fem import (
+        BrickModel,
+        build_mesh,
+        moment_field,
+        nodal_cell_loads,
+        self_weight,
+        solve,
+        supports,
+    )
+    from hyparshield.structure.fem.mesh import footprint_bounds
+    from hyparshield.structure.fem.supports import HEAD_STIFFNESS, head_bricks
+    from hyparshield.structure.fem.zones import zone_mask
 
     mesh = build_mesh(p, n, 10, loads.x0, head=0.5)
     G = mesh.grid(mesh.nodes)

@@ -35,9 +35,9 @@ def machine() -> str:
 
 
 def still_water(dp: float, arch: str, n_side: int = 48):
-    from hyparshield.sph import _ti
-    from hyparshield.sph.settings import SphSettings
-    from hyparshield.sph.tank import physics_from, water_box
+    from hyparshield.fluid.sph import _ti
+    from hyparshield.fluid.sph.settings import SphSettings
+    from hyparshield.fluid.sph.tank import physics_from, water_box
 
     s = SphSettings(dp=dp, arch=arch, t_end=1.0, window=0.5)
     side = n_side * dp  # 48³ ≈ 1.1e5 fluid particles plus the walls (the default)
@@ -49,7 +49,7 @@ def still_water(dp: float, arch: str, n_side: int = 48):
 def run_ours(parts, phys, steps: int, symmetric: bool | None = None) -> dict:
     import taichi as ti
 
-    from hyparshield.sph.solver import Solver
+    from hyparshield.fluid.sph.solver import Solver
 
     solver = Solver(parts, phys, symmetric=symmetric)
     for _ in range(3):  # compile and warm up
@@ -112,10 +112,10 @@ def cmd_pysph(a) -> dict:
 
 
 def cmd_tank(a) -> dict:
-    from hyparshield.exact import exact_cell_forces
+    from hyparshield.fluid.exact import exact_cell_forces
+    from hyparshield.fluid.sph.run import run_tank
+    from hyparshield.fluid.sph.settings import SphSettings
     from hyparshield.geometry import Panel
-    from hyparshield.sph.run import run_tank
-    from hyparshield.sph.settings import SphSettings
 
     panel = Panel(4.0, 4.0, 4.0, 1.92, 3.0, 0.089, 0.089)  # METHOD §2.5
     hw = 7.4
@@ -139,10 +139,10 @@ def cmd_tank(a) -> dict:
 
 def cmd_converge(a) -> dict:
     """Paper recipe (15 s, average over the last 7.5 s) against settling + monitor, Froude-scaled panel."""
-    from hyparshield.exact import exact_cell_forces
+    from hyparshield.fluid.exact import exact_cell_forces
+    from hyparshield.fluid.sph.run import run_tank
+    from hyparshield.fluid.sph.settings import SphSettings
     from hyparshield.geometry import Panel
-    from hyparshield.sph.run import run_tank
-    from hyparshield.sph.settings import SphSettings
 
     scale = 0.1  # the validation panel at 1/10: times scale with sqrt(scale) (Froude)
     panel = Panel(4 * scale, 4 * scale, 4 * scale, 1.92 * scale, 3 * scale, 0.089 * scale, 0.089 * scale)

@@ -44,7 +44,7 @@ HW = 7.4
 
 def _use_pass(once: bool) -> None:
     """Make run_tank's solver use the given pass (it builds ``solver.Solver`` when called)."""
-    from hyparshield.sph import solver
+    from hyparshield.fluid.sph import solver
 
     base = getattr(solver.Solver, "_bench_base", solver.Solver)
 
@@ -58,9 +58,9 @@ def _use_pass(once: bool) -> None:
 
 
 def cmd_longrun(a) -> None:
+    from hyparshield.fluid.sph.run import run_tank
+    from hyparshield.fluid.sph.settings import SphSettings
     from hyparshield.geometry import Panel
-    from hyparshield.sph.run import run_tank
-    from hyparshield.sph.settings import SphSettings
 
     _use_pass(a.pairs == "once")
     s = SphSettings(dp=a.dp, t_end=a.t_end, window=a.t_end / 2, settle_time=a.settle, cells=a.cells, delta=a.delta,
@@ -82,13 +82,13 @@ def cmd_longrun(a) -> None:
 
 
 def cmd_switch(a) -> None:
+    from hyparshield.fluid.sph import _ti
+    from hyparshield.fluid.sph.settings import SphSettings
+    from hyparshield.fluid.sph.tank import _shield_distance, build_tank
     from hyparshield.geometry import Panel
-    from hyparshield.sph import _ti
-    from hyparshield.sph.settings import SphSettings
-    from hyparshield.sph.tank import _shield_distance, build_tank
 
     _ti.ensure_init("cpu", "f32")
-    from hyparshield.sph.solver import Solver
+    from hyparshield.fluid.sph.solver import Solver
 
     panel = Panel(**PANEL)
     s = SphSettings(dp=a.dp, t_end=15.0, window=7.5, cells=a.cells, settle_time=1.0, arch="cpu")
@@ -127,7 +127,7 @@ def cmd_profile(a) -> None:
     then the same steps with the sort and interaction as one compute graph (the solver's default)."""
     import taichi as ti
 
-    from hyparshield.sph.solver import Solver, _update
+    from hyparshield.fluid.sph.solver import Solver, _update
 
     parts, phys = still_water(a.dp, "cpu")
     sol = Solver(parts, phys)
@@ -190,13 +190,13 @@ def _schemes(arg: str) -> list[tuple[str, dict]]:
 def cmd_acoustic(a) -> None:
     from dataclasses import replace
 
-    from hyparshield.sph import _ti
-    from hyparshield.sph.neighbours import FLUID, WALL
-    from hyparshield.sph.settings import SphSettings
-    from hyparshield.sph.tank import box_walls, lattice, physics_from
+    from hyparshield.fluid.sph import _ti
+    from hyparshield.fluid.sph.neighbours import FLUID, WALL
+    from hyparshield.fluid.sph.settings import SphSettings
+    from hyparshield.fluid.sph.tank import box_walls, lattice, physics_from
 
     _ti.ensure_init("cpu", a.precision)
-    from hyparshield.sph.solver import ParticleSet, Solver
+    from hyparshield.fluid.sph.solver import ParticleSet, Solver
 
     dp, side = 0.25, 2.0
     n = round(side / dp)
@@ -216,12 +216,12 @@ def cmd_acoustic(a) -> None:
 
 
 def cmd_still(a) -> None:
-    from hyparshield.sph import _ti
-    from hyparshield.sph.settings import SphSettings
-    from hyparshield.sph.tank import physics_from, water_box
+    from hyparshield.fluid.sph import _ti
+    from hyparshield.fluid.sph.settings import SphSettings
+    from hyparshield.fluid.sph.tank import physics_from, water_box
 
     _ti.ensure_init("cpu", a.precision)
-    from hyparshield.sph.solver import Solver
+    from hyparshield.fluid.sph.solver import Solver
 
     dp, side, depth = a.dp, a.side, a.depth
     print(f"still: dp {dp:g} m, box {side:g} m × {side:g} m, water {depth:g} m deep, {a.precision}")

@@ -29,11 +29,11 @@ import numpy as np
 from _bench import cpu_name
 from hyparshield.analytic import reactions as closed_form
 from hyparshield.config import Material
-from hyparshield.exact import exact_cell_forces
-from hyparshield.fem import ColumnSpring, run_fem
-from hyparshield.fem import run as fem_run
-from hyparshield.fem.zones import SupportZones
+from hyparshield.fluid.exact import exact_cell_forces
 from hyparshield.geometry import Panel
+from hyparshield.structure.fem import ColumnSpring, run_fem
+from hyparshield.structure.fem import run as fem_run
+from hyparshield.structure.fem.zones import SupportZones
 
 MAT = Material(rho=2400.0, E=30e9, nu=0.15)
 ZONES = SupportZones(base=0.3, vertex=1.0)
@@ -121,7 +121,7 @@ def through_thickness(cells: int = 8) -> None:
         plate, hinge = (_run(p, hw, cells, layers, b, "head", column=True) for b in ("plate", "hinge"))
         f = 1.0 - 1.0 / layers**2
         print(f"| {layers} | {plate.max_mv / f / 1e3:.3f} | {hinge.max_mv / f / 1e3:.3f} |", flush=True)
-    supports_module = sys.modules["hyparshield.fem.supports"]  # the package rebinds the name to a function
+    supports_module = sys.modules["hyparshield.structure.fem.supports"]  # the package rebinds the name to a function
     saved = supports_module.PLATE_STIFFNESS
     print(f"\n**Hinge-plate stiffness factor** (proof of concept, {cells} cells, 10 layers, plate + head)\n")
     print("| factor | max Mv (kN·m/m) | Base-Z (kN) | Vc (kN) |\n|---|---|---|---|")

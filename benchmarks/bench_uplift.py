@@ -1,7 +1,7 @@
 """The full default uplift study (paper Table 1) on one core: the 2,304-case grid, then the nine lines.
 
-Ours: :func:`hyparshield.uplift.evaluate_grid` (one broadcast closed-form call)
-and :func:`hyparshield.uplift.critical_lines` (every bracket of the study solved
+Ours: :func:`hyparshield.checks.uplift.study.evaluate_grid` (one broadcast closed-form call)
+and :func:`hyparshield.checks.uplift.study.critical_lines` (every bracket of the study solved
 at once by scipy's vectorised Chandrupatla, ``scipy.optimize.elementwise.find_root``).
 
 Peers in the same run:
@@ -32,8 +32,8 @@ from scipy.optimize import elementwise as _elementwise  # noqa: E402, F401  (imp
 
 from _bench import best_of, cpu_name  # noqa: E402
 from hyparshield.analytic import closed_form, reactions  # noqa: E402
+from hyparshield.checks.uplift.study import UpliftStudy, critical_lines, evaluate_grid  # noqa: E402
 from hyparshield.geometry import Panel, h_from_theta  # noqa: E402
-from hyparshield.uplift import UpliftStudy, critical_lines, evaluate_grid  # noqa: E402
 
 
 def dense_grid(s: UpliftStudy) -> np.ndarray:

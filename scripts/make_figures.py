@@ -26,8 +26,8 @@ DOCS = ROOT / "docs"
 
 def uplift_lines(out_dir: Path) -> list[Path]:
     """docs/uplift_lines.png: the nine critical uplift lines of the paper's Table 1 study (METHOD §3, Fig. 5)."""
+    from hyparshield.checks.uplift.study import UpliftStudy, plot_uplift_lines, run_study
     from hyparshield.plotting import save_figure
-    from hyparshield.uplift import UpliftStudy, plot_uplift_lines, run_study
 
     ax = plot_uplift_lines(run_study(UpliftStudy()))
     return [save_figure(ax.figure, out_dir / "uplift_lines.png", dpi=200)]
@@ -35,9 +35,9 @@ def uplift_lines(out_dir: Path) -> list[Path]:
 
 def force_polygon_validation(out_dir: Path) -> list[Path]:
     """docs/force_polygon_validation.png: the force polygon of the validation case (METHOD §2.5, Fig. 4)."""
+    from hyparshield.checks.uplift.polygon import force_polygon, plot_force_polygon
     from hyparshield.config import load_case
     from hyparshield.plotting import save_figure
-    from hyparshield.polygon import force_polygon, plot_force_polygon
 
     case = load_case(ROOT / "examples" / "validation.toml")
     fp = force_polygon(case.panel, case.hw, case.water.rho, case.material.rho, case.water.g)

@@ -10,7 +10,7 @@ from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from hyparshield.analytic import closed_form, reactions
-from hyparshield.exact import exact_reactions
+from hyparshield.fluid.exact import exact_reactions
 from hyparshield.geometry import Panel
 
 KN = 1e3
@@ -138,9 +138,9 @@ def test_one_relative_error_convention_everywhere():
     """Issue 17, item 4: one convention, value/reference − 1, positive when the value is larger in
     magnitude, whatever the component's sign; the pipeline's comparison, the FEM stage's and the studies'
     error columns all use it (before, the studies gave −0.047 % where the others gave +0.047 %)."""
-    from hyparshield.pipeline import compare
+    from hyparshield.app.pipeline import compare
+    from hyparshield.app.studies import _with_errors
     from hyparshield.reactions import ForceSet, relative_error
-    from hyparshield.studies import _with_errors
 
     assert relative_error(-2150e3, -2149e3) == pytest.approx(1.0 / 2149.0)
     assert relative_error(2150e3, 2149e3) == pytest.approx(1.0 / 2149.0)

@@ -33,9 +33,9 @@ def _log_of(stderr: str) -> Path:
 def test_error_types() -> None:
     """One input error type (a ValueError, so library callers keep catching it) and one analysis error type."""
     assert issubclass(InputError, ValueError) and issubclass(InputTypeError, TypeError)
-    from hyparshield.fem import AnalysisError as FemAnalysisError
-    from hyparshield.section import AnalysisError as SectionAnalysisError
-    from hyparshield.sph.solver import SphBlowUpError
+    from hyparshield.fluid.sph.solver import SphBlowUpError
+    from hyparshield.structure.fem import AnalysisError as FemAnalysisError
+    from hyparshield.structure.section import AnalysisError as SectionAnalysisError
 
     assert FemAnalysisError is AnalysisError and SectionAnalysisError is AnalysisError
     assert issubclass(SphBlowUpError, AnalysisError)
@@ -43,7 +43,7 @@ def test_error_types() -> None:
 
 def test_a_defect_in_a_computation_is_exit_1_with_a_log_not_bad_input(monkeypatch) -> None:
     """A shape error raised by numpy inside the FEM is a defect: exit 1, 'internal error', traceback logged."""
-    import hyparshield.fem.run as fem_run
+    import hyparshield.structure.fem.run as fem_run
 
     def broken(*args, **kwargs):
         raise ValueError("operands could not be broadcast together with shapes (3,) (4,)")
@@ -62,7 +62,7 @@ def test_a_defect_in_a_computation_is_exit_1_with_a_log_not_bad_input(monkeypatc
 @pytest.mark.parametrize("command", [["fem", POC, "--cells", "2", "--layers", "2"], ["design", POC]])
 def test_an_analysis_failure_is_exit_1_in_every_command(monkeypatch, command) -> None:
     """The same exit code for a failed analysis in `fem` and `design` (before: 1 and 2)."""
-    import hyparshield.fem.run as fem_run
+    import hyparshield.structure.fem.run as fem_run
 
     def fails(*args, **kwargs):
         raise AnalysisError("OpenSees static analysis failed: singular stiffness")

@@ -1,4 +1,4 @@
-"""Member design (hyparshield.design), its HTML report (hyparshield.report) and the ``design`` command.
+"""Member design (hyparshield.checks.design), its HTML report (hyparshield.app.report) and the ``design`` command.
 
 The end-to-end runs use the proof-of-concept geometry with a coarser FEM
 ([design] cells = 4, layers = 4) to keep the suite fast; the command's
@@ -20,10 +20,10 @@ import numpy as np
 import pytest
 from typer.testing import CliRunner
 
+from hyparshield.app.report import SECTIONS, expected_figures, render_report, write_report
+from hyparshield.checks.design import DesignSettings, parse_design_section, parse_waves, run_design
 from hyparshield.cli import app
 from hyparshield.config import load_case
-from hyparshield.design import DesignSettings, parse_design_section, parse_waves, run_design
-from hyparshield.report import SECTIONS, expected_figures, render_report, write_report
 
 POC = Path(__file__).resolve().parents[1] / "examples" / "proof_of_concept.toml"
 FAST = "\n[design]\ncells = 4\nlayers = 4\n"
@@ -154,7 +154,7 @@ def test_cli_design_exit_code_is_the_verdict(tmp_path, extra, code, verdict):
 
 def test_design_moment_lies_outside_the_support_zones(full_run):
     """The reported panel moment is the largest 1 m-averaged one outside the base band and the vertex square."""
-    from hyparshield.fem.zones import stack_distances
+    from hyparshield.structure.fem.zones import stack_distances
 
     f = full_run.hydrostatic.fem
     z = full_run.settings.zones()
@@ -278,7 +278,7 @@ def test_outputs_are_checked_before_any_computation(tmp_path):
 
 def test_metric_bars_are_accepted_and_reported_in_mm(poc_panel):
     """Issue 16: bars by metric designation ("H12": Ø12 mm) as well as ASTM ("#4"); the report shows Ø in mm."""
-    from hyparshield.design import parse_design_section
+    from hyparshield.checks.design import parse_design_section
 
     s = parse_design_section({"strip_bar": "H12", "column_bar": "H25"})
     strip = s.strip_section(poc_panel)

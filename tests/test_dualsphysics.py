@@ -17,7 +17,7 @@ from typer.testing import CliRunner
 
 from hyparshield.cells import cell_grid, load_cell_forces
 from hyparshield.cli import app
-from hyparshield.dualsphysics import (
+from hyparshield.fluid.dualsphysics import (
     FORCE_FILE,
     MK_FIRST,
     boundary_layers,
@@ -26,8 +26,8 @@ from hyparshield.dualsphysics import (
     read_forces,
     write_case,
 )
-from hyparshield.exact import exact_cell_forces
-from hyparshield.sph.settings import SphSettings
+from hyparshield.fluid.exact import exact_cell_forces
+from hyparshield.fluid.sph.settings import SphSettings
 
 X0 = (0.5, 0.0, 0.0)
 HEADER = "Part;Time [s];Np;ForceFluid.x [N];ForceFluid.y [N];ForceFluid.z [N];ForceFluid [N]"
@@ -325,11 +325,11 @@ def test_cli_write_and_read(tmp_path, histories):
 
 def test_gencase_replay_edge_cells_width_and_counts(tmp_path, validation_panel):
     """Issue 19: replay the exported geometry on the dp lattice in GenCase's order (a later command overwrites an
-    earlier one; hyparshield.gencase_model). The tank is drawn after the shield, so no cell keeps a particle
+    earlier one; hyparshield.fluid.gencase_model). The tank is drawn after the shield, so no cell keeps a particle
     outside the tank (before: the 34 edge cells of 144 held 1.3-1.9 thousand floor and wall particles), the water
     fills the panel's width (8 m, before 7.9 m: the side walls sat on lattice planes), no water lies behind the
     panel, and the manifest states the counts a user should see after GenCase."""
-    from hyparshield.gencase_model import rasterise
+    from hyparshield.fluid.gencase_model import rasterise
 
     panel, hw, n = validation_panel, 7.4, 6
     s = SphSettings(dp=0.2)

@@ -9,7 +9,7 @@ import pytest
 
 from hyparshield.analytic import reactions
 from hyparshield.cells import load_cell_forces
-from hyparshield.exact import exact_cell_forces, exact_reactions, self_weight_exact
+from hyparshield.fluid.exact import exact_cell_forces, exact_reactions, self_weight_exact
 from hyparshield.geometry import Panel
 
 

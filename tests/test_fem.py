@@ -1,7 +1,7 @@
 """FEM route against statics, the closed form and the exact route (METHOD §2, §4.4, §5).
 
 Reference values are computed by the closed form (hyparshield.analytic, METHOD §2.1–2.3, paper
-Appendix II/III) and the exact integration route (hyparshield.exact, METHOD §2.4) for the paper's
+Appendix II/III) and the exact integration route (hyparshield.fluid.exact, METHOD §2.4) for the paper's
 validation geometry (METHOD §2.5); nothing is copied from the paper.
 """
 
@@ -15,9 +15,9 @@ import pytest
 
 from hyparshield.analytic import reactions as closed_form
 from hyparshield.config import Material
-from hyparshield.exact import exact_cell_forces, exact_reactions
-from hyparshield.fem import ColumnSpring, run_fem
+from hyparshield.fluid.exact import exact_cell_forces, exact_reactions
 from hyparshield.geometry import shield_area_vector
+from hyparshield.structure.fem import ColumnSpring, run_fem
 
 HW = 7.4  # m, METHOD §2.5
 RHO_W, RHO_S, G = 1000.0, 2400.0, 9.81

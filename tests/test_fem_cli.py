@@ -11,9 +11,9 @@ from typer.testing import CliRunner
 
 from hyparshield.cli import app
 from hyparshield.config import Material, parse_case
-from hyparshield.exact import exact_cell_forces
-from hyparshield.fem import ColumnSpring, FemSettings, run_fem
+from hyparshield.fluid.exact import exact_cell_forces
 from hyparshield.geometry import Panel
+from hyparshield.structure.fem import ColumnSpring, FemSettings, run_fem
 
 EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
 
@@ -21,7 +21,7 @@ EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
 @pytest.fixture
 def no_opensees(monkeypatch):
     """Fail the test if the adapter is reached."""
-    import hyparshield.fem.run as run
+    import hyparshield.structure.fem.run as run
 
     def boom(*_a, **_k):
         raise AssertionError("OpenSees was started before the input was checked")
@@ -161,8 +161,8 @@ def test_cli_plots(tmp_path):
 
 
 def test_main_job_has_a_fem_stage(tmp_path):
+    from hyparshield.app.pipeline import run_case
     from hyparshield.config import load_case
-    from hyparshield.pipeline import run_case
 
     summary = run_case(load_case(EXAMPLES / "validation.toml"), tmp_path, quiet=True, cells=3)
     fem = summary["fem"]

@@ -5,9 +5,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from hyparshield.exact import _cell_integrals, exact_cell_forces
-from hyparshield.fem import build_mesh, nodal_cell_loads
+from hyparshield.fluid.exact import _cell_integrals, exact_cell_forces
 from hyparshield.geometry import Panel
+from hyparshield.structure.fem import build_mesh, nodal_cell_loads
 
 
 @pytest.mark.parametrize("n", [2, 5])

@@ -8,8 +8,9 @@ import numpy as np
 import pytest
 
 from hyparshield.cells import cell_grid
-from hyparshield.exact import exact_cell_forces
-from hyparshield.fem import (
+from hyparshield.fluid.exact import exact_cell_forces
+from hyparshield.geometry import Panel, panel_points, shield_points
+from hyparshield.structure.fem import (
     AnalysisError,
     BrickModel,
     build_mesh,
@@ -22,8 +23,7 @@ from hyparshield.fem import (
     supports,
     trilinear_volumes,
 )
-from hyparshield.fem.mesh import MONITOR_POINTS, brick_jacobians
-from hyparshield.geometry import Panel, panel_points, shield_points
+from hyparshield.structure.fem.mesh import MONITOR_POINTS, brick_jacobians
 
 
 def test_mesh_nodes_follow_p25(validation_panel):
@@ -84,7 +84,7 @@ def test_sector_volumes(validation_panel):
     # deduplicated hulls agree with one hull per sector
     from scipy.spatial import ConvexHull
 
-    from hyparshield.fem.selfweight import sector_corners
+    from hyparshield.structure.fem.selfweight import sector_corners
 
     pts = sector_corners(m).reshape(-1, 8, 3)
     direct = np.array([ConvexHull(p).volume for p in pts]).reshape(-1, 8)

@@ -1,8 +1,8 @@
-"""The shell model of the panel (hyparshield.fem.shell): element conventions, a textbook plate, the panel.
+"""The shell model of the panel (hyparshield.structure.fem.shell): element conventions, a textbook plate, the panel.
 
 References: Timoshenko & Woinowsky-Krieger, *Theory of Plates and Shells*, 2nd ed. (1959), Table 8
 (simply supported square plate, uniform load, ν = 0.3); the closed form (hyparshield.analytic,
-METHOD §2) and the brick model (hyparshield.fem.run_fem, METHOD §4.4) for the panel.
+METHOD §2) and the brick model (hyparshield.structure.fem.run_fem, METHOD §4.4) for the panel.
 """
 
 from __future__ import annotations
@@ -12,11 +12,11 @@ import pytest
 
 from hyparshield.analytic import reactions as closed_form
 from hyparshield.config import Material
-from hyparshield.exact import exact_cell_forces
-from hyparshield.fem import AnalysisError, ColumnSpring, run_fem
-from hyparshield.fem.shell import run_shell, shell_geometry, square_plate
-from hyparshield.fem.shell_adapter import ShellModel, solve_shell
-from hyparshield.fem.zones import SupportZones
+from hyparshield.fluid.exact import exact_cell_forces
+from hyparshield.structure.fem import AnalysisError, ColumnSpring, run_fem
+from hyparshield.structure.fem.shell import run_shell, shell_geometry, square_plate
+from hyparshield.structure.fem.shell_adapter import ShellModel, solve_shell
+from hyparshield.structure.fem.zones import SupportZones
 
 N = 4  # cells per side per quadrant of the panel runs
 CANTILEVER_L, CANTILEVER_B, CANTILEVER_N = 2.0, 0.2, 10
@@ -202,7 +202,7 @@ def test_panel_against_bricks(case, vertex) -> None:
 
 def test_shell_geometry_matches_the_brick_stacks(case) -> None:
     """Element centres on the brick stack centres; n̂ toward the shield, ts as the brick model's."""
-    from hyparshield.fem.mesh import build_mesh
+    from hyparshield.structure.fem.mesh import build_mesh
 
     panel = case[0]
     geo = shell_geometry(panel, 3, head=0.5)
@@ -248,7 +248,7 @@ def test_self_weight_only_and_result_api(case) -> None:
 ])
 def test_bad_input(case, monkeypatch, kwargs, match) -> None:
     """Unknown models, cells < 1 and out-of-range values raise ValueError naming the field, before OpenSees."""
-    import hyparshield.fem.shell as shell
+    import hyparshield.structure.fem.shell as shell
 
     def boom(*_a, **_k):  # pragma: no cover - must not be reached
         raise AssertionError("OpenSees was called")
@@ -273,10 +273,10 @@ def test_bad_types(case) -> None:
 
 
 def test_moment_plot_takes_a_shell_result(case) -> None:
-    """hyparshield.fem.plots.plot_moments draws the shell's Mu, Mv maps (it reads moments, mesh, max_mu)."""
+    """hyparshield.structure.fem.plots.plot_moments draws the shell's Mu, Mv maps (it reads moments, mesh, max_mu)."""
     import matplotlib.pyplot as plt
 
-    from hyparshield.fem import plot_moments
+    from hyparshield.structure.fem import plot_moments
 
     panel, _, cf, mat = case
     r = run_shell(panel, cf, mat, cells=N, vertex="head", zones=SupportZones(base=0.5, vertex=1.0))

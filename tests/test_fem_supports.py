@@ -12,11 +12,11 @@ import numpy as np
 import pytest
 
 from hyparshield.config import Material
-from hyparshield.exact import exact_cell_forces
-from hyparshield.fem import ColumnSpring, build_mesh, nodal_cell_loads, run_fem, self_weight
-from hyparshield.fem.mesh import footprint_bounds, mesh_lines
-from hyparshield.fem.supports import BASES, base_support_nodes, head_bricks, plate_lines
-from hyparshield.fem.zones import SupportZones, stack_distances, zone_mask
+from hyparshield.fluid.exact import exact_cell_forces
+from hyparshield.structure.fem import ColumnSpring, build_mesh, nodal_cell_loads, run_fem, self_weight
+from hyparshield.structure.fem.mesh import footprint_bounds, mesh_lines
+from hyparshield.structure.fem.supports import BASES, base_support_nodes, head_bricks, plate_lines
+from hyparshield.structure.fem.zones import SupportZones, stack_distances, zone_mask
 
 MAT = Material()
 RHO_G = 2400.0 * 9.81

@@ -116,10 +116,10 @@ def test_settings_sections_take_their_keys_from_the_dataclass_fields():
     fields, so an empty section parses to the defaults and every field (but SphSettings.extra) is a key."""
     from dataclasses import dataclass, fields
 
+    from hyparshield.checks.design import DesignSettings, parse_design_section
     from hyparshield.config import spec_of
-    from hyparshield.design import DesignSettings, parse_design_section
-    from hyparshield.fem.settings import FemSettings, parse_fem_section
-    from hyparshield.sph.settings import SphSettings, parse_sph
+    from hyparshield.fluid.sph.settings import SphSettings, parse_sph
+    from hyparshield.structure.fem.settings import FemSettings, parse_fem_section
 
     assert parse_sph({}) == SphSettings() and parse_fem_section({}) == FemSettings()
     assert parse_design_section({}) == DesignSettings()

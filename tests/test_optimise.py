@@ -9,9 +9,9 @@ from pathlib import Path
 import pytest
 from typer.testing import CliRunner
 
+from hyparshield.checks.design import DesignSettings
+from hyparshield.checks.optimise import SearchSpace, candidates, optimise
 from hyparshield.config import load_case
-from hyparshield.design import DesignSettings
-from hyparshield.optimise import SearchSpace, candidates, optimise
 
 
 @pytest.fixture(scope="module")

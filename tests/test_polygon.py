@@ -9,9 +9,9 @@ import pytest
 from typer.testing import CliRunner
 
 from hyparshield.analytic import reactions
+from hyparshield.checks.uplift.polygon import force_polygon, plot_force_polygon
 from hyparshield.cli import app
 from hyparshield.geometry import Panel
-from hyparshield.polygon import force_polygon, plot_force_polygon
 
 
 @pytest.fixture(scope="module")

@@ -1,4 +1,4 @@
-"""Moment–curvature analysis (hyparshield.section) against textbook worked examples.
+"""Moment–curvature analysis (hyparshield.structure.section) against textbook worked examples.
 
 Source of the published values: Warner, R. F., Foster, S. J. & Kilpatrick,
 A. E. (2007), *Reinforced Concrete Basics*, 1st ed., Pearson Australia —
@@ -17,7 +17,7 @@ import math
 import numpy as np
 import pytest
 
-from hyparshield.section import (
+from hyparshield.structure.section import (
     BARS,
     ColumnSection,
     Concrete,
@@ -118,7 +118,7 @@ def test_materials_and_curves():
     assert math.isclose(float(st.stress(st.eu)), st.fu) and math.isclose(float(st.stress(-st.esh)), -st.fy)
     assert math.isclose(float(st.stress(st.ey / 2)), st.fy / 2)
     assert bar("#7") == BARS["#7"] and ColumnSection().bar_positions().shape == (8, 2)
-    from hyparshield.section import bar_label
+    from hyparshield.structure.section import bar_label
 
     d, a = bar("H12")  # metric bars by nominal diameter (issue 16: SI designations)
     assert d == 0.012 and math.isclose(a, math.pi * 0.012**2 / 4)

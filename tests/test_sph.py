@@ -14,8 +14,8 @@ import os
 import numpy as np
 import pytest
 
+from hyparshield.fluid.sph.settings import SphSettings, parse_sph
 from hyparshield.geometry import Panel
-from hyparshield.sph.settings import SphSettings, parse_sph
 
 ARCH = os.environ.get("HYPARSHIELD_TEST_SPH_ARCH", "cpu")
 SMALL = Panel(b1=0.4, b2=0.4, c=0.4, r=0.192, h=0.3, tpv=0.0089, tpe=0.0089)  # validation panel / 10
@@ -24,7 +24,7 @@ SMALL_BOX = (1.0, None, 1.0)
 
 @pytest.fixture(scope="module")
 def ti_cfg():
-    from hyparshield.sph import _ti
+    from hyparshield.fluid.sph import _ti
 
     if ARCH == "cuda" and not _ti.cuda_available():
         pytest.skip("no CUDA device")
@@ -32,7 +32,7 @@ def ti_cfg():
 
 
 def _arch_param(arch: str) -> None:
-    from hyparshield.sph import _ti
+    from hyparshield.fluid.sph import _ti
 
     if arch == "cuda" and not _ti.cuda_available():
         pytest.skip("no CUDA device visible to Taichi")
@@ -43,15 +43,15 @@ def _arch_param(arch: str) -> None:
 def _solver(parts, s: SphSettings, g: float, hswl: float, nbins: int = 0):
     from dataclasses import replace
 
-    from hyparshield.sph.solver import Solver
-    from hyparshield.sph.tank import physics_from
+    from hyparshield.fluid.sph.solver import Solver
+    from hyparshield.fluid.sph.tank import physics_from
 
     return Solver(parts, replace(physics_from(s, 1000.0, 9.81, hswl), gravity=(0.0, 0.0, -g)), nbins)
 
 
 # ---- kernel -------------------------------------------------------------------
 def test_wendland_normalisation_and_gradient(ti_cfg):
-    from hyparshield.sph.kernels import evaluate, w_numpy
+    from hyparshield.fluid.sph.kernels import evaluate, w_numpy
 
     hs = 0.15
     # ∫ W dV = 4π ∫ W(r) r² dr = 1 (Gauss–Legendre on [0, 2hs] of the Taichi kernel)
@@ -77,8 +77,8 @@ def test_cell_sort_is_a_stable_sort_by_cell(ti_cfg):
     """The counting sort puts the particles in the order of numpy's stable argsort of their cell keys
     (boundary keys before fluid keys), from a shuffled start; on the CPU exactly that order (the ground
     of the bitwise reproducibility), on CUDA the same particles in each cell."""
-    from hyparshield.sph.solver import ParticleSet, Solver
-    from hyparshield.sph.tank import physics_from, water_box
+    from hyparshield.fluid.sph.solver import ParticleSet, Solver
+    from hyparshield.fluid.sph.tank import physics_from, water_box
 
     s = SphSettings(dp=0.05, t_end=1.0, window=0.5)
     base = water_box((0.6, 0.3, 0.5), (0.3, 0.3, 0.4), s)
@@ -103,8 +103,8 @@ def test_cell_sort_is_a_stable_sort_by_cell(ti_cfg):
 @pytest.mark.parametrize("arch", ["cpu", "cuda"])
 def test_still_water_column_is_hydrostatic(ti_cfg, arch):
     _arch_param(arch)
-    from hyparshield.sph.neighbours import FLUID
-    from hyparshield.sph.tank import water_box
+    from hyparshield.fluid.sph.neighbours import FLUID
+    from hyparshield.fluid.sph.tank import water_box
 
     s = SphSettings(dp=0.04, t_end=1.0, window=0.5)
     size, fluid = (0.4, 0.24, 0.6), (0.4, 0.24, 0.48)
@@ -144,9 +144,9 @@ MARTIN_MOYCE = np.array([[0.832, 1.217], [1.219, 1.474], [1.997, 2.292], [2.547,
 
 
 def test_dam_break_front_follows_martin_moyce(ti_cfg):
-    from hyparshield.sph.neighbours import FLUID, WALL
-    from hyparshield.sph.solver import ParticleSet
-    from hyparshield.sph.tank import box_walls, hydrostatic_density, lattice
+    from hyparshield.fluid.sph.neighbours import FLUID, WALL
+    from hyparshield.fluid.sph.solver import ParticleSet
+    from hyparshield.fluid.sph.tank import box_walls, hydrostatic_density, lattice
 
     a, dp = 0.2, 0.025  # column a wide, 2a tall (n² = 2), 8 particles across a
     s = SphSettings(dp=dp, t_end=1.0, window=0.5)
@@ -155,12 +155,12 @@ def test_dam_break_front_follows_martin_moyce(ti_cfg):
     walls = box_walls((0.8, width, 0.45), dp, y0=0.0)
     pos = np.concatenate([fl, walls])
     code = np.concatenate([np.full(len(fl), FLUID), np.full(len(walls), WALL)]).astype(np.int32)
-    from hyparshield.sph.tank import physics_from
+    from hyparshield.fluid.sph.tank import physics_from
 
     phys = physics_from(s, 1000.0, 9.81, 2 * a)
     rho = hydrostatic_density(phys, pos[:, 2], 2 * a, 9.81)
     parts = ParticleSet(pos, np.zeros_like(pos), rho, code, pos.min(0) - 0.1, pos.max(0) + 0.3)
-    from hyparshield.sph.solver import Solver
+    from hyparshield.fluid.sph.solver import Solver
 
     solver = Solver(parts, phys)
     scale = math.sqrt(2 * 9.81 / a)
@@ -188,9 +188,9 @@ def test_dam_break_front_follows_martin_moyce(ti_cfg):
 def _random_state(seed: int, dp: float):
     """A disordered state no run would reach: fluid at random positions (a dense cluster included), random
     velocities and densities, walls of random density, a third of the wall particles in 5 force bins."""
-    from hyparshield.sph.neighbours import FLUID, WALL
-    from hyparshield.sph.solver import ParticleSet
-    from hyparshield.sph.tank import box_walls
+    from hyparshield.fluid.sph.neighbours import FLUID, WALL
+    from hyparshield.fluid.sph.solver import ParticleSet
+    from hyparshield.fluid.sph.tank import box_walls
 
     rng = np.random.default_rng(seed)
     size = np.array([0.5, 0.3, 0.4])
@@ -216,8 +216,8 @@ def test_pair_once_pass_matches_gather_pass(ti_cfg, state):
     """
     from dataclasses import replace
 
-    from hyparshield.sph.solver import Solver
-    from hyparshield.sph.tank import physics_from, water_box
+    from hyparshield.fluid.sph.solver import Solver
+    from hyparshield.fluid.sph.tank import physics_from, water_box
 
     s = SphSettings(dp=0.04, t_end=1.0, window=0.5, delta=0.1, cell_mode=1)
     phys = replace(physics_from(s, 1000.0, 9.81, 0.24), gravity=(0.0, 0.0, -9.81))
@@ -233,7 +233,7 @@ def test_pair_once_pass_matches_gather_pass(ti_cfg, state):
         # batch is evaluated and emptied mid-scan there
         from scipy.spatial import cKDTree
 
-        from hyparshield.sph.symmetric import BATCH
+        from hyparshield.fluid.sph.symmetric import BATCH
 
         pairs = cKDTree(parts.pos).query_ball_point(parts.pos, 2 * phys.hs, return_length=True)
         assert pairs.max() > 2 * BATCH + 1
@@ -263,9 +263,9 @@ def test_pair_once_pass_matches_gather_pass(ti_cfg, state):
 def test_compute_graph_equals_launch_by_launch(ti_cfg, symmetric):
     """The sort and interaction run as one Taichi compute graph (the CPU default) or launch by launch
     (as on CUDA): ten steps of a dam break give bitwise the same state either way, for both passes."""
-    from hyparshield.sph.launch import LaunchPlan
-    from hyparshield.sph.solver import Solver
-    from hyparshield.sph.tank import physics_from, water_box
+    from hyparshield.fluid.sph.launch import LaunchPlan
+    from hyparshield.fluid.sph.solver import Solver
+    from hyparshield.fluid.sph.tank import physics_from, water_box
 
     s = SphSettings(dp=0.04, t_end=1.0, window=0.5, delta=0.1)
     parts = water_box((0.6, 0.2, 0.4), (0.24, 0.2, 0.24), s)
@@ -293,9 +293,9 @@ def test_compute_graph_equals_launch_by_launch(ti_cfg, symmetric):
 # ---- conservation --------------------------------------------------------------------
 @pytest.mark.parametrize("scheme", ["verlet", "symplectic"])
 def test_closed_box_without_gravity_conserves_mass_and_momentum(ti_cfg, scheme):
-    from hyparshield.sph.neighbours import FLUID, WALL
-    from hyparshield.sph.solver import ParticleSet
-    from hyparshield.sph.tank import box_walls, lattice
+    from hyparshield.fluid.sph.neighbours import FLUID, WALL
+    from hyparshield.fluid.sph.solver import ParticleSet
+    from hyparshield.fluid.sph.tank import box_walls, lattice
 
     dp = 0.03
     s = SphSettings(dp=dp, t_end=1.0, window=0.5, scheme=scheme)
@@ -341,9 +341,9 @@ def test_tank_bins_cells_and_hydrostatic_start():
     the cells with weights that add up to one, and every cell gets some."""
     from scipy.spatial import cKDTree
 
+    from hyparshield.fluid.sph.neighbours import FLUID
+    from hyparshield.fluid.sph.tank import QUADS, build_tank
     from hyparshield.geometry import shield_points
-    from hyparshield.sph.neighbours import FLUID
-    from hyparshield.sph.tank import QUADS, build_tank
 
     s = _small_settings()
     t = build_tank(SMALL, 0.6, s)
@@ -373,8 +373,8 @@ def test_tank_side_walls_stand_at_the_panel_edges_whatever_dp():
     """dp = 0.06 m does not divide the 0.8 m width: the side walls still stand at y = ±c (their first
     layer dp/2 beyond), the water lattice is centred between them, and no gap opens beside the panel.
     (Before, the lattice ran round(W/dp)·dp = 0.84 m and left the panel 4 cm short of one wall.)"""
-    from hyparshield.sph.neighbours import FLUID, WALL
-    from hyparshield.sph.tank import build_tank
+    from hyparshield.fluid.sph.neighbours import FLUID, WALL
+    from hyparshield.fluid.sph.tank import build_tank
 
     s = _small_settings(dp=0.06)
     t = build_tank(SMALL, 0.6, s)
@@ -397,9 +397,9 @@ def test_tank_first_step_forces_match_exact_hydrostatics(ti_cfg):
     standing on the floor and the water 3.3 mm low (before the level fix) the same totals were −6.6 % and
     −6.8 %. The validation panel at dp = 0.25 m gives −2.6 %. The panel laid on the shield with the fluid's
     mass, as before session 3, gave +56 %."""
-    from hyparshield.exact import exact_cell_forces
-    from hyparshield.sph.solver import Solver
-    from hyparshield.sph.tank import build_tank
+    from hyparshield.fluid.exact import exact_cell_forces
+    from hyparshield.fluid.sph.solver import Solver
+    from hyparshield.fluid.sph.tank import build_tank
 
     s = _small_settings()
     t = build_tank(SMALL, 0.6, s)
@@ -419,7 +419,7 @@ def test_tank_first_step_forces_match_exact_hydrostatics(ti_cfg):
 def test_resume_equals_uninterrupted(ti_cfg, tmp_path, arch, scheme):
     _arch_param(arch)
     from hyparshield.cells import load_cell_forces
-    from hyparshield.sph.run import SphInterrupted, run_tank
+    from hyparshield.fluid.sph.run import SphInterrupted, run_tank
 
     s = _small_settings(scheme=scheme)
     full = run_tank(SMALL, 0.6, s, out=tmp_path / "full", quiet=True)
@@ -464,7 +464,7 @@ def test_resume_equals_uninterrupted(ti_cfg, tmp_path, arch, scheme):
     ({"box": (1.0, 0.5, 1.0)}, 0.6, "must equal the panel width"),
 ])
 def test_bad_tank_input_fails_before_the_run(kw, hw, match):
-    from hyparshield.sph.run import run_tank
+    from hyparshield.fluid.sph.run import run_tank
 
     with pytest.raises(ValueError, match=match):
         run_tank(SMALL, hw, _small_settings(**kw), quiet=True)
@@ -522,7 +522,7 @@ def test_cli_sph_bad_input_and_run(tmp_path):
 
 
 def test_spurious_flow_warning_names_the_speed_and_the_limit():
-    from hyparshield.sph.run import spurious_flow_warning
+    from hyparshield.fluid.sph.run import spurious_flow_warning
 
     calm = {"spurious_flow": False, "fluid_max_speed_in_window": 1.2, "spurious_flow_limit": 4.3}
     assert spurious_flow_warning(calm) is None and spurious_flow_warning({}) is None
@@ -537,11 +537,11 @@ def test_spurious_flow_warning_names_the_speed_and_the_limit():
 _F64_CHECK = """
 import json
 import numpy as np
-from hyparshield.sph import _ti
+from hyparshield.fluid.sph import _ti
 _ti.ensure_init("cpu", "f64")
-from hyparshield.sph.settings import SphSettings
-from hyparshield.sph.solver import Solver
-from hyparshield.sph.tank import physics_from, water_box
+from hyparshield.fluid.sph.settings import SphSettings
+from hyparshield.fluid.sph.solver import Solver
+from hyparshield.fluid.sph.tank import physics_from, water_box
 s = SphSettings(dp=0.04, t_end=1.0, window=0.5, delta=0.1, precision="f64")
 parts = water_box((0.6, 0.2, 0.4), (0.24, 0.2, 0.24), s)
 phys = physics_from(s, 1000.0, 9.81, 0.24)
@@ -586,10 +586,10 @@ def test_free_surface_stands_at_hw_for_every_dp(dp):
     closer than dp)."""
     from scipy.spatial import cKDTree
 
+    from hyparshield.fluid.sph.neighbours import FLUID
+    from hyparshield.fluid.sph.settings import SphSettings
+    from hyparshield.fluid.sph.tank import build_tank
     from hyparshield.geometry import Panel
-    from hyparshield.sph.neighbours import FLUID
-    from hyparshield.sph.settings import SphSettings
-    from hyparshield.sph.tank import build_tank
 
     panel = Panel(b1=4.0, b2=4.0, c=4.0, r=1.92, h=3.0, tpv=0.089, tpe=0.089)
     s = SphSettings(dp=dp)
@@ -614,9 +614,9 @@ def test_floor_bins_stand_behind_the_shield_and_give_it_their_horizontal_force_o
     corner pushes them toward the shield); they lie below the floor face, behind the plane, within the
     kernel's reach (2hs) of the base edge, in the bottom row of β = 1 cells, and only their horizontal
     force is the shield's. (dp = 0.2 m divides hw = 7.4 m, so the shield base stands on the floor face.)"""
+    from hyparshield.fluid.sph.settings import SphSettings
+    from hyparshield.fluid.sph.tank import _base_distance, _shield_foot, build_tank
     from hyparshield.geometry import Panel
-    from hyparshield.sph.settings import SphSettings
-    from hyparshield.sph.tank import _base_distance, _shield_foot, build_tank
 
     panel = Panel(b1=4.0, b2=4.0, c=4.0, r=1.92, h=3.0, tpv=0.089, tpe=0.089)
     s = SphSettings(dp=0.2, cells=6)
@@ -647,8 +647,8 @@ def test_resume_refuses_a_changed_averaging_window(ti_cfg, tmp_path):
     checkpoint's running averages (single cells then differed by up to 310 %, exit 0). Once the checkpoint has
     started averaging, a resume whose window starts elsewhere is refused in one line naming t_end; so is a
     resume that would end before the checkpoint's time."""
-    from hyparshield.sph.checkpoint import load_checkpoint
-    from hyparshield.sph.run import SphInterrupted, run_tank
+    from hyparshield.fluid.sph.checkpoint import load_checkpoint
+    from hyparshield.fluid.sph.run import SphInterrupted, run_tank
 
     s = _small_settings()
     full = run_tank(SMALL, 0.6, s, quiet=True)
@@ -673,7 +673,7 @@ def test_resume_from_a_broken_or_foreign_checkpoint_is_one_line(tmp_path, kind):
     it is now one ValueError naming the file, before Taichi starts stepping."""
     import numpy as _np
 
-    from hyparshield.sph.checkpoint import load_checkpoint, save_checkpoint
+    from hyparshield.fluid.sph.checkpoint import load_checkpoint, save_checkpoint
 
     path = tmp_path / "checkpoint.npz"
     if kind == "garbage":
@@ -692,9 +692,9 @@ def _sound_in_a_closed_box(t_end: float, **settings) -> list[tuple[float, float]
     started with random velocities of 0.01 m/s, every 0.8 s: sound noise and nothing to feed it."""
     from dataclasses import replace
 
-    from hyparshield.sph.settings import SphSettings
-    from hyparshield.sph.solver import Solver
-    from hyparshield.sph.tank import physics_from, water_box
+    from hyparshield.fluid.sph.settings import SphSettings
+    from hyparshield.fluid.sph.solver import Solver
+    from hyparshield.fluid.sph.tank import physics_from, water_box
 
     s = SphSettings(dp=0.25, **settings)
     parts = water_box((2.0, 2.0, 2.0), (2.0, 2.0, 2.0), s, g=0.0, lid=True, noise=0.01)
@@ -726,7 +726,7 @@ def test_sound_noise_decays_with_the_defaults(ti_cfg):
 def test_a_new_run_clears_the_old_runs_outputs_first(ti_cfg, tmp_path):
     """Issue 16 (defect 3): a new run in a folder that holds a finished run removes that run's outputs before its
     first step, so a new run killed half-way never sits beside an old summary.json that says 'finished'."""
-    from hyparshield.sph.run import RUN_OUTPUTS, SphInterrupted, run_tank
+    from hyparshield.fluid.sph.run import RUN_OUTPUTS, SphInterrupted, run_tank
 
     s = _small_settings()
     out = tmp_path / "o"
@@ -742,9 +742,9 @@ def test_a_new_run_clears_the_old_runs_outputs_first(ti_cfg, tmp_path):
 def test_kernel_parameter_slots_are_named_and_filled(ti_cfg):
     """Issue 17, item 6: the kernels read their constants through named slots (sph/params.py), each
     I_<NAME> the index of its name, and the solver fills every slot from its physics."""
-    from hyparshield.sph import params as pm
-    from hyparshield.sph.solver import Solver
-    from hyparshield.sph.tank import physics_from, water_box
+    from hyparshield.fluid.sph import params as pm
+    from hyparshield.fluid.sph.solver import Solver
+    from hyparshield.fluid.sph.tank import physics_from, water_box
 
     assert len(set(pm.NAMES)) == len(pm.NAMES) == 29
     for name, i in pm.INDEX.items():

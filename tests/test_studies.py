@@ -7,9 +7,9 @@ import json
 import numpy as np
 import pytest
 
+from hyparshield.app.studies import FluidRun, Study, run_study
+from hyparshield.app.studyplots import write_figures, write_table
 from hyparshield.config import load_case
-from hyparshield.studies import FluidRun, Study, run_study
-from hyparshield.studyplots import write_figures, write_table
 
 CELLS = (1, 2, 3)
 
@@ -109,8 +109,8 @@ def test_one_sph_run_serves_every_cell_grid(tmp_path, case) -> None:
 
 def test_interrupted_sph_run_resumes_from_its_checkpoint(tmp_path, case, monkeypatch) -> None:
     """A study killed in the middle of an SPH run continues that run from its checkpoint."""
-    import hyparshield.sph as sph_pkg
-    from hyparshield.sph.run import SphInterrupted, run_tank
+    import hyparshield.fluid.sph as sph_pkg
+    from hyparshield.fluid.sph.run import SphInterrupted, run_tank
 
     calls = []
 
@@ -172,7 +172,7 @@ def test_unreachable_or_malformed_scheduler_is_one_line(monkeypatch):
 
     from typer.testing import CliRunner
 
-    from hyparshield import studies
+    from hyparshield.app import studies
     from hyparshield.cli import app
 
     examples = Path(__file__).resolve().parents[1] / "examples"

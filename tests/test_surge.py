@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 from scipy import stats
 
-from hyparshield.surge import (
+from hyparshield.checks.surge import (
     fit_return_levels,
     gumbel_mle,
     parse_surge_csv,
@@ -156,7 +156,7 @@ def test_heights_in_mm_are_refused_and_the_histogram_stays_bounded(tmp_path):
     import matplotlib
 
     matplotlib.use("Agg")
-    from hyparshield.surge import MAX_BINS, MAX_SURGE, SurgeEvent, SurgeRecord, read_surge_csv
+    from hyparshield.checks.surge import MAX_BINS, MAX_SURGE, SurgeEvent, SurgeRecord, read_surge_csv
 
     p = tmp_path / "mixed.csv"
     p.write_text("date,name,location,height\n1938-09-21,A,X,3.1\n1954-08-31,B,X,1000000\n1960-09-12,C,X,2.2\n")

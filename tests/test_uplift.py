@@ -12,16 +12,16 @@ import pytest
 from typer.testing import CliRunner
 
 from hyparshield.analytic import reactions
-from hyparshield.cli import app
-from hyparshield.config import load_case
-from hyparshield.geometry import Panel
-from hyparshield.uplift import (
+from hyparshield.checks.uplift.study import (
     UpliftStudy,
     evaluate_grid,
     parse_uplift_section,
     plot_uplift_lines,
     run_study,
 )
+from hyparshield.cli import app
+from hyparshield.config import load_case
+from hyparshield.geometry import Panel
 
 
 @pytest.fixture(scope="module")

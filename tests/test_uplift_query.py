@@ -9,10 +9,10 @@ import pytest
 from typer.testing import CliRunner
 
 from hyparshield.analytic import reactions
+from hyparshield.checks.uplift.query import design_query, max_water_height, min_rise
+from hyparshield.checks.uplift.study import UpliftStudy, run_study
 from hyparshield.cli import app
 from hyparshield.geometry import Panel
-from hyparshield.uplift import UpliftStudy, run_study
-from hyparshield.uplift_query import design_query, max_water_height, min_rise
 
 STUDY = UpliftStudy(b1_fraction=(0.5, 0.6, 0.7), theta_deg=(55.0, 65.0), hw_ratio=(0.75, 1.0))
 

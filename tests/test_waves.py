@@ -1,4 +1,4 @@
-"""Goda's (2000) wave pressures with Takahashi's impulsive coefficient (hyparshield.waves).
+"""Goda's (2000) wave pressures with Takahashi's impulsive coefficient (hyparshield.fluid.goda).
 
 Source of the reference numbers. Cases A and B below are an independent
 hand calculation, done step by step from the formulas of Goda (2000, §4.2.2)
@@ -46,9 +46,8 @@ import math
 import numpy as np
 import pytest
 
-from hyparshield.exact import exact_cell_forces
-from hyparshield.geometry import Panel
-from hyparshield.waves import (
+from hyparshield.fluid.exact import exact_cell_forces
+from hyparshield.fluid.goda import (
     WAVELENGTH_DEPTHS,
     GodaResult,
     goda,
@@ -58,6 +57,7 @@ from hyparshield.waves import (
     wave_number,
     wavelength,
 )
+from hyparshield.geometry import Panel
 
 RHO = 1030.0
 
@@ -160,7 +160,7 @@ def test_plot_returns_axes():
 def test_wavelength_against_goda_2000_table(T: float, h: float, L_table: float) -> None:
     """Goda (2000), Random Seas and Design of Maritime Structures, wavelength table (g = 9.8 m/s²), to the
     table's printed precision (0.01 m); values as reproduced in the Deltares coastal-structures-toolbox tests."""
-    from hyparshield.waves import wavelength
+    from hyparshield.fluid.goda import wavelength
 
     assert wavelength(T, h, 9.8) == pytest.approx(L_table, abs=0.005)
 
@@ -172,7 +172,7 @@ def test_goda_2000_p140_inputs_against_an_independent_implementation() -> None:
     Expected values: the results of the independent open-source implementation Sander-w/breakwater
     (test/test_goda.py) for those inputs, not the book's printed numbers, which we could not read; the
     book's own figures remain to be added (see the issue note). Takahashi's αI governs here (0.3223 > α2)."""
-    from hyparshield.waves import goda
+    from hyparshield.fluid.goda import goda
 
     r = goda(8.05, 11.4, 10.1, d=5.6, h_prime=7.1, hc=3.4, hb=10.1 + 5 * 5.796 / 100, berm=8.0, beta_deg=15.0,
              rho=1030.0, g=9.81)

@@ -8,7 +8,7 @@ import tempfile
 from collections.abc import Iterator
 from pathlib import Path
 
-from .errors import InputError
+from hyparshield.errors import InputError
 
 
 def check_out_folder(out: str | Path, option: str = "--out") -> Path:

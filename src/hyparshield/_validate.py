@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import math
 
-from .errors import InputError
+from hyparshield.errors import InputError
 
 
 def check_finite(name: str, value: float) -> None:

@@ -16,8 +16,8 @@ from typing import Any
 
 import numpy as np
 
-from .geometry import Panel, midpoints, theta_star
-from .reactions import ForceSet, Reactions
+from hyparshield.geometry import Panel, midpoints, theta_star
+from hyparshield.reactions import ForceSet, Reactions
 
 ArrayLike = Any
 
@@ -136,7 +136,7 @@ def _self_weight(t: _Trig, b1, b2, c, r, h, tpv, tpe, th, db, rho_g_s, lam1, lam
     Uses the paper's printed forms: sβ with tpe/2 inside (P41) and hβ with
     tpt/2 (P42), and ηβ = asin(hβ/sβ) so that sβ cos ηβ = sqrt(sβ² − hβ²) ≥ 0,
     so that the published numbers are reproduced (the difference from the
-    exact mid-surface is below 0.2 %; :mod:`hyparshield.exact` integrates the
+    exact mid-surface is below 0.2 %; :mod:`hyparshield.fluid.exact` integrates the
     true solid as the independent check).
     """
     dtp = col(tpv - tpe)
@@ -170,7 +170,7 @@ def closed_form(b1: ArrayLike, b2: ArrayLike, c: ArrayLike, r: ArrayLike, h: Arr
     Lengths in m (hw above the shield base), densities in kg/m³, g in m/s².
     Inputs are not validated here beyond shape, so that sweeps stay fast: use
     :func:`reactions` for one validated :class:`Panel`, or validate the grid
-    before the call (as :class:`hyparshield.uplift.UpliftStudy` does). Set
+    before the call (as :class:`hyparshield.checks.uplift.study.UpliftStudy` does). Set
     rho_s = 0 for the hydrostatic part only. ``dense=True`` evaluates the clipped pressure on
     the full M × N grid instead of the equivalent O(M) prefix-sum form
     (a reference for tests).
@@ -201,7 +201,7 @@ def closed_form(b1: ArrayLike, b2: ArrayLike, c: ArrayLike, r: ArrayLike, h: Arr
 def reactions(panel: Panel, hw: float, rho_w: float = 1000.0, rho_s: float = 2400.0, g: float = 9.81,
               M: int = 100, N: int = 100) -> Reactions:
     """Closed-form reactions (N) of one validated panel under water height hw (m) (METHOD §2)."""
-    from ._validate import check_range
+    from hyparshield._validate import check_range
 
     check_range("water.hw", float(hw), lo=0.0, unit="m")
     check_range("water.rho", float(rho_w), lo=0.0, unit="kg/m³")

@@ -23,9 +23,9 @@ from typing import Any
 
 import numpy as np
 
-from ._io import write_text_atomic
-from .errors import InputError
-from .geometry import Panel, shield_points
+from hyparshield._io import write_text_atomic
+from hyparshield.errors import InputError
+from hyparshield.geometry import Panel, shield_points
 
 QUADRANTS = ((1, 1), (1, 2), (-1, 1), (-1, 2))  # (side, beta) for q = 0..3
 _CSV_FIELDS = (
@@ -64,7 +64,7 @@ class CellGrid:
 
 def cell_grid(panel: Panel, n: int, x0: Any = (0.0, 0.0, 0.0)) -> CellGrid:
     """The n × n cells per quadrant of the shield of ``panel`` (corners in m, offset x0)."""
-    from ._validate import check_int
+    from hyparshield._validate import check_int
 
     n = check_int("cells", n, lo=1, hi=200)
     q, i1, i2 = (a.ravel() for a in np.meshgrid(np.arange(4), np.arange(n), np.arange(n), indexing="ij"))
@@ -145,7 +145,7 @@ class CellForces:
 
     def coarsen(self, factor: int) -> CellForces:
         """Sum groups of factor × factor cells into a coarser grid (n must be divisible by factor)."""
-        from ._validate import check_int
+        from hyparshield._validate import check_int
 
         factor = check_int("factor", factor, lo=1)
         if self.n % factor:

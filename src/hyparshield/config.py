@@ -22,16 +22,16 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from ._validate import check_range
-from .errors import InputError, InputTypeError
-from .geometry import Panel
+from hyparshield._validate import check_range
+from hyparshield.errors import InputError, InputTypeError
+from hyparshield.geometry import Panel
 
 #: section name -> "module:function" that parses it (lazy import keeps the core light)
 SECTION_PARSERS: dict[str, str] = {
-    "uplift": "hyparshield.uplift:parse_uplift_section",
-    "fem": "hyparshield.fem.settings:parse_fem_section",
-    "sph": "hyparshield.sph.settings:parse_sph",
-    "design": "hyparshield.design:parse_design_section",
+    "uplift": "hyparshield.checks.uplift.study:parse_uplift_section",
+    "fem": "hyparshield.structure.fem.settings:parse_fem_section",
+    "sph": "hyparshield.fluid.sph.settings:parse_sph",
+    "design": "hyparshield.checks.design:parse_design_section",
 }
 
 

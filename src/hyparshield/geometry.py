@@ -19,8 +19,8 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from ._validate import check_finite, check_range
-from .errors import InputError, InputTypeError
+from hyparshield._validate import check_finite, check_range
+from hyparshield.errors import InputError, InputTypeError
 
 if TYPE_CHECKING:  # pragma: no cover
     from matplotlib.axes import Axes
@@ -440,7 +440,7 @@ def export_vtk(panel: Panel, path: str | Path, n1: int = 8, n2: int = 8, n3: int
     """
     import meshio
 
-    from ._io import atomic_path
+    from hyparshield._io import atomic_path
 
     path = Path(path)
     pts, hexes = panel_mesh(panel, n1, n2, n3, x0)

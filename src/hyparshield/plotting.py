@@ -5,8 +5,8 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-from ._io import atomic_path
-from .errors import InputError
+from hyparshield._io import atomic_path
+from hyparshield.errors import InputError
 
 _FORMATS = {".png", ".pdf", ".svg"}
 

@@ -38,7 +38,7 @@ for _name in COMMAND_MODULES:
 
 def _version(value: bool) -> None:
     if value:
-        from .. import __version__
+        from hyparshield import __version__
 
         typer.echo(f"hyparshield {__version__}")
         raise typer.Exit()

@@ -13,8 +13,8 @@ from typing import Any
 import numpy as np
 import typer
 
-from .._io import check_out_folder  # noqa: F401 (re-exported: the CLI commands take their output checks from here)
-from ..errors import AnalysisError, InputError
+from hyparshield._io import check_out_folder  # noqa: F401 (re-exported: the CLI commands take their output checks from here)
+from hyparshield.errors import AnalysisError, InputError
 
 
 def _default(o: Any) -> Any:
@@ -56,7 +56,7 @@ def log_traceback(exc: BaseException) -> Path:
     import time
     import traceback
 
-    from .. import __version__
+    from hyparshield import __version__
 
     fd, name = tempfile.mkstemp(prefix=f"hyparshield-{time.strftime('%Y%m%d-%H%M%S')}-", suffix=".log")
     with os.fdopen(fd, "w", encoding="utf-8") as fh:

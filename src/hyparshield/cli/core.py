@@ -7,15 +7,23 @@ from typing import Annotated
 
 import typer
 
-from ..errors import InputError
-from ._common import FIGURE_SUFFIXES, check_out_file, check_out_folder, guard, kn, print_json, print_table
+from hyparshield.cli._common import (
+    FIGURE_SUFFIXES,
+    check_out_file,
+    check_out_folder,
+    guard,
+    kn,
+    print_json,
+    print_table,
+)
+from hyparshield.errors import InputError
 
 
 def geometry(case: Annotated[Path, typer.Argument(help="case file (TOML)")],
              json_out: Annotated[bool, typer.Option("--json", help="print one JSON object (SI units)")] = False,
              ) -> None:
     """Derived quantities of the panel (θ1*, h*, db, A, r/A, Vp, weight)."""
-    from ..config import load_case
+    from hyparshield.config import load_case
 
     with guard():
         c = load_case(case)
@@ -40,15 +48,15 @@ def reactions(case: Annotated[Path, typer.Argument(help="case file (TOML)")],
               json_out: Annotated[bool, typer.Option("--json", help="print one JSON object (N)")] = False,
               ) -> None:
     """Support reactions of the full panel (closed form or exact integration)."""
-    from ..analytic import reactions as closed
-    from ..config import load_case
-    from ..exact import exact_reactions
+    from hyparshield.analytic import reactions as closed
+    from hyparshield.config import load_case
+    from hyparshield.fluid.exact import exact_reactions
 
     with guard():
         if method not in ("analytic", "exact"):
             raise InputError(f"--method = {method!r}: allowed values are analytic, exact")
         c = load_case(case)
-        from ..config import check_overtopping
+        from hyparshield.config import check_overtopping
 
         h = c.hw if hw is None else check_overtopping(c.panel, hw, "--hw")
         fn = closed if method == "analytic" else exact_reactions
@@ -65,13 +73,13 @@ def cells(case: Annotated[Path, typer.Argument(help="case file (TOML)")],
           hw: Annotated[float | None, typer.Option(help="water height (m); default from the case")] = None,
           ) -> None:
     """Exact hydrostatic CellForces for N × N cells per quadrant."""
-    from ..config import load_case
-    from ..exact import exact_cell_forces
+    from hyparshield.config import load_case
+    from hyparshield.fluid.exact import exact_cell_forces
 
     with guard():
         check_out_file(out, "--out", (".csv", ".json"))
         c = load_case(case)
-        from ..config import check_overtopping
+        from hyparshield.config import check_overtopping
 
         h = c.hw if hw is None else check_overtopping(c.panel, hw, "--hw")
         cf = exact_cell_forces(c.panel, h, n, c.water.rho, c.water.g)
@@ -86,8 +94,8 @@ def run(case: Annotated[Path, typer.Argument(help="case file (TOML)")],
         json_out: Annotated[bool, typer.Option("--json", help="print the summary as JSON")] = False,
         ) -> None:
     """The main job: every stage of the chain available for CASE, with a report in OUT."""
-    from ..config import load_case
-    from ..pipeline import run_case
+    from hyparshield.app.pipeline import run_case
+    from hyparshield.config import load_case
 
     with guard():
         check_out_folder(out)
@@ -109,9 +117,9 @@ def register(app: typer.Typer, plot_app: typer.Typer) -> None:
 def plot_panel_cmd(case: Annotated[Path, typer.Argument(help="case file (TOML)")],
                    out: Annotated[Path, typer.Option("--out", help="image file")] = Path("panel.png")) -> None:
     """3-D figure of the panel with its hinges."""
-    from ..config import load_case
-    from ..geometry import plot_panel
-    from ..plotting import save_figure
+    from hyparshield.config import load_case
+    from hyparshield.geometry import plot_panel
+    from hyparshield.plotting import save_figure
 
     with guard():
         check_out_file(out, "--out", FIGURE_SUFFIXES)

@@ -7,8 +7,8 @@ from typing import Annotated
 
 import typer
 
-from ..errors import InputError
-from ._common import check_out_folder, guard, print_json
+from hyparshield.cli._common import check_out_folder, guard, print_json
+from hyparshield.errors import InputError
 
 
 def design(case: Annotated[Path, typer.Argument(help="case file (TOML); its [design] section is optional")],
@@ -31,10 +31,10 @@ def design(case: Annotated[Path, typer.Argument(help="case file (TOML); its [des
     """
     from rich.console import Console
 
-    from ..config import load_case
-    from ..design import parse_waves, run_design, summary_rows
-    from ..plotting import use_headless_backend
-    from ..report import write_report
+    from hyparshield.app.report import write_report
+    from hyparshield.checks.design import parse_waves, run_design, summary_rows
+    from hyparshield.config import load_case
+    from hyparshield.plotting import use_headless_backend
 
     use_headless_backend()
     if optimise:
@@ -69,8 +69,8 @@ def design(case: Annotated[Path, typer.Argument(help="case file (TOML); its [des
 
 
 def _optimise(case: Path, json_out: bool, quiet: bool) -> None:
-    from ..config import load_case
-    from ..optimise import optimise, table
+    from hyparshield.checks.optimise import optimise, table
+    from hyparshield.config import load_case
 
     with guard():
         c = load_case(case)

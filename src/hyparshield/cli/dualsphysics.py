@@ -7,8 +7,8 @@ from typing import Annotated, Any
 
 import typer
 
-from ..errors import InputError
-from ._common import check_out_file, check_out_folder, guard, kn, print_json
+from hyparshield.cli._common import check_out_file, check_out_folder, guard, kn, print_json
+from hyparshield.errors import InputError
 
 dsph_app = typer.Typer(no_args_is_help=True, rich_markup_mode=None,
                        help="DualSPHysics interop: write a GenCase case, read ComputeForces CSVs into cell forces.")
@@ -16,7 +16,7 @@ dsph_app = typer.Typer(no_args_is_help=True, rich_markup_mode=None,
 
 def _settings(case: Any, dp: float | None) -> Any:
     """The case's [sph] settings (defaults when the case has none), with dp overridden."""
-    from ..sph.settings import SphSettings
+    from hyparshield.fluid.sph.settings import SphSettings
 
     s = case.sections.get("sph")
     if not isinstance(s, SphSettings):
@@ -38,8 +38,8 @@ def write(case: Annotated[Path, typer.Argument(help="case file (TOML)")],
           json_out: Annotated[bool, typer.Option("--json", help="print a JSON summary")] = False,
           ) -> None:
     """Write <Name>_Def.xml (tank, water, one mk per shield cell), computeforces.sh and a manifest to OUT."""
-    from ..config import load_case
-    from ..dualsphysics import write_case
+    from hyparshield.config import load_case
+    from hyparshield.fluid.dualsphysics import write_case
 
     with guard():
         check_out_folder(out)
@@ -80,8 +80,8 @@ def read(case: Annotated[Path, typer.Argument(help="case file (TOML)")],
     With --gencase, GenCase's particle counts are compared with those the manifest expects (a fluid count
     above it means water behind the panel); one warning line where they differ.
     """
-    from ..config import load_case
-    from ..dualsphysics import MK_FIRST, history_cell_forces, read_force_history, save_history_csv
+    from hyparshield.config import load_case
+    from hyparshield.fluid.dualsphysics import MK_FIRST, history_cell_forces, read_force_history, save_history_csv
 
     with guard():
         check_out_file(out, "--out", (".csv", ".json"))
@@ -121,7 +121,7 @@ def _gencase_check(gencase: Path, manifest: Path | None) -> dict[str, Any]:
     """GenCase's counts against the manifest's expectations (the manifest found beside the GenCase folder)."""
     import json
 
-    from ..gencase_model import compare_counts, read_gencase_counts
+    from hyparshield.fluid.gencase_model import compare_counts, read_gencase_counts
 
     got = read_gencase_counts(gencase)
     if manifest is None:

@@ -7,17 +7,17 @@ from typing import Annotated, Any
 
 import typer
 
-from ..errors import InputError
-from ._common import FIGURE_SUFFIXES, check_out_file, guard, print_json, stderr_is_tty
+from hyparshield.cli._common import FIGURE_SUFFIXES, check_out_file, guard, print_json, stderr_is_tty
+from hyparshield.errors import InputError
 
 
 def _settings(case: Any, cells: int | None, layers: int | None, base: str | None,
               column: bool | None, vertex: str | None = None, model: str | None = None,
               zones: str | None = None) -> dict[str, Any]:
     """Command-line options over the case's [fem] section over the defaults."""
-    from ..fem import FemSettings
-    from ..fem.settings import MODELS
-    from ..fem.supports import VERTICES
+    from hyparshield.structure.fem import FemSettings
+    from hyparshield.structure.fem.settings import MODELS
+    from hyparshield.structure.fem.supports import VERTICES
 
     s = case.sections.get("fem") or FemSettings()
     out = {"cells": s.cells if cells is None else cells, "layers": s.layers if layers is None else layers,
@@ -38,7 +38,7 @@ def _settings(case: Any, cells: int | None, layers: int | None, base: str | None
 
 def parse_zones(text: str) -> Any:
     """``"B,V"`` → SupportZones(base = B m, vertex = V m)."""
-    from ..fem.zones import SupportZones
+    from hyparshield.structure.fem.zones import SupportZones
 
     parts = [p.strip() for p in str(text).split(",")]
     try:
@@ -51,7 +51,7 @@ def parse_zones(text: str) -> Any:
 
 
 def _loads(case: Any, spec: str, cells: int) -> Any:
-    from ..exact import exact_cell_forces
+    from hyparshield.fluid.exact import exact_cell_forces
 
     if spec == "exact":
         return exact_cell_forces(case.panel, case.hw, cells, case.water.rho, case.water.g)
@@ -66,10 +66,10 @@ def _run(case_path: Path, cells: int | None, layers: int | None, base: str | Non
 
     from rich.console import Console
 
-    from ..cells import load_cell_forces
-    from ..config import load_case
-    from ..fem import ColumnSpring, check_loads, run_fem
-    from ..fem.loads import LOAD_POINTS
+    from hyparshield.cells import load_cell_forces
+    from hyparshield.config import load_case
+    from hyparshield.structure.fem import ColumnSpring, check_loads, run_fem
+    from hyparshield.structure.fem.loads import LOAD_POINTS
 
     if load_point not in LOAD_POINTS:
         raise InputError(f"--load-point = {load_point!r}: allowed values are {', '.join(LOAD_POINTS)}")
@@ -90,7 +90,7 @@ def _run(case_path: Path, cells: int | None, layers: int | None, base: str | Non
               "head_size": s["column_size"], "zones": s["zones"], "rho_g": c.material.rho * c.water.g}
     with status:
         if s["model"] == "shell":
-            from ..fem.shell import run_shell
+            from hyparshield.structure.fem.shell import run_shell
 
             return c, run_shell(c.panel, lf, c.material, **common)
         return c, run_fem(c.panel, lf, c.material, layers=s["layers"], load_point=load_point, **common)
@@ -124,8 +124,8 @@ def fem(case: Annotated[Path, typer.Argument(help="case file (TOML)")],
         = "centre",
         ) -> None:
     """OpenSees brick model of the panel under cell forces: reactions, displacements, moments, column demands."""
-    from ..analytic import reactions as closed_form
-    from ..fem import write_vtk
+    from hyparshield.analytic import reactions as closed_form
+    from hyparshield.structure.fem import write_vtk
 
     with guard():
         if vtk is not None and model == "shell":
@@ -145,7 +145,7 @@ def fem(case: Annotated[Path, typer.Argument(help="case file (TOML)")],
         return
     typer.echo(r.table())
     if loads == "exact":
-        from ..reactions import relative_error
+        from hyparshield.reactions import relative_error
 
         ana = closed_form(c.panel, c.hw, c.water.rho, c.material.rho, c.water.g)
         typer.echo("difference from the closed form: " + ", ".join(
@@ -170,8 +170,8 @@ def plot_moments_cmd(case: Annotated[Path, typer.Argument(help="case file (TOML)
     """Mu and Mv maps (kN·m/m) over the panel, like the paper's Fig. 12(c)."""
     import matplotlib.pyplot as plt
 
-    from ..fem import plot_moments
-    from ..plotting import save_figure, use_headless_backend
+    from hyparshield.plotting import save_figure, use_headless_backend
+    from hyparshield.structure.fem import plot_moments
 
     with guard():
         check_out_file(out, "--out", FIGURE_SUFFIXES)
@@ -196,8 +196,8 @@ def plot_deformed_cmd(case: Annotated[Path, typer.Argument(help="case file (TOML
                       loads: Annotated[str, typer.Option("--loads", help="exact, none or a CellForces file")] = "exact",
                       ) -> None:
     """The deformed shield (magnified), coloured by the displacement magnitude."""
-    from ..fem import plot_deformed
-    from ..plotting import save_figure, use_headless_backend
+    from hyparshield.plotting import save_figure, use_headless_backend
+    from hyparshield.structure.fem import plot_deformed
 
     with guard():
         check_out_file(out, "--out", FIGURE_SUFFIXES)

@@ -7,7 +7,7 @@ from typing import Annotated
 
 import typer
 
-from ._common import check_out_folder, guard, kn
+from hyparshield.cli._common import check_out_folder, guard, kn
 
 
 def sph(case: Annotated[Path, typer.Argument(help="case file (TOML); its [sph] section sets the run")],
@@ -29,8 +29,8 @@ def sph(case: Annotated[Path, typer.Argument(help="case file (TOML); its [sph] s
         ) -> None:
     """Run the SPH tank and write cell_forces.csv, forces_timeseries.csv, fluid_timeseries.csv and summary.json
     to OUT."""
-    from ..config import load_case
-    from ..sph.settings import SphSettings
+    from hyparshield.config import load_case
+    from hyparshield.fluid.sph.settings import SphSettings
 
     with guard():
         check_out_folder(out)
@@ -41,8 +41,8 @@ def sph(case: Annotated[Path, typer.Argument(help="case file (TOML); its [sph] s
                                      ("vtk_every", vtk_every), ("threads", threads))
                    if v is not None}
         s = s.with_(**changes)
-        from ..sph.run import run_tank
-        from ..sph.tank import build_tank
+        from hyparshield.fluid.sph.run import run_tank
+        from hyparshield.fluid.sph.tank import build_tank
 
         build_tank(c.panel, c.hw, s, c.water.rho, c.water.g)  # bad input fails here, before Taichi
     try:
@@ -59,7 +59,7 @@ def sph(case: Annotated[Path, typer.Argument(help="case file (TOML); its [sph] s
     if sm.get("fluid_max_speed") is not None:
         typer.echo(f"fluid at the end: kinetic energy {sm['fluid_kinetic_energy']:.4g} J, largest speed "
                    f"{sm['fluid_max_speed']:.3g} m/s (the tank starts at rest: motion there is spurious)")
-    from ..sph.run import spurious_flow_warning
+    from hyparshield.fluid.sph.run import spurious_flow_warning
 
     if (msg := spurious_flow_warning(sm)) is not None:
         typer.echo(f"warning: {msg} and its cell forces should not be used; see fluid_timeseries.csv", err=True)

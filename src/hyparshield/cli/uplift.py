@@ -7,14 +7,14 @@ from typing import Annotated, Any
 
 import typer
 
-from ..errors import InputError
-from ._common import FIGURE_SUFFIXES, check_out_file, guard, print_json, print_table
+from hyparshield.cli._common import FIGURE_SUFFIXES, check_out_file, guard, print_json, print_table
+from hyparshield.errors import InputError
 
 
 def _study_from(case_path: Path | None) -> tuple[Any, Any]:
     """The study of the case's [uplift] section (default: the paper's Table 1) and the case (or None)."""
-    from ..config import load_case
-    from ..uplift import UpliftStudy
+    from hyparshield.checks.uplift.study import UpliftStudy
+    from hyparshield.config import load_case
 
     if case_path is None:
         return UpliftStudy(), None
@@ -40,7 +40,7 @@ def uplift(case: Annotated[Path | None, typer.Argument(help="case file (TOML); i
         if query:
             if c is None:
                 raise InputError("--query needs a CASE.toml (the panel and water height to query)")
-            from ..uplift_query import design_query
+            from hyparshield.checks.uplift.query import design_query
 
             q = design_query(c.panel, c.hw, c.water.rho, c.material.rho, c.water.g)
             if json_out:
@@ -50,15 +50,15 @@ def uplift(case: Annotated[Path | None, typer.Argument(help="case file (TOML); i
             return
         if plot is not None and plot.suffix.lower() not in (".png", ".pdf", ".svg"):
             raise InputError(f"--plot {str(plot)!r}: the extension must be .png, .pdf or .svg")
-        from ..uplift import run_study
-        from ._common import stderr_is_tty
+        from hyparshield.checks.uplift.study import run_study
+        from hyparshield.cli._common import stderr_is_tty
 
         lines = run_study(study, progress=stderr_is_tty() and not json_out)
         if csv_out is not None:
             lines.write_csv(csv_out)
         if plot is not None:
-            from ..plotting import save_figure, use_headless_backend
-            from ..uplift import plot_uplift_lines
+            from hyparshield.checks.uplift.study import plot_uplift_lines
+            from hyparshield.plotting import save_figure, use_headless_backend
 
             use_headless_backend()
             save_figure(plot_uplift_lines(lines).figure, plot)
@@ -77,9 +77,9 @@ def plot_force_polygon_cmd(case: Annotated[Path, typer.Argument(help="case file 
                            = None,
                            ) -> None:
     """Force polygon (graphic statics) of the panel: section, lines of action, force triangle, uplift verdict."""
-    from ..config import load_case
-    from ..plotting import save_figure, use_headless_backend
-    from ..polygon import force_polygon, plot_force_polygon
+    from hyparshield.checks.uplift.polygon import force_polygon, plot_force_polygon
+    from hyparshield.config import load_case
+    from hyparshield.plotting import save_figure, use_headless_backend
 
     with guard():
         check_out_file(out, "--out", FIGURE_SUFFIXES)

@@ -7,8 +7,8 @@ from typing import Annotated
 
 import typer
 
-from ..errors import InputError
-from ._common import check_out_folder, guard, print_json
+from hyparshield.cli._common import check_out_folder, guard, print_json
+from hyparshield.errors import InputError
 
 
 def _floats(text: str | None, name: str) -> tuple[float, ...]:
@@ -50,9 +50,9 @@ def validate(case: Annotated[Path, typer.Argument(help="case file (TOML)")],
              json_out: Annotated[bool, typer.Option("--json", help="print the study as JSON")] = False,
              quiet: Annotated[bool, typer.Option(help="no progress bar")] = False) -> None:
     """Errors of the FEM reactions fed by cell forces (SPH runs and the exact-loads control)."""
-    from ..config import load_case
-    from ..studies import FluidRun, Study, check_scheduler, run_study
-    from ..studyplots import write_figures, write_table
+    from hyparshield.app.studies import FluidRun, Study, check_scheduler, run_study
+    from hyparshield.app.studyplots import write_figures, write_table
+    from hyparshield.config import load_case
 
     with guard():
         check_out_folder(out)
@@ -85,7 +85,7 @@ def validate(case: Annotated[Path, typer.Argument(help="case file (TOML)")],
     Console().print(t)
     typer.echo(f"{res.computed} runs computed, {res.reused} reused; table and figures in {out}/ "
                f"({', '.join(p.name for p in figs)})")
-    from ..sph.run import spurious_flow_warning
+    from hyparshield.fluid.sph.run import spurious_flow_warning
 
     for f in res.fluids:
         if (msg := spurious_flow_warning(f.get("meta") or {})) is not None:

@@ -1,0 +1,547 @@
+"""Member design of the proof of concept (METHOD §5): demands, capacities, checks, uplift, surge, waves.
+
+:func:`run_design` runs the chain for a case at its water height hw:
+
+1. exact hydrostatic cell forces → the FEM brick model (10 layers, the
+   column as a vertex spring, 6 cells per quadrant by default);
+2. demands: column Nc (compression), Vc, Mc = Vc·H, the largest panel
+   moment per metre averaged over 1 m outside the support zones (a band
+   ``base_zone`` m wide along the base, a square of side ``vertex_zone`` m
+   around the vertex; :mod:`hyparshield.structure.fem.zones`), under the design's support
+   models (``base = "plate"``: a hinge on the section's centre line whose
+   bearing plate keeps the base section plane, the structure's hinge by
+   design; ``vertex = "head"``: the column head of the column's size), and
+   again under every other support model, so that the report says how much
+   the verdict rides on the supports;
+3. capacities by moment–curvature analysis (:mod:`hyparshield.structure.section`): the
+   column under Nc and the 1 m panel strip (the panel's true thickness);
+   the capacity is the first-yield moment (``capacity = "yield"``, the default
+   and the value the paper reports) or the peak moment (``"peak"``);
+4. pass/fail with demand/capacity ratios, the uplift check (closed form, FEM,
+   the force polygon, the largest water height without uplift);
+5. optionally a storm-surge record (statistics, exceedances of candidate
+   design heights, return levels, the return period of hw) and Goda's wave
+   pressures for (H, T) with the reactions, the FEM demands and the checks
+   under hydrostatic + wave load.
+
+The ``[design]`` case-file section (all keys optional) sets the FEM mesh,
+the materials and the sections; see :class:`DesignSettings` (its fields are the keys) and
+docs/section_analysis.md.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from hyparshield._validate import check_int, check_range
+from hyparshield.config import Case
+from hyparshield.errors import InputError
+
+DEFAULT_DESIGN_HEIGHTS = (0.5, 0.75, 1.0)
+
+
+@dataclass(frozen=True)
+class DesignSettings:
+    """The ``[design]`` section, SI units (m, Pa). Bars by metric designation ("H8" … "H40", the nominal
+    diameter in mm), ASTM designation ("#3" … "#11", the paper's) or explicit area (m²)."""
+
+    cells: int = 6
+    layers: int = 10
+    base: str = "plate"
+    vertex: str = "head"
+    base_zone: float = 0.3
+    vertex_zone: float | None = None
+    capacity: str = "yield"
+    fc: float = 40e6
+    ultimate_strain: float = 0.0035
+    tension: str = "brittle"
+    fy: float = 552e6
+    fu: float = 689e6
+    Es: float = 200e9
+    esh: float = 0.0074
+    eu: float = 0.0954
+    column_size: float = 0.5
+    column_height: float | None = None
+    column_bars: int = 8
+    column_bar: str = "#7"
+    column_bar_area: float | None = None
+    tie_bar: str = "#4"
+    tie_spacing: float = 0.2
+    cover: float = 0.054
+    strip_width: float = 1.0
+    strip_thickness: float | None = None
+    strip_bar: str = "#4"
+    strip_bar_area: float | None = None
+    strip_spacing: float = 0.17
+    strip_depth: float | None = None
+    design_heights: tuple[float, ...] = DEFAULT_DESIGN_HEIGHTS
+    return_periods: tuple[float, ...] = (10.0, 25.0, 50.0, 100.0, 500.0)
+    surge_distribution: str = "gumbel"
+    surge_period_years: float | None = None
+    wave_height: float | None = None
+    wave_period: float | None = None
+
+    def __post_init__(self) -> None:
+        check_int("[design] cells", self.cells, lo=1, hi=60)
+        check_int("[design] layers", self.layers, lo=2, hi=40)
+        from hyparshield.structure.fem.supports import BASES, VERTICES
+
+        for key, allowed in (("base", BASES), ("vertex", VERTICES), ("capacity", ("yield", "peak")),
+                             ("tension", ("brittle", "stiffening", "none")),
+                             ("surge_distribution", ("gumbel", "gev"))):
+            if getattr(self, key) not in allowed:
+                raise InputError(f"[design] {key} = {getattr(self, key)!r}: allowed values are {', '.join(allowed)}")
+        from hyparshield.structure.section import ALL_BARS
+
+        for key in ("column_bar", "tie_bar", "strip_bar"):
+            if getattr(self, key) not in ALL_BARS:
+                raise InputError(f"[design] {key} = {getattr(self, key)!r}: allowed bars are {', '.join(ALL_BARS)}")
+        for key in ("column_bar_area", "strip_bar_area", "strip_thickness", "column_height", "strip_depth",
+                    "surge_period_years"):
+            v = getattr(self, key)
+            if v is not None:
+                check_range(f"[design] {key}", v, lo=0.0, lo_inclusive=False)
+        for v in self.design_heights:
+            check_range("[design] design_heights", v, lo=0.0, lo_inclusive=False, hi=10.0)
+        for v in self.return_periods:
+            check_range("[design] return_periods", v, lo=1.0, lo_inclusive=False, unit="years")
+        if self.base == "hinge" and self.layers % 2:
+            raise InputError(f"[design] layers = {self.layers}: base = 'hinge' needs an even number of layers "
+                             "(the hinge is the mid-thickness node line)")
+        check_range("[design] base_zone", self.base_zone, lo=0.0, hi=5.0, unit="m")
+        if self.vertex_zone is not None:
+            check_range("[design] vertex_zone", self.vertex_zone, lo=self.column_size, hi=10.0, unit="m")
+        if (self.wave_height is None) != (self.wave_period is None):
+            raise InputError("[design] give both wave_height (m) and wave_period (s), or neither")
+        self.materials()  # validates the material values with their own messages
+
+    def zones(self) -> Any:
+        """The support zones left out of the design moment (:class:`~hyparshield.structure.fem.zones.SupportZones`, m).
+
+        ``base_zone`` (default 0.3 m, about three panel thicknesses: a line reaction
+        spreads over one to three thicknesses) along the base support line, and a
+        square of side ``vertex_zone`` (default twice the column size: the head's
+        footprint and half its size again on every side) around the vertex hinge.
+        """
+        from hyparshield.structure.fem.zones import SupportZones
+
+        side = self.vertex_zone if self.vertex_zone is not None else 2.0 * self.column_size
+        return SupportZones(base=self.base_zone, vertex=side)
+
+    def materials(self) -> tuple[Any, Any]:
+        """(Concrete, Steel) of :mod:`hyparshield.structure.section`."""
+        from hyparshield.structure.section import Concrete, Steel
+
+        return (Concrete(fc=self.fc, ultimate_strain=self.ultimate_strain, tension=self.tension),
+                Steel(fy=self.fy, fu=self.fu, Es=self.Es, esh=self.esh, eu=self.eu))
+
+    def column_section(self) -> Any:
+        """The column :class:`~hyparshield.structure.section.ColumnSection`."""
+        from hyparshield.structure.section import ColumnSection, bar
+
+        conc, steel = self.materials()
+        d, a = bar(self.column_bar)
+        if self.column_bar_area is not None:
+            a, d = self.column_bar_area, math.sqrt(4 * self.column_bar_area / math.pi)
+        return ColumnSection(b=self.column_size, h=self.column_size, n_bars=self.column_bars, bar_diameter=d,
+                             bar_area=a, tie_diameter=bar(self.tie_bar)[0], tie_spacing=self.tie_spacing,
+                             cover=self.cover, concrete=conc, steel=steel)
+
+    def strip_section(self, panel: Any) -> Any:
+        """The 1 m panel strip; thickness defaults to the panel's true thickness at the vertex."""
+        from hyparshield.structure.section import StripSection, bar
+
+        conc, steel = self.materials()
+        d, a = bar(self.strip_bar)
+        if self.strip_bar_area is not None:
+            a, d = self.strip_bar_area, math.sqrt(4 * self.strip_bar_area / math.pi)
+        t = self.strip_thickness if self.strip_thickness is not None else panel.true_thickness(0.0)
+        return StripSection(width=self.strip_width, thickness=t, bar_diameter=d, bar_area=a,
+                            spacing=self.strip_spacing, depth=self.strip_depth, concrete=conc, steel=steel)
+
+
+def _spec() -> dict[str, tuple[type, Any]]:
+    """The ``[design]`` schema: keys, TOML types and defaults read from :class:`DesignSettings`' fields."""
+    from hyparshield.config import spec_of
+
+    return spec_of(DesignSettings)
+
+
+def parse_design_section(raw: dict[str, Any], section: str = "design") -> DesignSettings:
+    """Parse the ``[design]`` table (registered in ``config.SECTION_PARSERS``)."""
+    from hyparshield.config import take
+
+    v = take(section, raw, _spec())
+    for key in ("design_heights", "return_periods"):
+        if not v[key] or not all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in v[key]):
+            raise InputError(f"[{section}] {key} = {v[key]!r} must be a non-empty list of numbers")
+        v[key] = tuple(float(x) for x in v[key])
+    return DesignSettings(**v)
+
+
+def parse_waves(text: str) -> tuple[float, float]:
+    """``"H,T"`` → (wave height m, period s), both > 0."""
+    parts = [p.strip() for p in str(text).split(",")]
+    try:
+        if len(parts) != 2:
+            raise ValueError
+        H, T = float(parts[0]), float(parts[1])
+    except ValueError:
+        raise InputError(f"--waves {text!r} must be H,T: wave height (m) and period (s), e.g. 2,10") from None
+    check_range("--waves H", H, lo=0.0, lo_inclusive=False, unit="m")
+    check_range("--waves T", T, lo=0.0, lo_inclusive=False, unit="s")
+    return H, T
+
+
+@dataclass(frozen=True)
+class Check:
+    """One design check: demand and capacity (N·m or N), ratio = demand/capacity, passes when ratio ≤ 1."""
+
+    name: str
+    demand: float
+    capacity: float
+    unit: str = "N·m"
+
+    @property
+    def ratio(self) -> float:
+        """Demand/capacity ratio."""
+        return abs(self.demand) / self.capacity if self.capacity > 0 else math.inf
+
+    @property
+    def passes(self) -> bool:
+        """True when the capacity is at least the demand."""
+        return self.ratio <= 1.0
+
+    def to_dict(self) -> dict[str, Any]:
+        """SI units."""
+        return {"name": self.name, "demand": abs(self.demand), "capacity": self.capacity, "unit": self.unit,
+                "ratio": self.ratio, "passes": self.passes}
+
+
+@dataclass(frozen=True)
+class LoadCase:
+    """FEM demands, capacities and checks under one load (hydrostatic, or hydrostatic + waves)."""
+
+    name: str
+    fem: Any
+    column_mc: Any
+    checks: tuple[Check, ...]
+
+    @property
+    def demands(self) -> dict[str, float]:
+        """Nc (compression positive), Vc, Mc (N, N, N·m; magnitudes) and the panel moments (N·m/m)."""
+        f = self.fem
+        return {"Nc": float(f.nc), "Vc": abs(float(f.vc)), "Mc": abs(float(f.mc)), "max_Mu": float(f.max_mu),
+                "max_Mv": float(f.max_mv), "max_panel_moment": max(float(f.max_mu), float(f.max_mv))}
+
+    @property
+    def passes(self) -> bool:
+        """Every check passes."""
+        return all(c.passes for c in self.checks)
+
+    def to_dict(self) -> dict[str, Any]:
+        """Summary (SI units)."""
+        return {"name": self.name, "demands": self.demands, "checks": [c.to_dict() for c in self.checks],
+                "passes": self.passes, "fem": self.fem.to_dict(), "column_section": self.column_mc.to_dict()}
+
+
+@dataclass(frozen=True)
+class DesignResult:
+    """Everything the design command computed; :meth:`to_dict` is the JSON summary."""
+
+    case: str
+    panel: Any
+    hw: float
+    settings: DesignSettings
+    hydrostatic: LoadCase
+    strip_mc: Any
+    closed_form: Any
+    polygon: Any
+    query: Any
+    surge: Any = None
+    surge_fit: Any = None
+    goda: Any = None
+    goda_reactions: Any = None
+    waves: LoadCase | None = None
+    stages_s: dict[str, float] = field(default_factory=dict)
+    notes: tuple[str, ...] = ()
+    variants: tuple[LoadCase, ...] = ()  # the hydrostatic case under the other support models
+    shell: Any = None  # the shell model's check of the hydrostatic demands (structure.fem.shell.ShellResult)
+
+    @property
+    def passes(self) -> bool:
+        """All checks pass under every load case (under the default support models)."""
+        return self.hydrostatic.passes and (self.waves is None or self.waves.passes)
+
+    @property
+    def verdict(self) -> str:
+        """"PASS" or "FAIL"."""
+        return "PASS" if self.passes else "FAIL"
+
+    def hold_down(self) -> dict[str, Any]:
+        """The base hold-down force for uplift (N, full panel) with its route and the reason for it.
+
+        The closed form carries the vertex on a roller (no horizontal force); the FEM
+        adds the column as a spring, whose shear Vc tilts the moment balance about the
+        base and lowers the uplift. A softer (cracked) column gives back up to the
+        closed form's value, the limit of a column that gives no horizontal support, so
+        the larger of the two hold-downs is the design value.
+        """
+        closed = max(-float(self.closed_form.base_z), 0.0)
+        fem = max(-float(self.hydrostatic.fem.base_z), 0.0)
+        route = "closed form" if closed >= fem else "FEM"
+        force = max(closed, fem)
+        if force == 0.0:
+            why = "no uplift by either route: the base is in compression"
+        elif route == "closed form":
+            why = (f"the closed form's roller at the vertex is the limit of a column that gives no horizontal "
+                   f"support; the FEM's column spring (Vc = {abs(self.hydrostatic.fem.vc) / 1e3:,.1f} kN) lowers "
+                   f"the uplift to {fem / 1e3:,.1f} kN, which a cracked or softer column would give back")
+        else:
+            why = "the FEM, with the column spring and the supports as modelled, needs the larger hold-down"
+        return {"force": force, "per_metre": force / (2.0 * self.panel.c), "route": route, "why": why,
+                "closed_form": closed, "fem": fem}
+
+    def support_sentence(self) -> str:
+        """One sentence on how much the verdict rides on the support models, for the detailing of the base."""
+        if not self.variants:
+            return ""
+        d = self.hydrostatic
+        worst = {v.fem.base + "/" + v.fem.vertex: max(c.ratio for c in v.checks) for v in self.variants}
+        flips = [k for k, v in zip(worst, self.variants, strict=True) if v.passes != d.passes]
+        own = f"base = {d.fem.base}, vertex = {d.fem.vertex}"
+        if not flips:
+            return (f"The verdict ({self.verdict}, {own}) holds under every other support model (largest "
+                    f"demand/capacity {max(worst.values()):.2f}): it does not ride on how the base is detailed.")
+        others = ", ".join(f"{k} (largest ratio {worst[k]:.2f})" for k in flips)
+        if d.passes:
+            return (f"The verdict rides on the supports: the panel passes as designed ({own}) but fails under "
+                    f"{others}; detail the base as {_DETAIL[d.fem.base]} and the vertex as {_DETAIL[d.fem.vertex]}.")
+        return (f"The panel fails as designed ({own}) but would pass under {others}; a different base detail "
+                "could be considered, with the FEM run under that support model.")
+
+    def design_heights(self) -> dict[str, float]:
+        """Candidate design heights (m) labelled by their fraction of h*."""
+        return {f"{f:g} h*": f * self.panel.h_star for f in self.settings.design_heights}
+
+    def to_dict(self) -> dict[str, Any]:
+        """The JSON summary (SI units: N, N·m, m, Pa)."""
+        from dataclasses import asdict
+
+        d: dict[str, Any] = {
+            "case": self.case, "hw": self.hw, "hw_over_h_star": self.hw / self.panel.h_star,
+            "panel": self.panel.to_dict(), "h_star": self.panel.h_star, "passes": self.passes,
+            "settings": {k: (list(v) if isinstance(v, tuple) else v) for k, v in asdict(self.settings).items()},
+            "hydrostatic": self.hydrostatic.to_dict(), "panel_strip": self.strip_mc.to_dict(),
+            "uplift": {"closed_form_base_z": float(self.closed_form.base_z), "fem_base_z": self.hydrostatic.fem.base_z,
+                       "uplift": bool(self.closed_form.base_z < 0), "force_polygon": self.polygon.to_dict(),
+                       "query": self.query.to_dict()},
+            "reactions_closed_form": self.closed_form.to_dict(),
+            "stages_s": self.stages_s, "notes": list(self.notes), "verdict": self.verdict,
+            "hold_down": self.hold_down(), "support_models": {
+                "default": {"base": self.hydrostatic.fem.base, "vertex": self.hydrostatic.fem.vertex},
+                "zones": self.settings.zones().to_dict(),
+                "variants": [{"base": v.fem.base, "vertex": v.fem.vertex, "passes": v.passes,
+                              "demands": v.demands, "checks": [c.to_dict() for c in v.checks]}
+                             for v in self.variants],
+                "sentence": self.support_sentence()},
+        }
+        if self.shell is not None:
+            f = self.hydrostatic.fem
+            d["shell_check"] = {"model": "shell", "element": self.shell.element, "Nc": self.shell.nc,
+                                "Vc": abs(self.shell.vc), "max_Mu": self.shell.max_mu, "max_Mv": self.shell.max_mv,
+                                "rel_Nc": self.shell.nc / f.nc - 1.0,
+                                "rel_panel_moment": max(self.shell.max_mu, self.shell.max_mv)
+                                / max(f.max_mu, f.max_mv) - 1.0}
+        if self.surge is not None:
+            d["surge"] = {"source": self.surge.source, "stats": self.surge.stats(),
+                          "skipped_rows": [list(s) for s in self.surge.skipped],
+                          "design_heights": self.design_heights(),
+                          "exceedances": {k: self.surge.exceedances(v)[v] for k, v in self.design_heights().items()},
+                          "events_above_hw": self.surge.exceedances(self.hw)[self.hw]}
+            if self.surge_fit is not None:
+                d["surge"]["fit"] = self.surge_fit.to_dict()
+                d["surge"]["return_period_of_hw"] = float(self.surge_fit.return_period(self.hw))
+        if self.goda is not None:
+            d["waves"] = {"goda": self.goda.to_dict(), "reactions": self.goda_reactions.to_dict(),
+                          "wave_force_total_x": 2 * self.panel.c * self.goda.force,
+                          "load_case": self.waves.to_dict() if self.waves is not None else None}
+        return d
+
+
+#: what each support model asks of the detailing, for the report's sentence
+_DETAIL = {"plate": "a hinge on the section's centre line whose plate spans the section (a hinge plate cast into "
+                    "the base, free to rotate)",
+           "hinge": "a line hinge on the section's centre line, free to rotate (a concrete hinge)",
+           "pin": "a hinge bearing on the soffit line", "all": "a built-in (clamped) edge",
+           "head": "a column head that spreads its reaction over its footprint", "point": "a point bearing"}
+
+
+def _checks(fem: Any, column_mc: Any, strip_mc: Any, capacity: str) -> tuple[Check, ...]:
+    def cap(r: Any) -> float:
+        return r.yield_moment if capacity == "yield" and math.isfinite(r.yield_moment) else r.peak_moment
+
+    return (Check("column bending Mc", abs(fem.mc), cap(column_mc)),
+            Check("panel bending (1 m strip)", max(fem.max_mu, fem.max_mv), cap(strip_mc), "N·m/m"))
+
+
+def _load_case(name: str, case: Case, s: DesignSettings, loads: Any, strip_mc: Any, column: Any,
+               column_section: Any, base: str | None = None, vertex: str | None = None) -> LoadCase:
+    from hyparshield.structure.fem import run_fem
+    from hyparshield.structure.section import moment_curvature
+
+    fem = run_fem(case.panel, loads, case.material, cells=s.cells, layers=s.layers, base=base or s.base,
+                  vertex=vertex or s.vertex, head_size=s.column_size, zones=s.zones(), column=column,
+                  rho_g=case.material.rho * case.water.g)
+    nc = float(fem.nc)
+    col_mc = moment_curvature(column_section, nc, label="column")
+    return LoadCase(name, fem, col_mc, _checks(fem, col_mc, strip_mc, s.capacity))
+
+
+def check_design(case: Case) -> DesignSettings:
+    """The case's design settings after checking what the design needs of the case (hw > 0, a meshable panel,
+    valid sections); raises ``ValueError`` naming the field, before any computation."""
+    s = case.sections.get("design") or DesignSettings()
+    if case.hw <= 0:
+        raise InputError(f"water height hw = {case.hw:g} m: the design needs water on the shield (hw > 0)")
+    p = case.panel
+    if p.tpv <= 0.0 or p.tpe <= 0.0:
+        raise InputError(f"panel thickness tpv = {p.tpv:g} m, tpe = {p.tpe:g} m: the design's FEM needs both > 0")
+    s.column_section()
+    s.strip_section(p)
+    from hyparshield.structure.fem.mesh import build_mesh
+    from hyparshield.structure.fem.zones import check_resolution
+
+    check_resolution(build_mesh(p, s.cells, 2, head=s.column_size if s.vertex == "head" else None), s.zones())
+    return s
+
+
+def run_design(case: Case, surge: str | Path | None = None, waves: tuple[float, float] | None = None,
+               quiet: bool = False, variants: bool = True) -> DesignResult:
+    """Run the member design of ``case`` (see the module docstring); ``surge`` a CSV path, ``waves`` (H m, T s).
+
+    Every input (case, surge file, wave values, sections, the column's axial
+    load against its squash load) is checked before the long steps. With
+    ``variants`` the hydrostatic case is also run under every other support
+    model (:attr:`DesignResult.variants`); the optimiser leaves them out.
+    """
+    from rich.console import Console
+
+    from hyparshield.analytic import reactions as closed_form
+    from hyparshield.checks.surge import fit_return_levels, read_surge_csv
+    from hyparshield.checks.uplift.polygon import force_polygon
+    from hyparshield.checks.uplift.query import design_query
+    from hyparshield.fluid.exact import exact_cell_forces
+    from hyparshield.fluid.goda import goda_cell_forces, goda_for_panel, goda_reactions
+    from hyparshield.structure.fem import ColumnSpring
+    from hyparshield.structure.section import moment_curvature, squash_load
+
+    console = Console(stderr=True, quiet=quiet)
+    s = check_design(case)
+    if waves is None and s.wave_height is not None:
+        waves = (s.wave_height, s.wave_period)
+    p, hw, w = case.panel, case.hw, case.water
+    column_section, strip_section = s.column_section(), s.strip_section(p)
+    record = read_surge_csv(surge) if surge is not None else None
+    goda_res = goda_for_panel(p, hw, *waves, w.rho, w.g) if waves is not None else None
+    column = ColumnSpring(E=case.material.E, width=s.column_size, depth=s.column_size, height=s.column_height)
+    stages: dict[str, float] = {}
+    notes: list[str] = []
+
+    def stage(name: str, t0: float) -> None:
+        stages[name] = time.perf_counter() - t0
+        console.print(f"{name}: {stages[name]:.2f} s", highlight=False)
+
+    t = time.perf_counter()
+    ana = closed_form(p, hw, w.rho, case.material.rho, w.g)
+    poly = force_polygon(p, hw, w.rho, case.material.rho, w.g)
+    query = design_query(p, hw, w.rho, case.material.rho, w.g)
+    stage("uplift check (closed form, force polygon, limits)", t)
+    t = time.perf_counter()
+    strip_mc = moment_curvature(strip_section, 0.0, label="panel strip")
+    stage("panel strip moment–curvature", t)
+    t = time.perf_counter()
+    hydro_loads = exact_cell_forces(p, hw, s.cells, w.rho, w.g)
+    n0, _ = squash_load(column_section)
+    hydro = _load_case("hydrostatic", case, s, hydro_loads, strip_mc, column, column_section)
+    stage("FEM + column moment–curvature (hydrostatic)", t)
+    if hydro.fem.nc > 0.5 * n0:
+        notes.append(f"column axial load Nc = {hydro.fem.nc / 1e3:,.0f} kN exceeds half the squash load "
+                     f"({n0 / 1e3:,.0f} kN)")
+    t = time.perf_counter()
+    others = tuple(_load_case(f"hydrostatic, base = {b}, vertex = {v}", case, s, hydro_loads, strip_mc, column,
+                              column_section, base=b, vertex=v) for b, v in (_variants(s) if variants else ()))
+    stage(f"FEM under the other support models ({len(others)})", t)
+    shell = None
+    if variants:
+        from hyparshield.structure.fem.shell import run_shell
+
+        t = time.perf_counter()
+        shell = run_shell(p, hydro_loads, case.material, cells=s.cells, base=s.base, vertex=s.vertex, column=column,
+                          head_size=s.column_size, rho_g=case.material.rho * w.g, zones=s.zones())
+        stage("shell model check", t)
+    fit = None
+    if record is not None:
+        if record.skipped:
+            notes.append(f"surge record: skipped {len(record.skipped)} bad row(s) (lines "
+                         + ", ".join(str(n) for n, _ in record.skipped[:10]) + ")")
+        t = time.perf_counter()
+        try:
+            fit = fit_return_levels(record, s.surge_distribution, return_periods=s.return_periods,
+                                    period_years=s.surge_period_years)
+        except ValueError as exc:
+            notes.append(f"surge record: no extreme-value fit ({exc})")
+        stage("surge statistics and fit", t)
+    wave_case = goda_r = None
+    if goda_res is not None:
+        t = time.perf_counter()
+        goda_r = goda_reactions(p, hw, *waves, w.rho, case.material.rho, w.g)
+        loads = goda_cell_forces(p, hw, *waves, s.cells, w.rho, w.g, include_hydrostatic=True)
+        wave_case = _load_case(f"hydrostatic + Goda waves (H = {waves[0]:g} m, T = {waves[1]:g} s)", case, s,
+                               loads, strip_mc, column, column_section)
+        stage("Goda wave loads + FEM", t)
+    return DesignResult(case.name, p, hw, s, hydro, strip_mc, ana, poly, query, record, fit, goda_res, goda_r,
+                        wave_case, stages, tuple(notes), others, shell)
+
+
+def _variants(s: DesignSettings) -> list[tuple[str, str]]:
+    """(base, vertex) of the other support models: every other base with the design's vertex, then the other
+    vertex with the design's base (a hinge needs an even layer count)."""
+    from hyparshield.structure.fem.supports import BASES, VERTICES
+
+    out = [(b, s.vertex) for b in BASES if b != s.base and not (b == "hinge" and s.layers % 2)]
+    return out + [(s.base, v) for v in VERTICES if v != s.vertex]
+
+
+def summary_rows(result: DesignResult) -> list[tuple[str, str, str]]:
+    """(quantity, value, verdict) rows in display units for tables."""
+    rows: list[tuple[str, str, str]] = [
+        ("water height hw (m)", f"{result.hw:.3f} ({result.hw / result.panel.h_star:.2f} h*)", ""),
+        ("closed-form Base-Z (kN)", f"{result.closed_form.base_z / 1e3:,.1f}",
+         "uplift (hold-down needed)" if result.closed_form.base_z < 0 else "no uplift"),
+    ]
+    for lc in (result.hydrostatic, result.waves):
+        if lc is None:
+            continue
+        dm = lc.demands
+        rows += [(f"[{lc.name}] Nc / Vc (kN)", f"{dm['Nc'] / 1e3:,.1f} / {dm['Vc'] / 1e3:,.1f}", ""),
+                 (f"[{lc.name}] FEM Base-Z (kN)", f"{lc.fem.base_z / 1e3:,.1f}", "uplift" if lc.fem.uplift else "")]
+        for c in lc.checks:
+            unit = "kN·m/m" if c.unit == "N·m/m" else "kN·m"
+            rows.append((f"[{lc.name}] {c.name} ({unit})", f"{abs(c.demand) / 1e3:,.2f} / {c.capacity / 1e3:,.2f} "
+                         f"= {c.ratio:.2f}", "PASS" if c.passes else "FAIL"))
+    hd = result.hold_down()
+    if hd["force"] > 0:
+        rows.append(("base hold-down (kN; kN/m)", f"{hd['force'] / 1e3:,.1f}; {hd['per_metre'] / 1e3:,.2f}",
+                     f"from the {hd['route']}"))
+    for v in result.variants:
+        worst = max(v.checks, key=lambda c: c.ratio)
+        rows.append((f"[other supports: base = {v.fem.base}, vertex = {v.fem.vertex}] {worst.name}",
+                     f"ratio {worst.ratio:.2f}", "(pass)" if v.passes else "(fail)"))
+    rows.append(("overall", f"base = {result.hydrostatic.fem.base}, vertex = {result.hydrostatic.fem.vertex}",
+                 "PASS" if result.passes else "FAIL"))
+    return rows

@@ -1,0 +1,628 @@
+"""DualSPHysics interop: write a GenCase case of the validation tank, read ComputeForces output (METHOD §4.1–4.3).
+
+For users who already run DualSPHysics (https://dual.sphysics.org). Formats as
+documented in DualSPHysics' own sources (``doc/xml_format/GenCase_CaseTemplate.xml``,
+``doc/xml_format/_FmtXML__Parameters.xml``, ``doc/help/ComputeForces_Help.out``,
+``examples/main/01_DamBreak``) and DesignSPHysics:
+
+* **Case** — ``<case><casedef><constantsdef>… <mkconfig> <geometry><definition dp>
+  <commands><mainlist>…</casedef><execution><parameters>…``. The tank (METHOD §4.2)
+  is made of solid boxes of boundary particles (mkbound 0): the floor (z ≤ 0),
+  the front wall (x ≤ 0), the back wall and the two side walls (|y| ≥ c). The
+  shield is drawn cell by cell with ``drawquadri`` (GenCase's flat quadrilateral;
+  each cell may be split into sub × sub quads that follow the true bilinear
+  surface), one **mkbound per cell**: ``mkbound = mkbound_first + cell_id``
+  (cell ids of :mod:`hyparshield.cells`). Behind the shield each quad is
+  repeated ``layers`` times, offset by dp along the surface normal into the
+  panel, so that the cell is a slab of boundary particles at least the kernel
+  support 2hs thick. Water fills the void between the front wall and the shield
+  up to the free surface (``fillbox`` with ``modefill void``, seeded midway
+  between the front wall and the shield base); the particle lattice is placed
+  so that the top fluid layer lies at z_w − dp/2 and fills its dp-cell up to
+  the free surface z_w (a misplaced surface by δ would change the load by
+  about ρ g δ per unit of wetted area), and in y so that the water's outer
+  columns lie dp/2 inside the side walls' faces at ±c (the water fills the
+  panel's width). The tank's slabs are drawn **after** the shield: GenCase lets
+  a later command overwrite an earlier one, so a cell's particles that fall in
+  a wall or the floor become wall particles instead of collecting the walls'
+  fluid forces. The manifest states, from a lattice replay of the case
+  (:mod:`hyparshield.fluid.gencase_model`), the particles each Mk should hold, the
+  fluid count in front of and behind the panel, the effective width and the
+  freeboard, and ``dualsphysics read --gencase`` compares GenCase's counts.
+* **Mk numbering** — DualSPHysics' post-processing tools use the absolute Mk:
+  Mk = mkbound + fluidcount + 1 = mkbound + 10 with the default
+  ``<mkconfig fluidcount="9">`` (the DamBreak example: ``setmkbound mk="10"`` →
+  ``ComputeForces -onlymk:20``; DesignSPHysics' MKFLUID_LIMIT = 10). With the
+  default mkbound_first = 1, cell ``i`` has Mk = 11 + i; :func:`cell_mk`.
+* **Forces** — ComputeForces sums the force over all selected particles, one
+  row per saved part: ``Part;Time [s];Np;ForceFluid.x [N];ForceFluid.y [N];
+  ForceFluid.z [N];ForceFluid [N]`` (separator ``;``, or ``,`` with
+  ``-csvsep:1``; 2-D runs write N/m; floating bodies add Weight/ForceTotal, a
+  moment request adds Moment columns). Per-cell forces therefore need one run
+  per Mk; the ``computeforces.sh`` written beside the case does that and names
+  the files ``Cell_mk<Mk>.csv``. :func:`read_forces` maps Mk → cell id and
+  averages each cell's force over the last ``window`` seconds.
+
+Parameters follow METHOD §4.1 with DualSPHysics' names: Kernel 2 (Wendland),
+ViscoTreatment 1 (artificial) with Visco α and ViscoBoundFactor fvb, DensityDT 1
+(Molteni) with DensityDTvalue δΦ (0 when δΦ = 0), StepAlgorithm 1 (Verlet) with
+VerletSteps, Boundary 1 (DBC), cflnumber, coefh, coefsound, gamma, hswl auto,
+rhopgradient 2 (hydrostatic start), TimeMax = t_end, TimeOut = series_every,
+RhopOutMin/Max. Settings are :class:`hyparshield.fluid.sph.settings.SphSettings`.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import re
+import xml.etree.ElementTree as ET
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from hyparshield._io import write_text_atomic
+from hyparshield._validate import check_int, check_range
+from hyparshield.cells import CellForces, CellGrid, cell_grid
+from hyparshield.errors import InputError, InputTypeError
+from hyparshield.fluid.sph.settings import SphSettings
+from hyparshield.geometry import Panel, panel_points, shield_points
+
+FLUIDCOUNT = 9  #: <mkconfig fluidcount>, DualSPHysics' default
+MK_OFFSET = FLUIDCOUNT + 1  #: absolute Mk = mkbound + MK_OFFSET
+MKBOUND_TANK = 0  #: mkbound of the tank walls and the seal under the shield base
+MKBOUND_FIRST = 1  #: default mkbound of cell 0
+MK_FIRST = MKBOUND_FIRST + MK_OFFSET  #: default absolute Mk of cell 0 (what ComputeForces -onlymk takes)
+FORCE_FILE = "Cell_mk{mk:04d}"  #: ComputeForces -savecsv name per cell (".csv" is appended by ComputeForces)
+_MK_IN_NAME = re.compile(r"mk[_\-]?(\d+)", re.IGNORECASE)
+
+
+def cell_mk(cell_id: Any, mk_first: int = MK_FIRST) -> Any:
+    """Absolute DualSPHysics Mk of cell ``cell_id`` (int or array): mk_first + cell_id."""
+    return mk_first + np.asarray(cell_id) if np.ndim(cell_id) else mk_first + int(cell_id)
+
+
+def _f(v: float) -> str:
+    """Number format for the XML: 10 significant digits (sub-nanometre for these sizes), no "-0"."""
+    t = f"{float(v):.10g}"
+    return "0" if t in ("0", "-0") else t
+
+
+def _xyz(parent: ET.Element, tag: str, p: Sequence[float]) -> ET.Element:
+    return ET.SubElement(parent, tag, x=_f(p[0]), y=_f(p[1]), z=_f(p[2]))
+
+
+# ----------------------------------------------------------------------------
+# Geometry helpers
+# ----------------------------------------------------------------------------
+def boundary_layers(settings: SphSettings) -> int:
+    """Number L of dp offsets behind a surface so that L·dp ≥ 2hs (the kernel support)."""
+    return max(1, math.ceil(2.0 * settings.hs / settings.dp - 1e-9))
+
+
+def _inward_normals(panel: Panel, s1: np.ndarray, s2: np.ndarray, x0: Any) -> np.ndarray:
+    """Unit normals of the shield at (s1, s2) pointing into the panel (away from the water).
+
+    Central differences over the whole-panel parametrisation (clamped at the
+    edges), so that points on the spines get the mean of both sides' normals
+    and neighbouring cells share their offset corners.
+    """
+    eps = 1e-6
+    lo1, hi1 = np.clip(s1 - eps, -1, 1), np.clip(s1 + eps, -1, 1)
+    lo2, hi2 = np.clip(s2 - eps, 0, 2), np.clip(s2 + eps, 0, 2)
+    t1 = panel_points(panel, hi1, s2, 0.0, x0) - panel_points(panel, lo1, s2, 0.0, x0)
+    t2 = panel_points(panel, s1, hi2, 0.0, x0) - panel_points(panel, s1, lo2, 0.0, x0)
+    n = np.cross(t1, t2)
+    n /= np.linalg.norm(n, axis=-1, keepdims=True)
+    return n * np.where(n[..., 0] < 0, -1.0, 1.0)[..., None]  # the water lies at smaller x
+
+
+def cell_quads(panel: Panel, grid: CellGrid, x0: Any, sub: int) -> tuple[np.ndarray, np.ndarray]:
+    """Sub-quads of every cell on the shield and the inward normals at their corners.
+
+    Returns ``(points, normals)`` of shape (E, sub², 4, 3): each cell split into
+    sub × sub quads in (λ1, λ2), corners in the order of :class:`CellGrid`.
+    """
+    t = np.linspace(0.0, 1.0, sub + 1)
+    a, b = t[:-1], t[1:]
+    u0, v0 = (m.ravel() for m in np.meshgrid(a, a, indexing="ij"))
+    u1, v1 = (m.ravel() for m in np.meshgrid(b, b, indexing="ij"))
+    fu = np.stack([u0, u1, u1, u0], axis=1)  # (sub², 4) fractions across the cell in λ1
+    fv = np.stack([v0, v0, v1, v1], axis=1)
+    l1 = grid.lam1[:, :1, None] + (grid.lam1[:, 1:, None] - grid.lam1[:, :1, None]) * fu[None]
+    l2 = grid.lam2[:, :1, None] + (grid.lam2[:, 1:, None] - grid.lam2[:, :1, None]) * fv[None]
+    pts = np.empty((*l1.shape, 3))
+    for beta in (1, 2):
+        m = grid.beta == beta
+        pts[m] = shield_points(panel, l1[m], l2[m], beta, grid.side[m][:, None, None], x0)
+    s1 = grid.side[:, None, None] * l1
+    s2 = np.where(grid.beta[:, None, None] == 2, 1.0 + l2, l2)
+    return pts, _inward_normals(panel, s1, s2, x0)
+
+
+# ----------------------------------------------------------------------------
+# Writer
+# ----------------------------------------------------------------------------
+@dataclass(frozen=True)
+class WrittenCase:
+    """What :func:`write_case` wrote (paths) and the numbering it used."""
+
+    xml: Path
+    script: Path
+    manifest: Path
+    n: int
+    mk_first: int  #: absolute Mk of cell 0
+    mks: tuple[int, ...]  #: absolute Mk of every cell, by cell id
+    layers: int  #: particle layers of each cell (the shield plus the layers behind it, dp apart)
+    sub: int  #: quads per cell side
+    n_quads: int  #: drawquadri commands for the shield
+
+
+def _check_inputs(panel: Panel, hw: float, grid: CellGrid, s: SphSettings, box: tuple[float, float, float],
+                  x0: tuple[float, float, float]) -> None:
+    check_range("water.hw", float(hw), lo=0.0, lo_inclusive=False, unit="m")
+    c = grid.corners
+    edges = np.linalg.norm(c - np.roll(c, -1, axis=1), axis=-1)
+    shortest = float(edges.min())
+    if s.dp > shortest:
+        raise InputError(f"[sph] dp = {s.dp:g} m is larger than the shortest cell edge {shortest:.4g} m "
+                         f"at {grid.n} cells per quadrant: use a smaller dp or fewer cells")
+    if abs(box[1] - 2.0 * panel.c) > 1e-9 * max(1.0, panel.c):
+        raise InputError(f"[sph] box width = {box[1]:g} m must equal 2c = {2 * panel.c:g} m "
+                         "(the panel spans the full tank width)")
+    if x0[0] < 2.0 * s.dp:
+        raise InputError(f"[sph] x0 = {x0[0]:g} m must leave water between the front wall and the shield base: "
+                         f"need x0 ≥ 2 dp = {2 * s.dp:g} m")
+    if float(c[..., 0].max()) + boundary_layers(s) * s.dp >= box[0]:
+        raise InputError(f"[sph] box length = {box[0]:g} m is too short for the panel "
+                         f"(it reaches x = {float(c[..., 0].max()):.3g} m plus its boundary layers)")
+    top = float(c[..., 2].max())
+    z_w = x0[2] + panel.tpe * math.cos(panel.theta_star) + hw
+    if z_w >= top:
+        raise InputError(f"water.hw = {hw:g} m puts the free surface at z = {z_w:.4g} m, at or above the top "
+                         f"of the shield (z = {top:.4g} m): the water would spill behind the panel")
+    if z_w >= box[2]:
+        raise InputError(f"water.hw = {hw:g} m puts the free surface above the tank height {box[2]:g} m")
+
+
+def case_xml(panel: Panel, hw: float, n: int, settings: SphSettings | None = None, *, rho_w: float = 1000.0,
+             g: float = 9.81, sub: int | None = None, mkbound_first: int = MKBOUND_FIRST,
+             ) -> tuple[ET.ElementTree, dict[str, Any]]:
+    """The GenCase XML tree of the tank with the panel, and a summary of what it holds.
+
+    ``hw`` (m) is the water height above the shield base (as in the case file);
+    ``sub`` quads per cell side (None: cells split into quads of about 4 dp).
+    """
+    s = settings if settings is not None else SphSettings()
+    if not isinstance(s, SphSettings):
+        raise InputTypeError(f"settings must be SphSettings, not {type(s).__name__}")
+    check_range("water.rho", float(rho_w), lo=0.0, lo_inclusive=False, unit="kg/m³")
+    check_range("water.g", float(g), lo=0.0, lo_inclusive=False, unit="m/s²")
+    mkbound_first = check_int("mkbound_first", mkbound_first, lo=1, hi=60_000)
+    x0 = tuple(float(v) for v in s.x0)
+    box = (float(s.box[0]), 2.0 * panel.c if s.box[1] is None else float(s.box[1]), float(s.box[2]))
+    grid = cell_grid(panel, n, x0)
+    _check_inputs(panel, hw, grid, s, box, x0)
+    dp, L = s.dp, boundary_layers(s)
+    if sub is None:
+        longest = float(np.linalg.norm(grid.corners - np.roll(grid.corners, -1, axis=1), axis=-1).max())
+        sub = max(1, math.ceil(longest / (4.0 * dp)))
+        if sub > 1000:
+            raise InputError(f"[sph] dp = {dp:g} m is too fine for a GenCase case of this panel: its cells "
+                             f"({longest:.3g} m) would need {sub} drawing steps a side (at most 1000, so dp ≥ "
+                             f"{longest / 4000.0:.3g} m)")
+    sub = check_int("sub", sub, lo=1, hi=1000)
+    t = L * dp  # wall thickness (m)
+    length, width, height = box
+    c = width / 2.0
+    z_base = x0[2] + panel.tpe * math.cos(panel.theta_star)
+    z_w = z_base + float(hw)
+    mk_last = mkbound_first + grid.size - 1
+
+    root = ET.Element("case")
+    cdef = ET.SubElement(root, "casedef")
+    k = ET.SubElement(cdef, "constantsdef")
+    _xyz(k, "gravity", (0.0, 0.0, -float(g)))
+    ET.SubElement(k, "rhop0", value=_f(rho_w))
+    ET.SubElement(k, "rhopgradient", value="2")  # hydrostatic initial density (water column)
+    ET.SubElement(k, "hswl", value="0", auto="true")
+    ET.SubElement(k, "gamma", value=_f(s.gamma))
+    ET.SubElement(k, "speedsystem", value="0", auto="true")  # sqrt(g·hswl)
+    ET.SubElement(k, "coefsound", value=_f(s.coefsound))
+    ET.SubElement(k, "speedsound", value="0", auto="true")
+    ET.SubElement(k, "coefh", value=_f(s.coefh))  # hs = coefh·sqrt(3 dp²)
+    ET.SubElement(k, "cflnumber", value=_f(s.cfl))
+    ET.SubElement(cdef, "mkconfig", boundcount=str(max(241, mk_last + 1)), fluidcount=str(FLUIDCOUNT))
+    geo = ET.SubElement(cdef, "geometry")
+    d = ET.SubElement(geo, "definition", dp=_f(dp), units_comment="metres (m)")
+    pad = t + 2.0 * dp
+    # lattice: planes at x = 0 (front wall) and y = 0, and a z plane at z_w − dp/2 (the centre of the top fluid
+    # layer, so the water fills to z_w); pointmin lies on the same lattice (GenCase 5.0 anchors it there)
+    zref = z_w - 0.5 * dp - dp * math.floor((z_w - 0.5 * dp) / dp)
+    # y: floor(2c/dp) lattice points centred between the side walls (faces at y = ±c), dp/2 or more from them,
+    # so the water fills the panel's width (the walls' first layer lies beyond ±c)
+    ylo = -c + 0.5 * (width - math.floor(width / dp + 1e-9) * dp) + 0.5 * dp
+    yref = ylo - dp * math.floor(ylo / dp)
+    _xyz(d, "pointref", (0.0, yref, zref))
+    _xyz(d, "pointmin", (-dp * math.ceil(pad / dp - 1e-9), yref - dp * math.ceil((yref + c + pad) / dp - 1e-9),
+                         zref - dp * math.ceil((zref + pad) / dp - 1e-9)))
+    _xyz(d, "pointmax", (length + pad, c + pad, height + dp))
+    ml = ET.SubElement(ET.SubElement(geo, "commands"), "mainlist")
+    ET.SubElement(ml, "setshapemode").text = "actual | bound"
+    ET.SubElement(ml, "setdrawmode", mode="full")
+
+    offsets = dp * np.arange(L + 1)
+    ET.SubElement(ml, "setmkbound", mk=str(MKBOUND_TANK))
+    if z_base - x0[2] > 0:  # seal the gap between the floor and the shield's base edge
+        ml.append(ET.Comment(" seal under the shield base edge (mkbound 0) "))
+        base = np.array([[x0[0], -c, x0[2]], [x0[0], c, x0[2]], [x0[0], c, z_base], [x0[0], -c, z_base]])
+        for o in offsets:
+            q = ET.SubElement(ml, "drawquadri")
+            for p in base + np.array([o, 0.0, 0.0]):
+                _xyz(q, "point", p)
+
+    # the shield: one mkbound per cell, L + 1 layers of quads into the panel
+    pts, nrm = cell_quads(panel, grid, x0, sub)
+    n_quads = 0
+    for i in range(grid.size):
+        ml.append(ET.Comment(f" cell {i}: quadrant {grid.quadrant[i]} i1 {grid.i1[i]} i2 {grid.i2[i]} "
+                             f"lam1 {grid.lam1[i, 0]:g}-{grid.lam1[i, 1]:g} lam2 {grid.lam2[i, 0]:g}-"
+                             f"{grid.lam2[i, 1]:g}, Mk {mkbound_first + i + MK_OFFSET} "))
+        ET.SubElement(ml, "setmkbound", mk=str(mkbound_first + i))
+        for o in offsets:
+            layer = pts[i] + o * nrm[i]
+            for quad in layer:
+                q = ET.SubElement(ml, "drawquadri")
+                for p in quad:
+                    _xyz(q, "point", p)
+                n_quads += 1
+
+    # the tank: solid slabs of thickness L·dp outside the water region (mkbound 0)
+    ml.append(ET.Comment(f" tank {length:g} x {width:g} x {height:g} m: solid slabs {t:g} m ({L} dp) thick, drawn "
+                         "after the shield so that they overwrite any cell particle outside the tank "))
+    ET.SubElement(ml, "setmkbound", mk=str(MKBOUND_TANK))
+    slabs = {"floor": ((-t, -c - t, -t), (length + 2 * t, width + 2 * t, t)),
+             "front wall (x = 0)": ((-t, -c - t, 0.0), (t, width + 2 * t, height)),
+             "back wall": ((length, -c - t, 0.0), (t, width + 2 * t, height)),
+             "side wall y < 0": ((0.0, -c - t, 0.0), (length, t, height)),
+             "side wall y > 0": ((0.0, c, 0.0), (length, t, height))}
+    for name, (p, size) in slabs.items():
+        ml.append(ET.Comment(f" {name} "))
+        db = ET.SubElement(ml, "drawbox")
+        ET.SubElement(db, "boxfill").text = "solid"
+        _xyz(db, "point", p)
+        _xyz(db, "size", size)
+    # the water: flood fill of the void between the front wall and the shield up to the free surface
+    ml.append(ET.Comment(f" water up to z = {z_w:g} m (hw = {float(hw):g} m above the shield base) "))
+    ET.SubElement(ml, "setmkfluid", mk="0")
+    fb = ET.SubElement(ml, "fillbox", x=_f(x0[0] / 2.0), y="0", z=_f(z_w / 2.0))  # seed inside the water
+    ET.SubElement(fb, "modefill").text = "void"
+    _xyz(fb, "point", (0.0, -c, 0.0))
+    # the top layer at z_w − dp/2 fills its dp-cell up to z_w; the box ends between that layer and the next one
+    # (GenCase 5.0 takes a lattice point when its dp-cell lies in the box, so the top must exceed z_w)
+    _xyz(fb, "size", (length, width, z_w + 0.25 * dp))
+
+    ex = ET.SubElement(root, "execution")
+    par = ET.SubElement(ex, "parameters")
+    params = _parameters(s)
+    for key, (value, comment) in params.items():
+        ET.SubElement(par, "parameter", key=key, value=value, comment=comment)
+    dom = ET.SubElement(par, "simulationdomain")
+    ET.SubElement(dom, "posmin", x="default", y="default", z="default")
+    ET.SubElement(dom, "posmax", x="default", y="default", z="default + 10%")
+    ET.indent(root, space="    ")
+    info = {"n": grid.n, "cells": grid.size, "mkbound_first": mkbound_first,
+            "mk_first": mkbound_first + MK_OFFSET, "layers": L + 1, "sub": sub, "n_quads": n_quads,
+            "box": list(box), "x0": list(x0), "z_free_surface": z_w, "hw": float(hw), "rho_w": float(rho_w),
+            "g": float(g), "parameters": {k: v for k, (v, _) in params.items()}}
+    return ET.ElementTree(root), info
+
+
+def _parameters(s: SphSettings) -> dict[str, tuple[str, str]]:
+    """<execution><parameters> keys (DualSPHysics names) → (value, comment)."""
+    return {
+        "StepAlgorithm": ("2" if s.scheme == "symplectic" else "1", "1:Verlet, 2:Symplectic"),
+        "VerletSteps": (str(s.verlet_steps), "Euler step every VerletSteps steps"),
+        "Kernel": ("2", "2:Wendland"),
+        "Boundary": ("1", "1:DBC (dynamic boundary conditions)"),
+        "ViscoTreatment": ("1", "1:Artificial (Monaghan)"),
+        "Visco": (_f(s.alpha), "artificial viscosity alpha"),
+        "ViscoBoundFactor": (_f(s.fvb), "alpha factor for fluid-boundary pairs (fvb)"),
+        "DensityDT": ("1" if s.delta > 0 else "0", "0:None, 1:Molteni (delta-SPH)"),
+        "DensityDTvalue": (_f(s.delta if s.delta > 0 else 0.1), "delta-SPH coefficient"),
+        "Shifting": ("0", "0:None"),
+        "CoefDtMin": ("0.05", "dtmin = CoefDtMin*h/speedsound"),
+        "DtAllParticles": ("0", "dt from fluid particles only"),
+        "TimeMax": (_f(s.t_end), "simulated time (s)"),
+        "TimeOut": (_f(s.series_every), "interval of saved parts = force samples (s)"),
+        "RhopOutMin": (_f(s.rho_min), "minimum valid density (kg/m^3)"),
+        "RhopOutMax": (_f(s.rho_max), "maximum valid density (kg/m^3)"),
+    }
+
+
+def _script(name: str, mks: Sequence[int]) -> str:
+    lo, hi = int(mks[0]), int(mks[-1])
+    stem = FORCE_FILE.split("{")[0]
+    return f"""#!/bin/bash
+# Forces on the hyparshield shield cells from a DualSPHysics run of {name}_Def.xml.
+# Written by hyparshield (hyparshield.fluid.dualsphysics). Run the simulation first, e.g.
+#   GenCase {name}_Def {name}_out/{name} -save:all
+#   DualSPHysics5.4_linux64 -gpu {name}_out/{name} {name}_out
+# then this script:  DSPH_BIN=/path/to/dualsphysics/bin/linux ./computeforces.sh [{name}_out]
+# ComputeForces sums the force over all selected particles, so it runs once per cell Mk
+# (cell id i has Mk = {lo} + i; Mk = mkbound + {MK_OFFSET}) and writes {name}_out/forces/{stem}NNNN.csv.
+# Then: hyparshield dualsphysics read CASE.toml {name}_out/forces --cells N --out cell_forces.csv
+set -e
+dirbin="${{DSPH_BIN:-.}}"
+computeforces="${{COMPUTEFORCES:-${{dirbin}}/ComputeForces_linux64}}"
+dirout="${{1:-{name}_out}}"
+mkdir -p "${{dirout}}/forces"
+for mk in $(seq {lo} {hi}); do
+  "${{computeforces}}" -dirdata "${{dirout}}/data" -onlymk:${{mk}} -viscoauto \\
+    -savecsv "${{dirout}}/forces/{stem}$(printf %04d ${{mk}})"
+done
+echo "wrote {len(mks)} force files to ${{dirout}}/forces"
+"""
+
+
+def write_case(panel: Panel, hw: float, n: int, settings: SphSettings | None, path: str | Path, *,
+               rho_w: float = 1000.0, g: float = 9.81, sub: int | None = None,
+               mkbound_first: int = MKBOUND_FIRST) -> WrittenCase:
+    """Write the DualSPHysics case ``path`` (``<Name>_Def.xml``) with ``computeforces.sh`` and a manifest beside it.
+
+    ``hw`` (m) above the shield base, ``n`` cells per side per quadrant, cell
+    corners from ``cell_grid(panel, n, x0=settings.x0)``. All files atomic.
+    """
+    path = Path(path)
+    if path.suffix.lower() != ".xml":
+        raise InputError(f"case path {str(path)!r}: the extension must be .xml (GenCase reads <Name>_Def.xml)")
+    tree, info = case_xml(panel, hw, n, settings, rho_w=rho_w, g=g, sub=sub, mkbound_first=mkbound_first)
+    from hyparshield.fluid.gencase_model import expectations
+
+    s0 = settings if settings is not None else SphSettings()
+    expect = expectations(tree.getroot(), panel, tuple(float(v) for v in s0.x0), info["z_free_surface"],
+                          info["mk_first"], info["cells"], MK_OFFSET)
+    name = path.stem[:-4] if path.stem.endswith("_Def") else path.stem
+    text = '<?xml version="1.0" encoding="UTF-8" ?>\n' + ET.tostring(tree.getroot(), encoding="unicode") + "\n"
+    mks = tuple(int(m) for m in info["mk_first"] + np.arange(info["cells"]))
+    s = settings if settings is not None else SphSettings()
+    manifest = {"tool": "hyparshield.fluid.dualsphysics", "case": name, "panel": panel.to_dict(),
+                "settings": s.to_dict(),
+                **{k: v for k, v in info.items() if k != "parameters"}, "parameters": info["parameters"],
+                "force_files": FORCE_FILE + ".csv", "mks": list(mks), "expected": expect,
+                "check_after_gencase": (
+                    f"GenCase writes {name}_out/{name}.xml: its <particles> counts per Mk should match "
+                    "expected.counts_by_mk (a lattice model's, to a few per cent along the slanted shield), the "
+                    f"fluid count expected.fluid; `hyparshield dualsphysics read … --gencase {name}_out` compares "
+                    "them. A fluid count well above expected.fluid means water leaked behind the panel; the "
+                    f"freeboard is only {expect['freeboard']:.3f} m ({expect['freeboard_dp']:.2f} dp), so any "
+                    "splash over the crest lands behind it too.")}
+    write_text_atomic(path, text)
+    script = write_text_atomic(path.with_name("computeforces.sh"), _script(name, mks))
+    mode = script.stat().st_mode
+    script.chmod(mode | (mode & 0o444) >> 2)  # executable wherever readable
+    man = write_text_atomic(path.with_name(f"{name}_hyparshield.json"), json.dumps(manifest, indent=1))
+    return WrittenCase(path, script, man, info["n"], info["mk_first"], mks, info["layers"], info["sub"],
+                       info["n_quads"])
+
+
+# ----------------------------------------------------------------------------
+# Reader
+# ----------------------------------------------------------------------------
+@dataclass(frozen=True)
+class ForceSeries:
+    """One ComputeForces CSV: sample times (s) and the summed force (N) of its particles."""
+
+    path: str
+    time: np.ndarray  # (T,)
+    force: np.ndarray  # (T, 3)
+    columns: tuple[str, str, str, str]  # names of the time and force columns used
+
+
+def _find(cols: list[str], pattern: str) -> int | None:
+    rx = re.compile(pattern, re.IGNORECASE)
+    for j, name in enumerate(cols):
+        if rx.match(name):
+            return j
+    return None
+
+
+def read_computeforces_csv(path: str | Path) -> ForceSeries:
+    """Parse one CSV written by ``ComputeForces -savecsv`` (``;`` or ``,`` separated).
+
+    Uses the ``Time`` column and ``ForceFluid.x/.y/.z`` (older ``Force.x`` …
+    accepted). Errors name the file, the line and the column.
+    """
+    path = Path(path)
+    if not path.is_file():
+        raise InputError(f"force file {str(path)!r} does not exist")
+    lines = path.read_text(encoding="utf-8", errors="replace").splitlines()
+    first = next((k for k, ln in enumerate(lines) if ln.strip()), None)
+    if first is None:
+        raise InputError(f"{path}: the file is empty")
+    header = lines[first]
+    sep = ";" if ";" in header else ","
+    cols = [h.strip() for h in header.split(sep)]
+    jt = _find(cols, r"time\b")
+    if jt is None:
+        raise InputError(f"{path}: line {first + 1}: no 'Time [s]' column in the header {header.strip()!r}")
+    jf = [_find(cols, rf"forcefluid\.{a}\b") for a in "xyz"]
+    if None in jf:
+        jf = [_find(cols, rf"force\.{a}\b") for a in "xyz"]
+    if None in jf:
+        raise InputError(f"{path}: line {first + 1}: no ForceFluid.x/.y/.z columns in the header "
+                         f"{header.strip()!r} (is this a ComputeForces CSV?)")
+    used = [jt, *jf]
+    if any("n/m" in cols[j].lower() for j in jf):
+        raise InputError(f"{path}: line {first + 1}: forces in N/m come from a 2-D run; the panel case is 3-D")
+    rows = []
+    for k in range(first + 1, len(lines)):
+        ln = lines[k]
+        if not ln.strip():
+            continue
+        f = ln.split(sep)
+        if len(f) < max(used) + 1:
+            raise InputError(f"{path}: line {k + 1}: {len(f)} fields, the header has {len(cols)}")
+        vals = []
+        for j in used:
+            try:
+                v = float(f[j])
+            except ValueError:
+                raise InputError(f"{path}: line {k + 1}, column {cols[j]!r}: {f[j].strip()!r} is not a number"
+                                 ) from None
+            if not math.isfinite(v):
+                raise InputError(f"{path}: line {k + 1}, column {cols[j]!r}: {f[j].strip()} is not finite")
+            vals.append(v)
+        if rows and vals[0] <= rows[-1][0]:
+            raise InputError(f"{path}: line {k + 1}, column {cols[jt]!r}: time {vals[0]:g} s does not increase "
+                             f"(previous {rows[-1][0]:g} s)")
+        rows.append(vals)
+    if not rows:
+        raise InputError(f"{path}: the header is not followed by any data line")
+    a = np.array(rows)
+    return ForceSeries(str(path), a[:, 0], a[:, 1:], tuple(cols[j] for j in used))  # type: ignore[arg-type]
+
+
+@dataclass(frozen=True)
+class ForceHistory:
+    """Per-cell force time series from DualSPHysics (cell id order)."""
+
+    time: np.ndarray  # (T,) s
+    force: np.ndarray  # (T, E, 3) N
+    mks: np.ndarray  # (E,) absolute Mk of each cell
+    files: tuple[str, ...]
+
+    def total(self) -> np.ndarray:
+        """Total force on the shield against time (N), shape (T, 3)."""
+        return self.force.sum(axis=1)
+
+    def average(self, window: float) -> np.ndarray:
+        """Time average (trapezoidal) of each cell's force over the last ``window`` s, shape (E, 3) (N).
+
+        The window start is interpolated linearly between samples; the series
+        must span at least ``window`` and hold two samples in it.
+        """
+        window = float(window)
+        check_range("window", window, lo=0.0, lo_inclusive=False, unit="s")
+        t = self.time
+        span = float(t[-1] - t[0])
+        tol = 1e-9 * max(1.0, abs(float(t[-1])))
+        if span + tol < window:
+            raise InputError(f"the force series spans {span:g} s ({t[0]:g}–{t[-1]:g} s, {t.size} samples), "
+                             f"shorter than the averaging window = {window:g} s")
+        t0 = float(t[-1]) - window
+        k = int(np.searchsorted(t, t0 - tol, side="left"))  # first sample ≥ t0
+        tt, ff = t[k:], self.force[k:]
+        if k > 0 and tt[0] - t0 > tol:  # interpolate the value at the window start
+            w = (t0 - t[k - 1]) / (t[k] - t[k - 1])
+            tt = np.concatenate([[t0], tt])
+            ff = np.concatenate([(self.force[k - 1] + w * (self.force[k] - self.force[k - 1]))[None], ff])
+        if tt.size < 2:
+            raise InputError(f"the window of {window:g} s holds fewer than two force samples")
+        dt = np.diff(tt)[:, None, None]
+        return (0.5 * (ff[1:] + ff[:-1]) * dt).sum(axis=0) / float(tt[-1] - tt[0])
+
+    def samples_in(self, window: float) -> int:
+        """Number of samples with t ≥ t_end − window."""
+        return int(np.sum(self.time >= self.time[-1] - window - 1e-9 * max(1.0, abs(float(self.time[-1])))))
+
+
+def _collect(source: Any) -> dict[int, Path]:
+    """Mk → file from a folder, one file, a list of files (Mk from the names) or a {mk: path} mapping."""
+    if isinstance(source, Mapping):
+        return {int(k): Path(v) for k, v in source.items()}
+    items = [source] if isinstance(source, (str, Path)) else list(source)
+    files: list[Path] = []
+    for it in items:
+        p = Path(it)
+        if not p.exists():
+            raise InputError(f"force files {str(p)!r}: no such file or folder")
+        if p.is_dir():
+            found = sorted(p.glob("*.csv"))
+            if not found:
+                raise InputError(f"force folder {str(p)!r} holds no .csv files")
+            files += found
+        else:
+            files.append(p)
+    out: dict[int, Path] = {}
+    for p in files:
+        m = _MK_IN_NAME.findall(p.stem)
+        if not m:
+            raise InputError(f"cannot tell the Mk of {str(p)!r}: name the files …mk<Mk>.csv as computeforces.sh "
+                             "does, or pass a {mk: path} mapping")
+        mk = int(m[-1])
+        if mk in out:
+            raise InputError(f"two force files for Mk {mk}: {str(out[mk])!r} and {str(p)!r}")
+        out[mk] = p
+    return out
+
+
+def read_force_history(source: Any, n: int, mk_first: int = MK_FIRST) -> ForceHistory:
+    """Read the ComputeForces CSVs of the 4n² cells (cell i ↔ Mk mk_first + i) into a :class:`ForceHistory`.
+
+    ``source``: a folder of CSVs, a file, a list of files (the Mk is read from
+    each name, ``…mk<Mk>.csv``) or a mapping {Mk: path}. Files of other Mks
+    are ignored. Every file must hold the same sample times.
+    """
+    n = check_int("cells", n, lo=1, hi=200)
+    mk_first = check_int("mk_first", mk_first, lo=0, hi=65_535)
+    by_mk = _collect(source)
+    mks = mk_first + np.arange(4 * n * n)
+    missing = [int(m) for m in mks if int(m) not in by_mk]
+    if missing:
+        eg = ", ".join(f"cell {m - mk_first} (Mk {m})" for m in missing[:5])
+        raise InputError(f"no force file for {len(missing)} of the {mks.size} cells: {eg}"
+                         f"{' …' if len(missing) > 5 else ''} (cells = {n}, mk_first = {mk_first})")
+    series = [read_computeforces_csv(by_mk[int(m)]) for m in mks]
+    t = series[0].time
+    for s in series[1:]:
+        if s.time.size != t.size:
+            raise InputError(f"{s.path}: {s.time.size} samples, but {series[0].path} has {t.size}; "
+                             "all cells must come from the same parts")
+        bad = np.nonzero(np.abs(s.time - t) > 1e-6 * np.maximum(1.0, np.abs(t)))[0]
+        if bad.size:
+            raise InputError(f"{s.path}: sample {bad[0] + 1} is at t = {s.time[bad[0]]:g} s, but {series[0].path} "
+                             f"has t = {t[bad[0]]:g} s; all cells must come from the same parts")
+    force = np.stack([s.force for s in series], axis=1)
+    return ForceHistory(t.copy(), force, mks, tuple(s.path for s in series))
+
+
+def read_forces(source: Any, panel: Panel, n: int, window: float = 7.5, mk_first: int = MK_FIRST,
+                x0: Any = (0.5, 0.0, 0.0)) -> CellForces:
+    """CellForces (model "dualsphysics") from ComputeForces CSVs: each cell's force averaged over the last window s.
+
+    ``source`` as in :func:`read_force_history`; cell corners from
+    ``cell_grid(panel, n, x0)`` (the tank's x0 by default). The settings record
+    the files, the window, the number of samples and the time span; the full
+    series is :func:`read_force_history`.
+    """
+    check_range("window", float(window), lo=0.0, lo_inclusive=False, unit="s")
+    grid = cell_grid(panel, n, x0)  # validates n and the window before any file is read
+    return history_cell_forces(read_force_history(source, grid.n, mk_first), panel, window, x0)
+
+
+def history_cell_forces(hist: ForceHistory, panel: Panel, window: float = 7.5,
+                        x0: Any = (0.5, 0.0, 0.0)) -> CellForces:
+    """CellForces from a :class:`ForceHistory`: the time average over its last ``window`` s (N)."""
+    cells = int(hist.mks.size)
+    n = math.isqrt(cells // 4)
+    grid = cell_grid(panel, n, x0)
+    if grid.size != cells:
+        raise InputError(f"the history holds {cells} cells, not 4·n² for any n")
+    avg = hist.average(window)
+    settings = {"source": "DualSPHysics ComputeForces", "files": list(hist.files), "window": float(window),
+                "samples": hist.samples_in(window), "t_first": float(hist.time[0]), "t_last": float(hist.time[-1]),
+                "mk_first": int(hist.mks[0])}
+    return CellForces(grid, avg, "dualsphysics", panel.to_dict(), tuple(float(v) for v in np.asarray(x0, float)),
+                      settings)
+
+
+def save_history_csv(hist: ForceHistory, path: str | Path) -> Path:
+    """Write the total force on the shield against time (``time_s, fx_N, fy_N, fz_N``), atomically."""
+    tot = hist.total()
+    lines = ["time_s,fx_N,fy_N,fz_N"] + [",".join(repr(float(v)) for v in (t, *f)) for t, f in zip(hist.time, tot,
+                                                                                                  strict=True)]
+    return write_text_atomic(path, "\n".join(lines) + "\n")

@@ -1,0 +1,69 @@
+"""The physics of one particle pair, shared by both interaction passes (METHOD §4.1).
+
+For particles i and j at offset r = ri − rj (r² < 4hs²) with velocity
+difference v = vi − vj, :func:`pair_terms` returns
+
+* ``mp`` = mj (Pi/ρi² + Pj/ρj² + Rij fij⁴ + Γij): ai −= mp ∇iW, aj += mp ∇iW;
+* ``arc`` = mj v·∇iW: the continuity term of both particles;
+* ``fr`` = ∇iW = F(q) r (1/m⁴);
+* ``dot_rr2`` = v·r/(r² + η²) (1/s), whose largest magnitude sets the CFL step.
+
+Monaghan's viscosity Γij = −αij c̄ij hs (v·r)/(r² + η²)/ρ̄ij acts only where
+v·r < 0 (a select, not a branch: a branch taken half the time mispredicts);
+the tensile term uses DualSPHysics' coefficients (0.01 for P > 0, −0.2 for
+P < 0). All arguments are scalars or small vectors, so the function inlines
+into either pass without memory traffic.
+"""
+
+import taichi as ti
+
+from hyparshield.fluid.sph.kernels import grad_factor, wendland
+
+
+@ti.func
+def offset(pi, pj):
+    """(dx, dy, dz, r²) of ri − rj for position vectors whose first three entries are x, y, z (m, m²)."""
+    drx = pi[0] - pj[0]
+    dry = pi[1] - pj[1]
+    drz = pi[2] - pj[2]
+    return drx, dry, drz, drx * drx + dry * dry + drz * drz
+
+
+@ti.func
+def tensile_coef(press):
+    """Monaghan's (1999) tensile coefficient R/(P/ρ²): 0.01 for P > 0, −0.2 otherwise."""
+    return ti.select(press > 0, 0.01, -0.2)
+
+
+@ti.func
+def pair_terms(drx, dry, drz, r2, dvx, dvy, dvz, rhoi, rhoj, prsi, tensi, csi, pj, a_ij, inv_h, h, mass,
+               c0, eta2, awen, bwen, ovwdp, inv_rho0, use_tensile: ti.template()):
+    """(mp, arc, frx, fry, frz, dot_rr2) of a pair; ``prsi`` = Pi/ρi², ``tensi`` = Ri, ``csi`` = ci, ``pj`` = Pj."""
+    q = ti.sqrt(r2) * inv_h
+    fac = grad_factor(q, bwen)
+    frx = fac * drx
+    fry = fac * dry
+    frz = fac * drz
+    dot = dvx * drx + dvy * dry + dvz * drz
+    rsum = rhoi + rhoj
+    inv = 1.0 / ((r2 + eta2) * rsum)  # one division for the CFL term and the viscosity
+    dot_rr2 = dot * rsum * inv
+    arc = mass * (dvx * frx + dvy * fry + dvz * frz)
+    prsj = pj / (rhoj * rhoj)
+    pij = prsi + prsj
+    if ti.static(use_tensile):
+        wab = wendland(q, awen) * ovwdp
+        wab *= wab
+        wab *= wab
+        pij += wab * (tensi + prsj * tensile_coef(pj))
+    rj = rhoj * inv_rho0
+    cbar = 0.5 * (csi + c0 * rj * rj * rj)
+    visc = 2.0 * a_ij * cbar * h * dot * inv  # α c̄ hs (v·r)/(r² + η²)/ρ̄
+    pij -= ti.select(dot < 0, visc, 0.0)
+    return mass * pij, arc, frx, fry, frz, dot_rr2
+
+
+@ti.func
+def delta_term(drx, dry, drz, frx, fry, frz, r2, rhoi, rhoj, d2hc0, eta2, mass):
+    """Molteni & Colagrossi's (2009) δ-SPH density diffusion of i from j, as DualSPHysics writes it (kg/m³/s)."""
+    return d2hc0 * (rhoi / rhoj - 1.0) * (drx * frx + dry * fry + drz * frz) / (r2 + eta2) * mass

@@ -1,0 +1,410 @@
+"""The SPH driver: the validation tank from a case to CellForces (METHOD §4.2, §4.3).
+
+:func:`run_tank` validates everything, builds the tank, initialises Taichi
+(once per process), steps the solver with a progress bar, samples the panel
+forces every ``force_every`` steps, averages them over the window (weighted
+by time), writes checkpoints every ``checkpoint_every`` s of wall time and on
+Ctrl-C/SIGTERM, optionally VTK snapshots, and can stop early once the
+running average is steady (``until_converged``). It returns an
+:class:`SphResult`; with ``out`` it also writes cell_forces.csv,
+forces_timeseries.csv, fluid_timeseries.csv (the fluid's kinetic energy and largest
+speed: spurious motion of a tank that should be at rest), panel_bins.npz and
+summary.json there.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import json
+import math
+import signal
+import threading
+import time
+from collections.abc import Iterator
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from hyparshield import __version__
+from hyparshield._io import atomic_path, write_text_atomic
+from hyparshield.cells import CellForces
+from hyparshield.errors import InputError
+from hyparshield.fluid.sph.checkpoint import CHECKPOINT_NAME, load_checkpoint, save_checkpoint
+from hyparshield.fluid.sph.forces import BinMap, cell_forces
+from hyparshield.fluid.sph.settings import SphSettings
+from hyparshield.geometry import Panel
+
+_RESUMABLE = ("t_end", "until_converged", "converge_every", "checkpoint_every", "vtk_every", "arch", "threads")
+
+
+#: A fluid speed above this fraction of sqrt(g·hw) in the averaging window of a tank that starts at rest marks
+#: the run as unstable (measured here: calm runs stay below 0.15, an unstable one passed 0.7 within 0.25 s).
+SPURIOUS_SPEED = 0.5
+
+
+class SphInterrupted(KeyboardInterrupt):
+    """The run was interrupted (Ctrl-C, SIGTERM or a step limit) after writing a checkpoint."""
+
+
+@dataclass(frozen=True)
+class SphResult:
+    """Outcome of a run: averaged cell forces (N), bin forces, time series and a summary dict."""
+
+    cell_forces: CellForces
+    bin_force: np.ndarray  # (B, 3) N, time average over the window
+    bins: BinMap
+    series: np.ndarray  # rows: t (s), total fx, fy, fz (N), then each cell's fx, fy, fz
+    series_header: list[str]
+    summary: dict[str, Any] = field(default_factory=dict)
+    flow: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))  # t (s), fluid KE (J), max speed (m/s)
+
+    def cells_for(self, panel: Panel, n: int) -> CellForces:
+        """CellForces for another grid of n × n cells per quadrant, from the same run."""
+        cf = self.cell_forces
+        return cell_forces(self.bins, self.bin_force, panel, n, cf.x0, {k: v for k, v in cf.settings.items()
+                                                                      if k != "cells"})
+
+
+class _Accum:
+    """Time-weighted averages of the panel bin forces, the series and the convergence monitor."""
+
+    def __init__(self, nbins: int, ncell: int, s: SphSettings) -> None:
+        self.s = s
+        self.sum_f = np.zeros((nbins, 3))
+        self.sum_w = 0.0
+        self.t_last = 0.0
+        self.ser_f = np.zeros((ncell, 3))
+        self.ser_w = 0.0
+        self.ser_t0 = 0.0
+        self.rows: list[np.ndarray] = []
+        self.prev_avg = np.zeros((ncell, 3))
+        self.has_prev = False
+        self.next_check = s.t_avg_start + s.converge_every
+        self.n_ok = 0
+        self.converged_at = math.nan
+        self.changes: list[tuple[float, float]] = []
+        self.flow: list[tuple[float, float, float]] = []  # t (s), fluid kinetic energy (J), max speed (m/s)
+
+    def state(self) -> dict[str, Any]:
+        rows = np.array(self.rows) if self.rows else np.zeros((0, 4 + 3 * len(self.ser_f)))
+        return {"sum_f": self.sum_f, "sum_w": self.sum_w, "t_last": self.t_last, "ser_f": self.ser_f,
+                "ser_w": self.ser_w, "ser_t0": self.ser_t0, "rows": rows, "prev_avg": self.prev_avg,
+                "has_prev": self.has_prev, "next_check": self.next_check, "n_ok": self.n_ok,
+                "converged_at": self.converged_at,
+                "changes": np.array(self.changes) if self.changes else np.zeros((0, 2)),
+                "flow": np.array(self.flow) if self.flow else np.zeros((0, 3))}
+
+    def load(self, a: dict[str, Any]) -> None:
+        self.sum_f, self.sum_w, self.t_last = np.array(a["sum_f"]), float(a["sum_w"]), float(a["t_last"])
+        self.ser_f, self.ser_w, self.ser_t0 = np.array(a["ser_f"]), float(a["ser_w"]), float(a["ser_t0"])
+        self.rows = [r for r in np.asarray(a["rows"])]
+        self.prev_avg, self.has_prev = np.array(a["prev_avg"]), bool(a["has_prev"])
+        self.next_check, self.n_ok = float(a["next_check"]), int(a["n_ok"])
+        self.converged_at = float(a["converged_at"])
+        self.changes = [tuple(r) for r in np.asarray(a["changes"])]
+        self.flow = [tuple(r) for r in np.asarray(a.get("flow", np.zeros((0, 3))))]
+
+    def sample(self, t: float, f_bins: np.ndarray, f_cells: np.ndarray) -> None:
+        """Add the forces at time t (s); each sample weighs the time since the previous one."""
+        w_all = t - self.t_last
+        w_avg = t - max(self.t_last, self.s.t_avg_start)
+        if w_avg > 0:
+            self.sum_f += w_avg * f_bins
+            self.sum_w += w_avg
+        self.ser_f += w_all * f_cells
+        self.ser_w += w_all
+        self.t_last = t
+        if t - self.ser_t0 >= self.s.series_every and self.ser_w > 0:
+            avg = self.ser_f / self.ser_w
+            self.rows.append(np.concatenate([[0.5 * (self.ser_t0 + t)], avg.sum(axis=0), avg.ravel()]))
+            self.ser_f[:] = 0.0
+            self.ser_w = 0.0
+            self.ser_t0 = t
+
+    def average(self) -> np.ndarray:
+        """The time average of the bin forces so far (N)."""
+        return self.sum_f / self.sum_w if self.sum_w > 0 else np.zeros_like(self.sum_f)
+
+    def check(self, t: float, to_cells: Any) -> bool:
+        """Convergence monitor: True once the running cell average changed < tol twice in a row."""
+        tol = self.s.until_converged
+        if tol is None or t < self.next_check or self.sum_w <= 0:
+            return False
+        avg = to_cells(self.average())
+        if self.has_prev:
+            change = float(np.linalg.norm(avg - self.prev_avg) / max(np.linalg.norm(avg), 1e-300))
+            self.changes.append((t, change))
+            self.n_ok = self.n_ok + 1 if change < tol else 0
+        self.prev_avg, self.has_prev = avg, True
+        self.next_check += self.s.converge_every
+        if self.n_ok >= 2:
+            self.converged_at = t
+            return True
+        return False
+
+
+@contextlib.contextmanager
+def _signals() -> Iterator[dict[str, int]]:
+    """Turn SIGINT/SIGTERM into a flag the loop checks after each step (main thread only)."""
+    flag: dict[str, int] = {}
+    if threading.current_thread() is not threading.main_thread():
+        yield flag
+        return
+    old = {sig: signal.getsignal(sig) for sig in (signal.SIGINT, signal.SIGTERM)}
+
+    def handler(signum: int, _frame: Any) -> None:
+        flag["signal"] = signum
+
+    for sig in old:
+        signal.signal(sig, handler)
+    try:
+        yield flag
+    finally:
+        for sig, h in old.items():
+            signal.signal(sig, h)
+
+
+def _meta(s: SphSettings, n: int, panel: Panel, hw: float) -> dict[str, Any]:
+    d = {k: v for k, v in s.to_dict().items() if k not in _RESUMABLE}
+    return {"settings": d, "particles": n, "panel": panel.to_dict(), "hw": hw}
+
+
+def _check_resume_window(old: dict[str, Any], t: float, s: SphSettings) -> None:
+    """Refuse a resume whose averaging window no longer matches the averages the checkpoint holds.
+
+    ``t_end`` may change on a resume (to run longer), but the window starts at t_end − window: once the
+    checkpoint's time ``t`` (s) is past the start of either window, its running averages belong to its own.
+    """
+    start = old.get("t_avg_start")
+    if start is None:  # a checkpoint from before 0.4.0 does not say; its settings were checked already
+        return
+    if abs(float(start) - s.t_avg_start) > 1e-9 and t > min(float(start), s.t_avg_start):
+        raise InputError(f"--t-end = {s.t_end:g} s averages from t = {s.t_avg_start:g} s, but the checkpoint (at "
+                         f"t = {t:.4g} s) has averaged since t = {float(start):g} s (t_end = {old.get('t_end'):g} "
+                         f"s): resume with --t-end {old.get('t_end'):g}, or start a new run")
+    if t > s.t_end and float(old.get("t_end", s.t_end)) > s.t_end:
+        raise InputError(f"--t-end = {s.t_end:g} s is before the checkpoint's time t = {t:.4g} s: a resume "
+                         "continues a run, it cannot shorten it")
+
+
+def run_tank(panel: Panel, hw: float, settings: SphSettings | None = None, rho0: float = 1000.0, g: float = 9.81,
+             out: str | Path | None = None, quiet: bool = False, resume: str | Path | None = None,
+             stop_after_steps: int | None = None) -> SphResult:
+    """Run the validation tank for ``panel`` and water height ``hw`` (m above the shield base).
+
+    ``out``: folder for the outputs and checkpoints; ``resume``: a folder (or
+    checkpoint file) to continue from; ``stop_after_steps``: write a checkpoint
+    and raise :class:`SphInterrupted` after that many steps (as a kill would).
+    Bad input raises ``ValueError`` before Taichi starts.
+    """
+    from hyparshield.fluid.sph import _ti
+    from hyparshield.fluid.sph.tank import build_tank
+
+    s = settings or SphSettings()
+    tank = build_tank(panel, hw, s, rho0, g)  # validates the case first
+    _ti.check_arch(s.arch)
+    cfg = _ti.ensure_init(s.arch, s.precision, s.threads)
+    from hyparshield.fluid.sph.solver import Solver, SphBlowUpError
+
+    out = Path(out) if out is not None else None
+    solver = Solver(tank.parts, tank.phys, tank.bins.size)
+    n_main = s.cells
+    cell_mat = tank.bins.matrix(n_main)
+    ncell = 4 * n_main * n_main
+
+    def to_cells(fb: np.ndarray) -> np.ndarray:
+        return np.asarray(cell_mat @ tank.bins.shield_force(fb))
+
+    acc = _Accum(tank.bins.size, ncell, s)
+    meta = _meta(s, tank.parts.n, panel, hw)
+    wall_before = 0.0
+    steps_before = 0
+    if resume is not None:
+        state, a, old = load_checkpoint(resume, {"settings": meta["settings"], "particles": meta["particles"],
+                                                 "panel": meta["panel"], "hw": meta["hw"]})
+        _check_resume_window(old, float(state["t"]), s)
+        solver.set_state(state)
+        acc.load(a)
+        wall_before, steps_before = float(old.get("wall", 0.0)), int(state["nstep"])
+    ckpt = (out / CHECKPOINT_NAME) if out is not None else None
+    if out is not None and resume is None:
+        clear_previous_run(out)
+    vtk_next = (math.floor(solver.t / s.vtk_every) + 1) * s.vtk_every if s.vtk_every else math.inf
+    if s.vtk_every and out is not None and solver.nstep == 0:
+        _vtk(out, solver, 0)
+
+    def checkpoint(wall: float) -> None:
+        if ckpt is not None:
+            save_checkpoint(ckpt, solver.get_state(), acc.state(), {**meta, "wall": wall, "t_end": s.t_end,
+                                                                   "t_avg_start": s.t_avg_start})
+
+    t0 = time.perf_counter()
+    t_last_ckpt = t0
+    status = "finished"
+    k = s.force_every
+    with _signals() as flag, _progress(quiet, s.t_end, solver.t) as bar:
+        while solver.t < s.t_end:
+            rate = s.settle_damping * (1.0 - solver.t / s.settle_time) if solver.t < s.settle_time else 0.0
+            try:
+                solver.step(rate)
+            except SphBlowUpError as exc:
+                keep = f"; the last good checkpoint is {ckpt}" if ckpt is not None and ckpt.exists() else ""
+                raise SphBlowUpError(f"{exc}{keep}") from None
+            if solver.nstep % k == 0:
+                fb = solver.panel_forces()
+                nrows = len(acc.rows)
+                acc.sample(solver.t, fb, to_cells(fb))
+                if len(acc.rows) > nrows:
+                    acc.flow.append((solver.t, *solver.flow()))
+                if acc.check(solver.t, to_cells):
+                    status = "converged"
+                    break
+            if solver.t >= vtk_next and out is not None:
+                _vtk(out, solver, round(vtk_next / s.vtk_every))
+                vtk_next += s.vtk_every
+            now = time.perf_counter()
+            bar(solver.t, (solver.nstep - steps_before) / max(now - t0, 1e-9))
+            if now - t_last_ckpt >= s.checkpoint_every:
+                checkpoint(wall_before + now - t0)
+                t_last_ckpt = now
+            stop = stop_after_steps is not None and solver.nstep - steps_before >= stop_after_steps
+            if flag or stop:
+                checkpoint(wall_before + now - t0)
+                where = f"; resume with --resume {out}" if out is not None else ""
+                raise SphInterrupted(f"SPH run stopped at step {solver.nstep} (t = {solver.t:.4g} s), "
+                                     f"checkpoint written{where}")
+    wall = time.perf_counter() - t0
+    if not acc.flow or acc.flow[-1][0] != solver.t:
+        acc.flow.append((solver.t, *solver.flow()))  # the state at the end, whatever the series interval
+    avg = acc.average()
+    cf_settings = {**s.to_dict(), "hw": hw, "hw_particles": tank.hw_particles,
+                   "arch": cfg.arch, "precision": cfg.precision, "averaged_from": s.t_avg_start,
+                   "averaged_to": solver.t, "status": status}
+    cf = cell_forces(tank.bins, avg, panel, n_main, s.x0, cf_settings)
+    series = np.array(acc.rows) if acc.rows else np.zeros((0, 4 + 3 * ncell))
+    header = ["t", "fx", "fy", "fz"] + [f"c{i}_{a}" for i in range(ncell) for a in ("fx", "fy", "fz")]
+    steps = solver.nstep - steps_before
+    flow = np.array(acc.flow) if acc.flow else np.zeros((0, 3))
+    in_window = flow[flow[:, 0] >= s.t_avg_start] if len(flow) else flow
+    peak = float(in_window[:, 2].max()) if len(in_window) else None
+    limit = SPURIOUS_SPEED * math.sqrt(g * tank.hw_particles)
+    summary = {
+        "version": __version__, "status": status, "particles": tank.parts.n, "fluid": tank.n_fluid,
+        "wall": tank.n_wall, "panel": tank.n_panel, "panel_layers": tank.panel_layers, "bins": tank.bins.size,
+        "floor_bins": tank.n_floor_bins, "steps": solver.nstep, "steps_this_run": steps,
+        "physical_time": solver.t,
+        "wall_time": wall_before + wall, "wall_time_this_run": wall,
+        "particle_steps_per_s": tank.parts.n * steps / wall if wall > 0 else math.nan,
+        "bytes_per_particle": solver.nbytes / tank.parts.n, "runaway": solver.runaway,
+        "arch": cfg.arch, "precision": cfg.precision, "hw": hw, "hw_particles": tank.hw_particles,
+        "panel_shift": tank.panel_shift, "c0": tank.phys.c0, "hs": tank.phys.hs, "mass": tank.phys.mass,
+        "averaged_from": s.t_avg_start,
+        "averaged_to": solver.t, "converged_at": acc.converged_at if math.isfinite(acc.converged_at) else None,
+        "convergence": [list(c) for c in acc.changes], "total_force": cf.total().tolist(),
+        "fluid_kinetic_energy": float(flow[-1, 1]) if len(flow) else None,
+        "fluid_max_speed": float(flow[-1, 2]) if len(flow) else None,
+        "fluid_max_speed_in_window": peak,
+        "spurious_flow_limit": limit, "spurious_flow": bool(peak is not None and peak > limit),
+        "settings": s.to_dict(),
+    }
+    result = SphResult(cf, avg, tank.bins, series, header, summary, flow)
+    if out is not None:
+        write_outputs(out, result)
+        checkpoint(wall_before + wall)
+    return result
+
+
+def spurious_flow_warning(summary: dict[str, Any]) -> str | None:
+    """The warning for a run flagged ``spurious_flow`` in its summary (None for a calm run)."""
+    if not summary.get("spurious_flow"):
+        return None
+    hint = ("; for water at rest set scheme = \"symplectic\" in [sph], or verlet_steps = 200 if it was lowered "
+            "(the Verlet scheme's Euler steps feed the noise), or use --settle 1 --until-converged 0.002 to end the "
+            "run before it grows")
+    if float(summary.get("settings", {}).get("delta", 0.0)) > 0:
+        hint = "; delta-SPH makes water at rest less stable under the Verlet scheme: try delta = 0" + hint
+    return (f"the fluid reached {summary['fluid_max_speed_in_window']:.3g} m/s in the averaging window (limit "
+            f"{summary['spurious_flow_limit']:.3g} m/s): the SPH run went unstable{hint}")
+
+
+#: the files a finished run leaves in its folder (summary.json, written last, says it finished)
+RUN_OUTPUTS = ("summary.json", "cell_forces.csv", "cell_forces.meta.json", "forces_timeseries.csv",
+               "fluid_timeseries.csv", "panel_bins.npz")
+
+
+def clear_previous_run(out: str | Path) -> None:
+    """Remove an earlier run's outputs (:data:`RUN_OUTPUTS`, its VTK snapshots and checkpoint) from ``out`` before a
+    new run starts there, so that a new run killed half-way never sits beside an old ``summary.json`` that says
+    "finished". Only these names are touched; other files stay."""
+    out = Path(out)
+    for name in (*RUN_OUTPUTS, CHECKPOINT_NAME):
+        with contextlib.suppress(FileNotFoundError):
+            (out / name).unlink()
+    vtk = out / "vtk"
+    if vtk.is_dir():
+        for f in (*vtk.glob("particles_*.vtu"), vtk / "particles.pvd"):
+            with contextlib.suppress(FileNotFoundError):
+                f.unlink()
+
+
+def write_outputs(out: str | Path, r: SphResult) -> None:
+    """Write cell_forces.csv, forces_timeseries.csv, fluid_timeseries.csv (t, fluid kinetic energy in J,
+    largest fluid speed in m/s: a tank at rest should stay near zero), panel_bins.npz and summary.json."""
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    r.cell_forces.save(out / "cell_forces.csv")
+    lines = [",".join(r.series_header)] + [",".join(repr(float(v)) for v in row) for row in r.series]
+    write_text_atomic(out / "forces_timeseries.csv", "\n".join(lines) + "\n")
+    lines = ["t,kinetic_energy,max_speed"] + [",".join(repr(float(v)) for v in row) for row in r.flow]
+    write_text_atomic(out / "fluid_timeseries.csv", "\n".join(lines) + "\n")
+    with atomic_path(out / "panel_bins.npz") as tmp, open(tmp, "wb") as fh:
+        np.savez(fh, quadrant=r.bins.quadrant, lam1=r.bins.lam1, lam2=r.bins.lam2, half1=r.bins.half1,
+                 half2=r.bins.half2, floor=r.bins.on_floor, force=r.bin_force)
+    write_text_atomic(out / "summary.json", json.dumps(r.summary, indent=1))
+
+
+def cell_forces_from_run(out: str | Path, panel: Panel, n: int) -> CellForces:
+    """CellForces for any n from a finished run folder (its panel_bins.npz and cell_forces.csv)."""
+    from hyparshield.cells import load_cell_forces
+
+    out = Path(out)
+    base = load_cell_forces(out / "cell_forces.csv")
+    base.check_panel(panel)
+    with np.load(out / "panel_bins.npz") as z:
+        bins = BinMap(z["quadrant"], z["lam1"], z["lam2"], z["half1"], z["half2"],
+                      z["floor"] if "floor" in z.files else None)
+        force = z["force"]
+    return cell_forces(bins, force, panel, n, base.x0, {k: v for k, v in base.settings.items() if k != "cells"})
+
+
+def _vtk(out: Path, solver: Any, k: int) -> None:
+    from hyparshield.fluid.sph.vtk import write_collection, write_particles
+
+    write_particles(out / "vtk" / f"particles_{k:05d}.vtu", solver.particles(), solver.t)
+    write_collection(out / "vtk")
+
+
+@contextlib.contextmanager
+def _progress(quiet: bool, t_end: float, t_start: float) -> Iterator[Any]:
+    """A rich progress bar over physical time with steps/s and ETA; a no-op when quiet."""
+    if quiet:
+        yield lambda t, sps: None
+        return
+    from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
+
+    with Progress(TextColumn("SPH"), BarColumn(), TextColumn("t = {task.completed:.3f} / {task.total:.3g} s"),
+                  TextColumn("{task.fields[sps]:.1f} steps/s"), TimeElapsedColumn(), TextColumn("ETA"),
+                  TimeRemainingColumn(), transient=False) as prog:
+        task = prog.add_task("sph", total=t_end, completed=t_start, sps=0.0)
+        last = [0.0]
+
+        def update(t: float, sps: float) -> None:
+            now = time.perf_counter()
+            if now - last[0] > 0.5:
+                prog.update(task, completed=min(t, t_end), sps=sps)
+                last[0] = now
+
+        yield update
+        prog.update(task, completed=t_end)

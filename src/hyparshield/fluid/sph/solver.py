@@ -1,0 +1,694 @@
+"""Weakly compressible SPH with dynamic boundaries, as in DualSPHysics (METHOD §4.1).
+
+One interaction pass per step computes, for every live particle i,
+dvi/dt = −Σj mj (Pj/ρj² + Pi/ρi² + Rij fij⁴ + Γij) ∇iWij + g (fluid only) and
+dρi/dt = Σj mj vij·∇iWij (+ the delta-SPH term of Molteni & Colagrossi 2009),
+with the Wendland quintic kernel, Monaghan's artificial viscosity
+Γij = −α c̄ij hs (vij·rij)/(rij² + η²)/ρ̄ij for vij·rij < 0 (α·fvb between fluid
+and boundary), η² = 0.01 hs², and, with ``tensile`` (off by default, as in
+DualSPHysics with the Wendland kernel), Monaghan's (1999) tensile correction
+fij = W(rij)/W(dp), Rij = Ri + Rj, Ri = 0.01 Pi/ρi² for Pi > 0 and −0.2 Pi/ρi²
+for Pi < 0 (DualSPHysics' coefficients, which it applies to the cubic kernel only). Pressure follows Tait,
+P = (c0² ρ0/γ)[(ρ/ρ0)^γ − 1], sound speed ci = c0 (ρi/ρ0)³.
+
+Boundary particles (dynamic boundary conditions, Crespo et al. 2007) see only
+fluid neighbours; they evolve their density by continuity and the equation
+of state but never move; a boundary density below ρ0 is raised to ρ0, as
+DualSPHysics does. Their dv/dt from the fluid is kept: mb·dv/dt is the force
+on the wall, the quantity the cell forces are made of.
+
+Time stepping: Verlet, with a full Euler step every ``verlet_steps`` steps
+(METHOD's scheme, the default), or DualSPHysics' symplectic predictor–corrector
+(``scheme = "symplectic"``: two interactions a step, second order, no Euler
+step), and dt = CFL·min(sqrt(hs/max|ai|), hs/(c0 + hs·max|vij·rij/(rij² + η²)|))
+(Monaghan & Kos 1999 in DualSPHysics' form; METHOD §4.1 writes one more hs
+inside the max, which is not a velocity: we follow DualSPHysics).
+Runaway fluid particles (ρ outside [rho_min, rho_max] or out of the domain)
+are excluded and counted; a NaN stops the run with :class:`SphBlowUpError`.
+"""
+
+
+
+import functools
+import math
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+import taichi as ti
+
+from hyparshield.errors import AnalysisError
+from hyparshield.fluid.sph import _ti, symmetric
+from hyparshield.fluid.sph import params as pm
+from hyparshield.fluid.sph.launch import LaunchPlan
+from hyparshield.fluid.sph.neighbours import (
+    DEAD,
+    FLUID,
+    PARTICLE_BUFFERS,
+    CellGrid3,
+    CellList,
+    cell_of,
+    make_grid,
+    row_range,
+)
+from hyparshield.fluid.sph.pair import delta_term, offset, pair_terms, tensile_coef
+from hyparshield.fluid.sph.symmetric import PAD
+
+
+class SphBlowUpError(AnalysisError):
+    """The simulation produced NaN or blew up; the message names the step and time."""
+
+
+@dataclass(frozen=True)
+class Physics:
+    """Physical and numerical constants of a run (SI units)."""
+
+    dp: float
+    hs: float
+    mass: float
+    rho0: float
+    c0: float
+    gravity: tuple[float, float, float]
+    gamma: float = 7.0
+    alpha: float = 0.01
+    fvb: float = 1.0
+    delta: float = 0.0
+    tensile: bool = False
+    cfl: float = 0.2
+    verlet_steps: int = 200
+    scheme: str = "verlet"
+    rho_min: float = 700.0
+    rho_max: float = 1300.0
+    cell_mode: int = 1
+    xsplit: int = 4
+
+    @property
+    def eta2(self) -> float:
+        """η² = 0.01 hs² (m²)."""
+        return 0.01 * self.hs**2
+
+    @property
+    def b_press(self) -> float:
+        """Tait's B = c0² ρ0 / γ (Pa)."""
+        return self.c0**2 * self.rho0 / self.gamma
+
+    def pressure(self, rho: np.ndarray) -> np.ndarray:
+        """Tait pressure (Pa) of density rho (kg/m³)."""
+        return self.b_press * ((np.asarray(rho, float) / self.rho0) ** self.gamma - 1.0)
+
+    def density(self, p: np.ndarray) -> np.ndarray:
+        """Inverse of Tait: density (kg/m³) of pressure p (Pa)."""
+        return self.rho0 * (1.0 + np.asarray(p, float) / self.b_press) ** (1.0 / self.gamma)
+
+
+@dataclass(frozen=True)
+class ParticleSet:
+    """Initial particles (numpy, SI): positions (N, 3) m, velocities (N, 3) m/s, density (N,) kg/m³,
+    codes (N,) (−1 fluid, −2 wall, ≥ 0 panel bin), and the domain box [lo, hi] (m) beyond which
+    particles are excluded."""
+
+    pos: np.ndarray
+    vel: np.ndarray
+    rho: np.ndarray
+    code: np.ndarray
+    lo: np.ndarray
+    hi: np.ndarray
+
+    @property
+    def n(self) -> int:
+        """Number of particles."""
+        return len(self.pos)
+
+    @property
+    def n_fluid(self) -> int:
+        """Number of fluid particles."""
+        return int(np.count_nonzero(self.code == FLUID))
+
+
+# index of each constant in the parameter array handed to the kernels
+
+
+@ti.func
+def _press(rho, prm: ti.template()):
+    """Tait's P = B((ρ/ρ0)^γ − 1) (Pa); the default γ = 7 by multiplication (a pow call per particle was
+    most of the update kernel's time)."""
+    x = rho * prm[pm.I_INV_RHO0]
+    xg = x
+    if prm[pm.I_GAMMA] == 7.0:
+        x2 = x * x
+        xg = x2 * x2 * x2 * x
+    else:
+        xg = ti.pow(x, prm[pm.I_GAMMA])
+    return prm[pm.I_BPRESS] * (xg - 1.0)
+
+
+@functools.cache
+def _interact(nd: int, use_delta: bool, use_tensile: bool) -> Callable:
+    """The gather pass's kernel (every pair visited from both sides) for reach ``nd``, with or without δ-SPH
+    and the tensile correction: ``kernel(posp, velrho, code, starts, acerho, stats, prm, nx, ny, nz, ndx)``.
+    The settings are compile-time constants from this closure, not template arguments (:mod:`launch`)."""
+
+    @ti.kernel
+    def gather_pass(posp: ti.types.ndarray(ndim=1), velrho: ti.types.ndarray(ndim=1),
+                    code: ti.types.ndarray(ndim=1), starts: ti.types.ndarray(ndim=1),
+                    acerho: ti.types.ndarray(ndim=1), stats: ti.types.ndarray(ndim=1),
+                    prm: ti.types.ndarray(ndim=1), nx: ti.i32, ny: ti.i32, nz: ti.i32, ndx: ti.i32):
+        _gather_pass(posp, velrho, code, starts, acerho, stats, prm, nx, ny, nz, nd, ndx, use_delta, use_tensile)
+
+    return gather_pass
+
+
+@ti.func
+def _gather_pass(posp: ti.template(), velrho: ti.template(), code: ti.template(), starts: ti.template(),
+                 acerho: ti.template(), stats: ti.template(), prm: ti.template(), nx, ny, nz, nd: ti.template(),
+                 ndx, use_delta: ti.template(), use_tensile: ti.template()):
+    """dv/dt and dρ/dt of every live particle from all its neighbours (its loops are the kernel's)."""
+    for _ in range(1):
+        stats[0] = 0.0
+        stats[1] = 0.0
+        stats[2] = ti.cast(starts[2 * nx * ny * nz], ti.f64)
+    h, mass, c0 = prm[pm.I_H], prm[pm.I_MASS], prm[pm.I_C0]
+    alpha, fvb, d2hc0, eta2 = prm[pm.I_ALPHA], prm[pm.I_FVB], prm[pm.I_DELTA2HC0], prm[pm.I_ETA2]
+    awen, bwen, ovwdp = prm[pm.I_AWEN], prm[pm.I_BWEN], prm[pm.I_OVWDP]
+    lo0, lo1, lo2, inv_cs = prm[pm.I_LO0], prm[pm.I_LO1], prm[pm.I_LO2], prm[pm.I_INV_CS]
+    four_h2, inv_rho0, inv_csx, cs = prm[pm.I_FOUR_H2], prm[pm.I_INV_RHO0], prm[pm.I_INV_CSX], prm[pm.I_CS]
+    inv_h = 1.0 / h
+    ncells = nx * ny * nz
+    n = starts[2 * ncells]
+    for i in range(n):
+        pi = posp[i]
+        vi = velrho[i]
+        boundi = code[i] != FLUID
+        rhoi = vi[3]
+        prsi = pi[3] / (rhoi * rhoi)
+        tensi = prsi * tensile_coef(pi[3])
+        ri = rhoi * inv_rho0
+        csi = c0 * ri * ri * ri
+        ix, iy, iz = cell_of(pi, lo0, lo1, lo2, inv_csx, inv_cs, nx, ny, nz)
+        ax = 0.0
+        ay = 0.0
+        az = 0.0
+        ar = 0.0
+        vdt = 0.0
+        dsum = 0.0
+        nearb = 0
+        for dz in ti.static(range(-nd, nd + 1)):
+            cz = iz + dz
+            for dy in ti.static(range(-nd, nd + 1)):
+                cy = iy + dy
+                if 0 <= cz < nz and 0 <= cy < ny:
+                    row = (cz * ny + cy) * nx
+                    xl, xh = row_range(pi, cy, cz, dy, dz, ix, lo0, lo1, lo2, cs, inv_csx, four_h2, h, ndx, nx)
+                    c_lo = row + xl
+                    c_hi = row + ti.max(xh + 1, xl)
+                    for kset in ti.static(range(2)):  # 0: boundary keys, 1: fluid keys
+                        boundj = ti.static(kset == 0)
+                        if kset == 1 or not boundi:
+                            j0 = starts[c_lo + kset * ncells]
+                            j1 = starts[c_hi + kset * ncells]
+                            for j in range(j0, j1):
+                                pj = posp[j]
+                                drx, dry, drz, r2 = offset(pi, pj)
+                                if r2 < four_h2 and r2 > 1e-18:
+                                    vj = velrho[j]
+                                    rhoj = vj[3]
+                                    a_ij = alpha
+                                    if ti.static(boundj):  # noqa: SIM114 (static branch)
+                                        a_ij = alpha * fvb
+                                    elif boundi:
+                                        a_ij = alpha * fvb
+                                    mp, arc, frx, fry, frz, dot_rr2 = pair_terms(
+                                        drx, dry, drz, r2, vi[0] - vj[0], vi[1] - vj[1], vi[2] - vj[2], rhoi, rhoj,
+                                        prsi, tensi, csi, pj[3], a_ij, inv_h, h, mass, c0, eta2, awen, bwen, ovwdp,
+                                        inv_rho0, use_tensile)
+                                    vdt = ti.max(vdt, ti.abs(dot_rr2))
+                                    ar += arc
+                                    ax -= mp * frx
+                                    ay -= mp * fry
+                                    az -= mp * frz
+                                    if ti.static(use_delta):
+                                        if ti.static(boundj):
+                                            nearb = 1
+                                        else:
+                                            dsum += delta_term(drx, dry, drz, frx, fry, frz, r2, rhoi, rhoj, d2hc0,
+                                                               eta2, mass)
+        if not boundi:
+            ax += prm[pm.I_GX]
+            ay += prm[pm.I_GY]
+            az += prm[pm.I_GZ]
+            ti.atomic_max(stats[0], ti.cast(ax * ax + ay * ay + az * az, ti.f64))
+            if ti.static(use_delta):  # noqa: SIM102 (static branch)
+                if nearb == 0:
+                    ar += dsum
+        ti.atomic_max(stats[1], ti.cast(vdt, ti.f64))
+        acerho[i] = ti.Vector([ax, ay, az, ar])
+
+
+@ti.func
+def _reset_counters(counters: ti.template()):
+    """Zero the runaway and NaN counters of an update kernel (its first, one-iteration loop)."""
+    for _ in range(1):
+        counters[0] = 0
+        counters[1] = 0
+
+
+@ti.func
+def _set_fluid_state(i, vx, vy, vz, rho_new, px, py, pz, velrho: ti.template(), posp: ti.template(),
+                     prm: ti.template(), counters: ti.template(), code: ti.template()):
+    """Store fluid particle i's new velocity, density, position and pressure, then exclude it if the new
+    state is NaN (counters[1]) or a runaway (counters[0])."""
+    velrho[i] = ti.Vector([vx, vy, vz, rho_new])
+    posp[i] = ti.Vector([px, py, pz, _press(rho_new, prm)])
+    if rho_new != rho_new or px != px or py != py or pz != pz:
+        ti.atomic_add(counters[1], 1)
+        code[i] = DEAD
+    elif (rho_new < prm[pm.I_RHO_MIN] or rho_new > prm[pm.I_RHO_MAX] or px < prm[pm.I_LO0] or px > prm[pm.I_HI0]
+          or py < prm[pm.I_LO1] or py > prm[pm.I_HI1] or pz < prm[pm.I_LO2] or pz > prm[pm.I_HI2]):
+        ti.atomic_add(counters[0], 1)
+        code[i] = DEAD
+
+
+@ti.func
+def _set_boundary_density(i, rho_new, velrho: ti.template(), posp: ti.template(), prm: ti.template(),
+                          counters: ti.template()):
+    """A boundary particle's new density, raised to ρ0 (DualSPHysics), and its pressure; NaN counted."""
+    if rho_new != rho_new:
+        ti.atomic_add(counters[1], 1)
+    rho_b = ti.max(rho_new, prm[pm.I_RHO0])
+    velrho[i][3] = rho_b
+    posp[i][3] = _press(rho_b, prm)
+
+
+@ti.kernel
+def _update(posp: ti.types.ndarray(ndim=1), velrho: ti.types.ndarray(ndim=1),
+            velrhom1: ti.types.ndarray(ndim=1), acerho: ti.types.ndarray(ndim=1), code: ti.types.ndarray(ndim=1),
+            starts: ti.types.ndarray(ndim=1), prm: ti.types.ndarray(ndim=1), counters: ti.types.ndarray(ndim=1),
+            ncells: ti.i32, dt: float, euler: ti.i32, damp: float):
+    _reset_counters(counters)
+    n = starts[2 * ncells]
+    for i in range(n):
+        a = acerho[i]
+        v = velrho[i]
+        vm = velrhom1[i]
+        rho_new = vm[3] + 2.0 * dt * a[3]
+        if euler:
+            rho_new = v[3] + dt * a[3]
+        if code[i] == FLUID:
+            vn = ti.Vector([vm[0] + 2.0 * dt * a[0], vm[1] + 2.0 * dt * a[1], vm[2] + 2.0 * dt * a[2]])
+            if euler:
+                vn = ti.Vector([v[0] + dt * a[0], v[1] + dt * a[1], v[2] + dt * a[2]])
+            p = posp[i]
+            hdt2 = 0.5 * dt * dt
+            px = p[0] + dt * v[0] + hdt2 * a[0]
+            py = p[1] + dt * v[1] + hdt2 * a[1]
+            pz = p[2] + dt * v[2] + hdt2 * a[2]
+            velrhom1[i] = ti.Vector([v[0] * damp, v[1] * damp, v[2] * damp, v[3]])
+            _set_fluid_state(i, vn[0] * damp, vn[1] * damp, vn[2] * damp, rho_new, px, py, pz, velrho, posp, prm,
+                             counters, code)
+        else:
+            velrhom1[i][3] = v[3]
+            _set_boundary_density(i, rho_new, velrho, posp, prm, counters)
+
+
+@ti.kernel
+def _sym_predict(posp: ti.types.ndarray(ndim=1), velrho: ti.types.ndarray(ndim=1),
+                 velrhom1: ti.types.ndarray(ndim=1), acerho: ti.types.ndarray(ndim=1),
+                 code: ti.types.ndarray(ndim=1), starts: ti.types.ndarray(ndim=1), prm: ti.types.ndarray(ndim=1),
+                 counters: ti.types.ndarray(ndim=1), ncells: ti.i32, dt: float):
+    """Symplectic half step: keep (vⁿ, ρⁿ) in velrhom1, advance v, ρ and r by dt/2 with the forces at n."""
+    _reset_counters(counters)
+    n = starts[2 * ncells]
+    for i in range(n):
+        a = acerho[i]
+        v = velrho[i]
+        velrhom1[i] = v
+        rho_h = v[3] + 0.5 * dt * a[3]
+        if code[i] == FLUID:
+            p = posp[i]
+            px = p[0] + 0.5 * dt * v[0]
+            py = p[1] + 0.5 * dt * v[1]
+            pz = p[2] + 0.5 * dt * v[2]
+            _set_fluid_state(i, v[0] + 0.5 * dt * a[0], v[1] + 0.5 * dt * a[1], v[2] + 0.5 * dt * a[2], rho_h, px,
+                             py, pz, velrho, posp, prm, counters, code)
+        else:
+            _set_boundary_density(i, rho_h, velrho, posp, prm, counters)
+
+
+@ti.kernel
+def _sym_correct(posp: ti.types.ndarray(ndim=1), velrho: ti.types.ndarray(ndim=1),
+                 velrhom1: ti.types.ndarray(ndim=1), acerho: ti.types.ndarray(ndim=1),
+                 code: ti.types.ndarray(ndim=1), starts: ti.types.ndarray(ndim=1), prm: ti.types.ndarray(ndim=1),
+                 counters: ti.types.ndarray(ndim=1), ncells: ti.i32, dt: float, damp: float):
+    """Symplectic full step with the forces at n + 1/2 (DualSPHysics' corrector).
+
+    vⁿ⁺¹ = vⁿ + dt a, r from n + 1/2 on by dt/2 vⁿ⁺¹ (so rⁿ⁺¹ = rⁿ + dt (vⁿ + vⁿ⁺¹)/2), and
+    ρⁿ⁺¹ = ρⁿ (2 − ε)/(2 + ε) with ε = −(dρ/dt) dt / ρⁿ⁺¹ᐟ².
+    """
+    _reset_counters(counters)
+    n = starts[2 * ncells]
+    for i in range(n):
+        a = acerho[i]
+        vh = velrho[i]
+        vm = velrhom1[i]
+        eps = -a[3] / vh[3] * dt
+        rho_new = vm[3] * (2.0 - eps) / (2.0 + eps)
+        if code[i] == FLUID:
+            vx = (vm[0] + dt * a[0]) * damp
+            vy = (vm[1] + dt * a[1]) * damp
+            vz = (vm[2] + dt * a[2]) * damp
+            p = posp[i]
+            px = p[0] + 0.5 * dt * vx
+            py = p[1] + 0.5 * dt * vy
+            pz = p[2] + 0.5 * dt * vz
+            _set_fluid_state(i, vx, vy, vz, rho_new, px, py, pz, velrho, posp, prm, counters, code)
+        else:
+            _set_boundary_density(i, rho_new, velrho, posp, prm, counters)
+
+
+@ti.kernel
+def _panel_forces(acerho: ti.types.ndarray(ndim=1), code: ti.types.ndarray(ndim=1),
+                  starts: ti.types.ndarray(ndim=1), bins: ti.types.ndarray(ndim=2), mass: ti.f64, ncells: ti.i32,
+                  stable: ti.template()):
+    for b, k in bins:
+        bins[b, k] = 0.0
+    n = starts[2 * ncells]
+    if ti.static(stable):
+        for _ in range(1):
+            for i in range(n):
+                c = code[i]
+                if c >= 0:
+                    a = acerho[i]
+                    for k in ti.static(range(3)):
+                        bins[c, k] += mass * ti.cast(a[k], ti.f64)
+    else:
+        for i in range(n):
+            c = code[i]
+            if c >= 0:
+                a = acerho[i]
+                for k in ti.static(range(3)):
+                    ti.atomic_add(bins[c, k], mass * ti.cast(a[k], ti.f64))
+
+
+@ti.kernel
+def _flow_stats(velrho: ti.types.ndarray(ndim=1), code: ti.types.ndarray(ndim=1), starts: ti.types.ndarray(ndim=1),
+                out: ti.types.ndarray(ndim=1), ncells: ti.i32, block: ti.template()):
+    """out = [Σ |v|², max |v|²] over the live fluid particles (m²/s²), reduced per ``block`` particles."""
+    for _ in range(1):
+        out[0] = 0.0
+        out[1] = 0.0
+    n = starts[2 * ncells]
+    for b in range((n + block - 1) // block):
+        s = 0.0
+        m = 0.0
+        for i in range(b * block, ti.min(b * block + block, n)):
+            if code[i] == FLUID:
+                v = velrho[i]
+                v2 = ti.cast(v[0] * v[0] + v[1] * v[1] + v[2] * v[2], ti.f64)
+                s += v2
+                m = ti.max(m, v2)
+        ti.atomic_add(out[0], s)
+        ti.atomic_max(out[1], m)
+
+
+@dataclass(frozen=True)
+class StepInfo:
+    """What one step did: its dt (s), the time after it (s), live particles, runaways this step."""
+
+    dt: float
+    t: float
+    n_alive: int
+    runaway: int
+
+
+class Solver:
+    """The SPH state on the Taichi device and one Verlet step at a time.
+
+    ``nbins`` is the number of panel force bins (particle codes ≥ 0 index them).
+    ``symmetric`` picks the interaction pass: each pair once with coloured cells
+    (:mod:`symmetric`, the default on the CPU) or the gather pass that visits
+    each pair from both sides (the default on CUDA, where a thread per particle
+    suits the hardware better). Both compute the same sums up to round-off.
+    ``graph`` runs the sort and the interaction as one Taichi compute graph
+    (:mod:`launch`; the default on the CPU, where it saves about 2.5 ms of
+    Python and thread hand-over a step) rather than launch by launch; the
+    results are the same bitwise.
+    """
+
+    def __init__(self, parts: ParticleSet, phys: Physics, nbins: int = 0, symmetric: bool | None = None,
+                 graph: bool | None = None) -> None:
+        self.cfg = _ti.current()
+        if self.cfg is None:
+            raise ValueError("Taichi is not initialised: call hyparshield.fluid.sph._ti.ensure_init(arch, precision)")
+        self.phys = phys
+        self.ntot = parts.n
+        self.nbins = int(nbins)
+        fp = ti.f32 if self.cfg.precision == "f32" else ti.f64
+        self.stable = self.cfg.arch == "cpu"
+        # particles per atomic in the max/sum reductions: on the CPU one atomic per particle on one address
+        # costs more than the kernel's work (measured); on CUDA Taichi reduces per warp itself
+        self.reduce_block = 64 if self.stable else 1
+        self.symmetric = self.stable if symmetric is None else bool(symmetric)
+        self.grid: CellGrid3 = make_grid(parts.lo, parts.hi, phys.hs, phys.cell_mode, phys.xsplit)
+        self.lo = np.asarray(parts.lo, float)
+        self.hi = np.asarray(parts.hi, float)
+        n = self.ntot
+
+        def particle_arrays() -> tuple:
+            return (ti.Vector.ndarray(4, fp, shape=n), ti.Vector.ndarray(4, fp, shape=n),
+                    ti.Vector.ndarray(4, fp, shape=n), ti.ndarray(ti.i32, shape=n), ti.ndarray(ti.i32, shape=n))
+
+        self.a = particle_arrays()
+        self.b = particle_arrays()
+        self.acerho = ti.Vector.ndarray(4, fp, shape=n)
+        self.naux = n if (self.symmetric and phys.delta > 0) else 1
+        self.aux = ti.Vector.ndarray(2, fp, shape=self.naux)  # δ-SPH sum and near-boundary flag
+        # the pair-once pass tests candidate distances from one position array per axis, read up to
+        # PAD − 1 entries past the last particle (finite values, masked off)
+        self.nxyz = n + PAD if self.symmetric else 1
+        self.xyz = tuple(ti.ndarray(fp, shape=self.nxyz) for _ in range(3))
+        for arr in self.xyz:
+            arr.fill(0.0)
+        # the pair-once pass's units are taken from a shared counter by `workers` loop iterations
+        # `spacing` apart: on the CPU one per thread (Taichi gives each thread one contiguous block of
+        # at least 512 iterations), on CUDA one per unit of the largest colour
+        self.work = ti.ndarray(ti.i32, shape=1)
+        if self.stable:
+            self.workers, self.spacing = self.cfg.cpu_threads, 512
+        else:
+            g = self.grid
+            self.workers = math.ceil(math.ceil(g.nx / (2 * g.ndx)) / 2) * math.ceil(g.nz / (g.nd + 1))
+            self.spacing = 1
+        self.stats = ti.ndarray(ti.f64, shape=4)
+        self.counters = ti.ndarray(ti.i32, shape=2)
+        self.flow_buf = ti.ndarray(ti.f64, shape=2)
+        self.bins = ti.ndarray(ti.f64, shape=(max(1, self.nbins), 3))
+        self.cells = CellList(self.grid, n, self.stable)
+        self.prm = ti.ndarray(fp, shape=len(pm.NAMES))
+        self.prm.from_numpy(self._params())
+        self.t = 0.0
+        self.nstep = 0
+        self.verlet_count = 0
+        self.dt_pre = 0.0
+        self.runaway = 0
+        self._load_particles(parts)
+        use_graph = self.stable if graph is None else bool(graph)
+        sample = self._launch_values()
+        self._sort_plan = LaunchPlan(self.cells.steps(), sample, fp, use_graph)
+        self.interact_plan = LaunchPlan(self.cells.steps() + self._interaction_steps(), sample, fp, use_graph)
+
+    # ---- set-up --------------------------------------------------------------
+    def _params(self) -> np.ndarray:
+        p, g = self.phys, self.grid
+        awen = 21.0 / (16.0 * math.pi * p.hs**3)
+        q = p.dp / p.hs
+        wdp = awen * (1 - 0.5 * q) ** 4 * (2 * q + 1)
+        vals = {"h": p.hs, "mass": p.mass, "rho0": p.rho0, "c0": p.c0, "alpha": p.alpha, "fvb": p.fvb,
+                "delta2hc0": 2.0 * p.delta * p.hs * p.c0, "eta2": p.eta2, "awen": awen,
+                "bwen": -5.0 * awen / p.hs**2, "ovwdp": 1.0 / wdp, "lo0": self.lo[0], "lo1": self.lo[1],
+                "lo2": self.lo[2], "inv_cs": 1.0 / g.cs, "gx": p.gravity[0], "gy": p.gravity[1],
+                "gz": p.gravity[2], "four_h2": 4.0 * p.hs**2, "bpress": p.b_press, "gamma": p.gamma,
+                "rho_min": p.rho_min, "rho_max": p.rho_max, "hi0": self.hi[0], "hi1": self.hi[1],
+                "hi2": self.hi[2], "inv_rho0": 1.0 / p.rho0, "inv_csx": 1.0 / g.csx, "cs": g.cs}
+        out = np.zeros(len(pm.NAMES), dtype=self.cfg.np_dtype)
+        for i, k in enumerate(pm.NAMES):
+            out[i] = vals[k]
+        return out
+
+    def _load_particles(self, parts: ParticleSet) -> None:
+        fp = self.cfg.np_dtype
+        posp = np.zeros((self.ntot, 4), fp)
+        posp[:, :3] = parts.pos
+        posp[:, 3] = self.phys.pressure(parts.rho)
+        velrho = np.zeros((self.ntot, 4), fp)
+        velrho[:, :3] = parts.vel
+        velrho[:, 3] = parts.rho
+        self.set_state({"posp": posp, "velrho": velrho, "velrhom1": velrho.copy(),
+                        "code": parts.code.astype(np.int32), "idp": np.arange(self.ntot, dtype=np.int32),
+                        "t": 0.0, "nstep": 0, "verlet_count": 0, "runaway": 0})
+
+    # ---- state ---------------------------------------------------------------
+    def get_state(self) -> dict[str, np.ndarray | float | int]:
+        """Everything needed to continue the run exactly (numpy arrays and counters)."""
+        names = ("posp", "velrho", "velrhom1", "code", "idp")
+        out: dict = {k: arr.to_numpy() for k, arr in zip(names, self.a, strict=True)}
+        out.update(t=self.t, nstep=self.nstep, verlet_count=self.verlet_count, runaway=self.runaway,
+                   dt_pre=self.dt_pre)
+        return out
+
+    def set_state(self, s: dict) -> None:
+        """Load a state written by :meth:`get_state` (same particle count and precision)."""
+        fp = self.cfg.np_dtype
+        for arr, k in zip(self.a, ("posp", "velrho", "velrhom1", "code", "idp"), strict=True):
+            v = np.asarray(s[k])
+            if len(v) != self.ntot:
+                raise ValueError(f"state array {k} has {len(v)} particles; this solver holds {self.ntot}")
+            arr.from_numpy(np.ascontiguousarray(v, dtype=np.int32 if k in ("code", "idp") else fp))
+        self.t = float(s["t"])
+        self.nstep = int(s["nstep"])
+        self.verlet_count = int(s["verlet_count"])
+        self.dt_pre = float(s.get("dt_pre", 0.0))
+        self.runaway = int(s["runaway"])
+
+    @property
+    def nbytes(self) -> int:
+        """Device bytes held by the particle arrays, the search grid and the bins."""
+        per = 3 * 16 + 2 * 4 if self.cfg.precision == "f32" else 3 * 32 + 2 * 4
+        acc = 16 if self.cfg.precision == "f32" else 32
+        aux = 8 if self.cfg.precision == "f32" else 16
+        return (self.ntot * (2 * per + acc) + self.naux * aux + self.nxyz * 3 * (acc // 4) + self.cells.nbytes
+                + 24 * max(1, self.nbins))
+
+    # ---- stepping --------------------------------------------------------------
+    def _interaction_steps(self) -> list[tuple[Callable, tuple[str, ...]]]:
+        """The interaction's launches on the sorted buffers (``b_*``), by argument name (:meth:`_launch_values`)."""
+        g, p = self.grid, self.phys
+        if not self.symmetric:
+            return [(_interact(g.nd, p.delta > 0, p.tensile),
+                     ("b_posp", "b_velrho", "b_code", "starts", "acerho", "stats", "prm", "nx", "ny", "nz", "ndx"))]
+        colour_pass = symmetric.colour_pass(g.nd, self.cfg.precision, p.delta > 0, p.tensile)
+        return [(symmetric.zero, ("acerho", "aux", "stats", "starts", "ncells", "use_delta")),
+                (symmetric.positions, ("b_posp", "xs", "ys", "zs", "starts", "ncells")),
+                *((colour_pass, ("xs", "ys", "zs", "b_posp", "b_velrho", "starts", "acerho", "aux", "stats", "prm",
+                                 "work", "nx", "ny", "nz", "ndx", f"k{cx}", f"k{cz}", "workers", "spacing"))
+                  for cx, cz in symmetric.colours(g.nd)),
+                (symmetric.finish, ("acerho", "aux", "b_code", "starts", "stats", "prm", "ncells", "use_delta",
+                                    "block"))]
+
+    def _launch_values(self) -> dict[str, Any]:
+        """Every launch argument by name: the particle buffers before (``a_*``) and after (``b_*``) the sort."""
+        g = self.grid
+        v = self.cells.values()
+        v.update({f"a_{k}": arr for k, arr in zip(PARTICLE_BUFFERS, self.a, strict=True)})
+        v.update({f"b_{k}": arr for k, arr in zip(PARTICLE_BUFFERS, self.b, strict=True)})
+        v.update(acerho=self.acerho, aux=self.aux, stats=self.stats, prm=self.prm, xs=self.xyz[0], ys=self.xyz[1],
+                 zs=self.xyz[2], ncells=g.ncells, ndx=g.ndx, use_delta=int(self.phys.delta > 0),
+                 block=self.reduce_block)
+        v.update({f"k{c}": c for c in range(g.nd + 1)})  # colour offsets
+        v.update(work=self.work, workers=self.workers, spacing=self.spacing)
+        return v
+
+    def sort(self) -> None:
+        """Sort the particles by cell (swaps the two buffer sets)."""
+        self._sort_plan.run(self._launch_values())
+        self.a, self.b = self.b, self.a
+
+    def interact(self) -> np.ndarray:
+        """Sort, then compute dv/dt and dρ/dt; returns [max|a|², max|v·r/(r²+η²)|, n_alive, 0]."""
+        self.interact_plan.run(self._launch_values())
+        self.a, self.b = self.b, self.a
+        return self.stats.to_numpy()
+
+    def time_step(self, stats: np.ndarray) -> float:
+        """The variable CFL time step (s) from the statistics of the last interaction."""
+        p = self.phys
+        acemax = math.sqrt(max(float(stats[0]), 0.0))
+        dt1 = math.sqrt(p.hs / acemax) if acemax > 0 else math.inf
+        dt2 = p.hs / (p.c0 + p.hs * float(stats[1]))
+        return p.cfl * min(dt1, dt2)
+
+    def step(self, damping: float = 0.0) -> StepInfo:
+        """One time step of the chosen scheme (``phys.scheme``): Verlet or symplectic.
+
+        ``damping`` (1/s) multiplies the fluid velocities by exp(−damping·dt) (settling start).
+        """
+        if self.phys.scheme == "symplectic":
+            return self._step_symplectic(damping)
+        return self._step_verlet(damping)
+
+    def _interact_checked(self) -> np.ndarray:
+        stats = self.interact()
+        if not np.all(np.isfinite(stats[:2])):
+            raise SphBlowUpError(f"SPH blew up at step {self.nstep} (t = {self.t:.6g} s): the accelerations are not "
+                                 "finite")
+        return stats
+
+    def _counted(self) -> int:
+        """Runaways of the update just run; raise on NaN."""
+        cnt = self.counters.to_numpy()
+        if cnt[1]:
+            raise SphBlowUpError(f"SPH produced NaN at step {self.nstep} (t = {self.t:.6g} s) in {int(cnt[1])} "
+                                 "particles")
+        return int(cnt[0])
+
+    def _step_verlet(self, damping: float) -> StepInfo:
+        """Sort, interact, dt, Verlet (or Euler every verlet_steps) update."""
+        stats = self._interact_checked()
+        dt = self.time_step(stats)
+        euler = self.verlet_count >= self.phys.verlet_steps
+        self.verlet_count = 0 if euler else self.verlet_count + 1
+        _update(self.a[0], self.a[1], self.a[2], self.acerho, self.a[3], self.cells.starts, self.prm,
+                self.counters, self.grid.ncells, dt, int(euler), math.exp(-damping * dt))
+        run = self._counted()
+        self.t += dt
+        self.nstep += 1
+        self.runaway += run
+        return StepInfo(dt, self.t, int(stats[2]), run)
+
+    def _step_symplectic(self, damping: float) -> StepInfo:
+        """DualSPHysics' symplectic scheme: a half step with the forces at n, the forces at n + 1/2, the
+        full step with them. dt is the smaller of this step's predictor dt and the corrector dt of the
+        step before (DualSPHysics uses the latter alone; the first step has only the former)."""
+        g = self.grid
+        stats = self._interact_checked()
+        dt = self.time_step(stats)
+        if self.dt_pre > 0:
+            dt = min(dt, self.dt_pre)
+        _sym_predict(self.a[0], self.a[1], self.a[2], self.acerho, self.a[3], self.cells.starts, self.prm,
+                     self.counters, g.ncells, dt)
+        run = self._counted()
+        stats = self._interact_checked()
+        _sym_correct(self.a[0], self.a[1], self.a[2], self.acerho, self.a[3], self.cells.starts, self.prm,
+                     self.counters, g.ncells, dt, math.exp(-damping * dt))
+        run += self._counted()
+        self.dt_pre = self.time_step(stats)
+        self.t += dt
+        self.nstep += 1
+        self.runaway += run
+        return StepInfo(dt, self.t, int(stats[2]), run)
+
+    def panel_forces(self) -> np.ndarray:
+        """Force (N) of the fluid on each panel bin at the last interaction, (nbins, 3) float64."""
+        _panel_forces(self.acerho, self.a[3], self.cells.starts, self.bins, self.phys.mass, self.grid.ncells,
+                      self.stable)
+        return self.bins.to_numpy()[: self.nbins]
+
+    def flow(self) -> tuple[float, float]:
+        """Kinetic energy of the fluid (J) and its largest particle speed (m/s) now.
+
+        In a tank that should be at rest these measure the spurious motion: sound waves from the start
+        and, at coarse spacings, eddies that a weakly compressible model can grow over many seconds.
+        """
+        _flow_stats(self.a[1], self.a[3], self.cells.starts, self.flow_buf, self.grid.ncells,
+                    self.reduce_block)
+        v = self.flow_buf.to_numpy()
+        return 0.5 * self.phys.mass * float(v[0]), math.sqrt(max(float(v[1]), 0.0))
+
+    def particles(self) -> dict[str, np.ndarray]:
+        """Live particles as numpy (float64): pos, vel, rho, press, code, idp, and acerho of the last step."""
+        s = self.get_state()
+        live = s["code"] != DEAD
+        ace = self.acerho.to_numpy()
+        return {"pos": s["posp"][live, :3].astype(float), "press": s["posp"][live, 3].astype(float),
+                "vel": s["velrho"][live, :3].astype(float), "rho": s["velrho"][live, 3].astype(float),
+                "code": s["code"][live], "idp": s["idp"][live], "ace": ace[live].astype(float)}

@@ -1,0 +1,358 @@
+"""The interaction pass with each particle pair computed once (the CPU default).
+
+The gather kernel in :mod:`solver` visits every pair twice, once from each
+side. Here each pair is visited once and its contributions go to both
+particles: the pressure, viscosity and tensile term is antisymmetric
+(aj += m Πij ∇iW, ai −= m Πij ∇iW), the continuity term symmetric, and the
+delta-SPH term is evaluated for both sides. That halves both the distance
+checks and the full pair evaluations.
+
+Writes to the other particle of a pair would race between threads, and
+float atomics would make the sums depend on thread timing. Instead the work
+is cut into units (one z cell row × every y row × a block of 2·ndx x cells)
+and the units are coloured. A particle scans a half stencil: the rows
+dz = 1…nd with every dy, the rows dz = 0, dy = 1…nd, and in its own row the
+x cells ahead of it (the pairs j > i inside its own x cell), so a unit's
+writes stay within its own z row and the nd rows above, and within ndx x
+cells either side of its block. Units whose (x block, z) agree modulo
+(2, nd + 1) never write the same particle, so one colour is one parallel
+loop with no atomics on the sums, and the 4 (nd = 1) colours run one after
+another in a fixed order. The units of a colour go to whichever thread asks
+next (an atomic counter: Taichi's static split of a loop left a core idle),
+which changes no sum. Every sum is thus accumulated in the same order on
+every run (bitwise reproducible on the CPU, resume included), and the source
+uses no backend-specific construct. (Units of one y row each, coloured
+modulo 2nd + 1 in y too, made 12 colours: each colour's launch costs about
+0.6 ms of Python and thread hand-over on the 2-core machine with both cores
+idle, so 8 fewer launches save about 5 ms of an 80 ms step;
+benchmarks/RESULTS.md, "SPH — session 5".)
+
+Inside a unit the work is laid out for the CPU's SIMD lanes, which LLVM
+fills on its own when a loop is simple enough: the candidates' distances
+are tested in a loop that reads one position array per axis and writes
+0/1 flags, the flagged pairs are appended to a batch without a branch, and
+the batch's physics runs in one loop whose only stores are to local arrays
+(then a scalar loop adds each pair's share to its j particle). The largest
+|v·r/(r² + η²)| is kept as integer bits, because a float max reduction
+stops the vectoriser. Measured against the scalar scan-and-evaluate loop it
+replaced, in the same run: 1.3–1.6× the particle-steps per second
+(benchmarks/RESULTS.md, "SPH — session 4").
+"""
+
+import functools
+from collections.abc import Callable
+
+import taichi as ti
+
+from hyparshield.fluid.sph import params as pm
+from hyparshield.fluid.sph.neighbours import FLUID, row_range
+from hyparshield.fluid.sph.pair import delta_term, offset, pair_terms, tensile_coef
+
+
+def colours(nd: int) -> list[tuple[int, int]]:
+    """The colour offsets (x block, z row) of a grid with reach nd, in the fixed order they run."""
+    return [(cx, cz) for cz in range(nd + 1) for cx in range(2)]
+
+
+@ti.kernel
+def zero(acerho: ti.types.ndarray(ndim=1), aux: ti.types.ndarray(ndim=1), stats: ti.types.ndarray(ndim=1),
+         starts: ti.types.ndarray(ndim=1), ncells: ti.i32, use_delta: ti.i32):
+    """Clear the accumulators of the live particles (and the δ-SPH ones when ``use_delta``) and the step
+    statistics."""
+    for _ in range(1):
+        stats[0] = 0.0
+        stats[1] = 0.0
+        stats[2] = ti.cast(starts[2 * ncells], ti.f64)
+    n = starts[2 * ncells]
+    for i in range(n):
+        acerho[i] = ti.Vector([0.0, 0.0, 0.0, 0.0])
+        if use_delta:
+            aux[i] = ti.Vector([0.0, 0.0])
+
+
+BATCH = 128  # pairs gathered before their physics is evaluated in one loop
+CHUNK = 64  # candidates whose distances are tested in one loop (a multiple of PAD)
+# the distance loop runs to a multiple of PAD candidates (the extra ones masked off), so LLVM's vector
+# loop, 8 lanes × 2, never falls back to its scalar remainder; the per-axis position arrays hold PAD
+# entries more than there are particles (the same sums bitwise; measured about +5 % particle-steps/s,
+# −11…+32 % run to run)
+PAD = 16
+BOUND_BIT = -2147483648  # 1 << 31 as i32: marks a pair index whose pair involves a boundary particle
+
+
+def _row_slot(nd: int, dy: int, dz: int) -> int:
+    """Index of the half stencil's (y, z) row (dy, dz): dz = 0 rows first (dy = 0…nd), then dz = 1…nd."""
+    return dy if dz == 0 else nd + 1 + (dz - 1) * (2 * nd + 1) + dy + nd
+
+
+def n_ranges(nd: int) -> int:
+    """Contiguous candidate ranges of a half stencil with reach nd: 2 key sets × its rows."""
+    return 2 * (nd + 1 + nd * (2 * nd + 1))
+
+
+@ti.kernel
+def positions(posp: ti.types.ndarray(ndim=1), xs: ti.types.ndarray(ndim=1), ys: ti.types.ndarray(ndim=1),
+              zs: ti.types.ndarray(ndim=1), starts: ti.types.ndarray(ndim=1), ncells: ti.i32):
+    """Copy the sorted positions into one array per axis (m), which the candidate test reads (arrays of
+    at least n + PAD entries: the test reads up to PAD − 1 entries past a range, and masks them off)."""
+    for i in range(starts[2 * ncells]):
+        p = posp[i]
+        xs[i] = p[0]
+        ys[i] = p[1]
+        zs[i] = p[2]
+
+
+@ti.func
+def _batch(jb: ti.template(), cnt, ox: ti.template(), oy: ti.template(), oz: ti.template(), oa: ti.template(),
+           od: ti.template(), posp: ti.template(), velrho: ti.template(), prm: ti.template(), pi, vi,
+           ity: ti.template(), use_tensile: ti.template(), use_delta: ti.template()):
+    """The physics of the first ``cnt`` gathered pairs of particle i (position·pressure pi, velocity·density vi).
+
+    Returns i's sums (ax, ay, az, ar, δ-SPH sum, boundary partners, max |v·r/(r² + η²)| as integer bits)
+    and leaves j's share of each pair in ox, oy, oz, oa (and od, j's δ-SPH term). Its only stores go to
+    these local arrays and its maximum is an integer one (a float max reduction keeps LLVM from
+    vectorising), so the loop runs on SIMD lanes with gathered loads.
+    """
+    h, mass, c0 = prm[pm.I_H], prm[pm.I_MASS], prm[pm.I_C0]
+    alpha, fvb, d2hc0, eta2 = prm[pm.I_ALPHA], prm[pm.I_FVB], prm[pm.I_DELTA2HC0], prm[pm.I_ETA2]
+    awen, bwen, ovwdp, inv_rho0 = prm[pm.I_AWEN], prm[pm.I_BWEN], prm[pm.I_OVWDP], prm[pm.I_INV_RHO0]
+    inv_h = 1.0 / h
+    rhoi = vi[3]
+    prsi = pi[3] / (rhoi * rhoi)
+    tensi = prsi * tensile_coef(pi[3])
+    ri = rhoi * inv_rho0
+    csi = c0 * ri * ri * ri
+    ax = 0.0
+    ay = 0.0
+    az = 0.0
+    ar = 0.0
+    dsum = 0.0
+    nearb = 0.0
+    vdt = ti.cast(0, ity)
+    for k in range(cnt):
+        code = jb[k]
+        j = code & 2147483647
+        withb = code < 0
+        pj = posp[j]
+        vj = velrho[j]
+        drx, dry, drz, r2 = offset(pi, pj)
+        rhoj = vj[3]
+        a_ij = ti.select(withb, alpha * fvb, alpha)
+        mp, arc, frx, fry, frz, dot_rr2 = pair_terms(
+            drx, dry, drz, r2, vi[0] - vj[0], vi[1] - vj[1], vi[2] - vj[2], rhoi, rhoj, prsi, tensi, csi, pj[3],
+            a_ij, inv_h, h, mass, c0, eta2, awen, bwen, ovwdp, inv_rho0, use_tensile)
+        vdt = ti.max(vdt, ti.bit_cast(ti.abs(dot_rr2), ity))
+        ax -= mp * frx
+        ay -= mp * fry
+        az -= mp * frz
+        ar += arc
+        ox[k] = mp * frx
+        oy[k] = mp * fry
+        oz[k] = mp * frz
+        oa[k] = arc
+        if ti.static(use_delta):
+            # fluid–fluid pairs diffuse density both ways; a boundary partner marks the fluid particle
+            # as near a boundary, where the term is left out (DualSPHysics' DDT 1)
+            dsum += ti.select(withb, 0.0, delta_term(drx, dry, drz, frx, fry, frz, r2, rhoi, rhoj, d2hc0, eta2,
+                                                     mass))
+            nearb += ti.select(withb, 1.0, 0.0)  # a count, not a max: a float max stops the vectoriser
+            od[k] = ti.select(withb, 0.0, delta_term(drx, dry, drz, frx, fry, frz, r2, rhoj, rhoi, d2hc0, eta2,
+                                                     mass))
+    return ax, ay, az, ar, dsum, nearb, vdt
+
+
+@ti.func
+def _flush(jb: ti.template(), cnt, ox: ti.template(), oy: ti.template(), oz: ti.template(), oa: ti.template(),
+           od: ti.template(), posp: ti.template(), velrho: ti.template(), acerho: ti.template(), aux: ti.template(),
+           prm: ti.template(), pi, vi, ity: ti.template(), use_tensile: ti.template(), use_delta: ti.template()):
+    """:func:`_batch`, then each pair's share added to its j particle, in the order the pairs were found."""
+    sums = _batch(jb, cnt, ox, oy, oz, oa, od, posp, velrho, prm, pi, vi, ity, use_tensile, use_delta)
+    for k in range(cnt):
+        j = jb[k] & 2147483647
+        acerho[j] = acerho[j] + ti.Vector([ox[k], oy[k], oz[k], oa[k]])
+        if ti.static(use_delta):
+            aux[j] = aux[j] + ti.Vector([od[k], ti.select(jb[k] < 0, 1.0, 0.0)])
+    return sums
+
+
+@functools.cache
+def colour_pass(nd: int, precision: str, use_delta: bool, use_tensile: bool) -> Callable:
+    """The pair-once kernel for reach ``nd``, precision "f32" | "f64", with or without δ-SPH and the
+    tensile correction; called as ``kernel(xs, ys, zs, posp, velrho, starts, acerho, aux, stats, prm, work,
+    nx, ny, nz, ndx, cx, cz, workers, spacing)`` for each colour (cx, cz) of :func:`colours`, in order
+    (``work``: one i32, the units' counter; ``workers`` × ``spacing`` iterations, see the kernel).
+
+    The four settings are compile-time constants of the kernel (taken from this closure rather than
+    template arguments, so that the kernel can be part of a compute graph, :mod:`launch`).
+    """
+    ity = ti.i32 if precision == "f32" else ti.i64  # the integer type of the float precision
+    fty = ti.f32 if precision == "f32" else ti.f64
+
+    @ti.kernel
+    def colour_pass_kernel(xs: ti.types.ndarray(ndim=1), ys: ti.types.ndarray(ndim=1), zs: ti.types.ndarray(ndim=1),
+                           posp: ti.types.ndarray(ndim=1), velrho: ti.types.ndarray(ndim=1),
+                           starts: ti.types.ndarray(ndim=1), acerho: ti.types.ndarray(ndim=1),
+                           aux: ti.types.ndarray(ndim=1), stats: ti.types.ndarray(ndim=1),
+                           prm: ti.types.ndarray(ndim=1), work: ti.types.ndarray(ndim=1), nx: ti.i32,
+                           ny: ti.i32, nz: ti.i32, ndx: ti.i32, cx: ti.i32, cz: ti.i32, workers: ti.i32,
+                           spacing: ti.i32):
+        """All pairs owned by the units of colour (cx, cz); aux holds (δ-SPH sum, near-boundary count).
+
+        For each particle i the half stencil's candidate ranges (at most :func:`n_ranges`) are found first.
+        Their candidates are tested for r² < 4hs² a chunk at a time, in a loop that only writes 0/1 flags
+        (it vectorises), and the flagged indices are appended to a batch in a second, branch-free loop
+        (a branch taken about a third of the time mispredicts). The batch's physics is evaluated in one
+        vectorisable loop (:func:`_batch`) when it may overflow and at the end. ``ity`` is the integer
+        type of the float precision (i32 for f32, i64 for f64).
+        """
+        h = prm[pm.I_H]
+        lo0, lo1, lo2 = prm[pm.I_LO0], prm[pm.I_LO1], prm[pm.I_LO2]
+        four_h2, inv_csx, cs = prm[pm.I_FOUR_H2], prm[pm.I_INV_CSX], prm[pm.I_CS]
+        ncells = nx * ny * nz
+        sz = nd + 1
+        bw = 2 * ndx  # x cells per block
+        kx = (nx + bw - 1) // bw
+        kx = (kx - cx + 1) // 2
+        kz = (nz - cz + sz - 1) // sz
+        # Taichi's CPU backend splits a range-for statically, one contiguous block of at least 512
+        # iterations per thread, and the units of a colour differ in work (walls, the free surface),
+        # so a static split left a core idle for up to a third of a colour. Instead ``workers``
+        # iterations, ``spacing`` apart (one per thread's block: spacing 512 and one worker per thread
+        # on the CPU), take the units one at a time from a shared counter until none are left. Units of
+        # one colour never write the same particle, so which worker does a unit does not change any
+        # sum: the result is still bitwise the same every run.
+        nunits = kx * kz
+        for _ in range(1):
+            work[0] = 0
+        for kk in range(workers * spacing):
+            if kk % spacing == 0:
+                jb = ti.Vector([0] * BATCH, dt=ti.i32)
+                ox = ti.Vector([0.0] * BATCH)
+                oy = ti.Vector([0.0] * BATCH)
+                oz = ti.Vector([0.0] * BATCH)
+                oa = ti.Vector([0.0] * BATCH)
+                od = ti.Vector([0.0] * (BATCH if ti.static(use_delta) else 1))
+                fl = ti.Vector([0] * CHUNK, dt=ti.i32)
+                rl = ti.Vector([0] * ti.static(n_ranges(nd)), dt=ti.i32)
+                rh = ti.Vector([0] * ti.static(n_ranges(nd)), dt=ti.i32)
+                rb = ti.Vector([0] * ti.static(n_ranges(nd)), dt=ti.i32)
+                k = ti.atomic_add(work[0], 1)
+                while k < nunits:
+                    x0 = (cx + 2 * (k % kx)) * bw
+                    iz = cz + sz * (k // kx)
+                    vdt_unit = ti.cast(0, ity)
+                    for iy in range(ny):
+                        orow = (iz * ny + iy) * nx
+                        for ix in range(x0, ti.min(x0 + bw, nx)):
+                            own = orow + ix
+                            # own boundary particles, then own fluid particles: one contiguous range of keys each
+                            for kseti in ti.static(range(2)):
+                                boundi = ti.static(kseti == 0)
+                                for i in range(starts[own + kseti * ncells], starts[own + 1 + kseti * ncells]):
+                                    pi = posp[i]
+                                    vi = velrho[i]
+                                    # the candidate ranges: (y, z) rows dz = 1…nd (every dy) and dz = 0, dy = 1…nd,
+                                    # and in i's own row the x cells ahead of it; boundary i sees fluid keys only
+                                    for dz in ti.static(range(0, nd + 1)):
+                                        for dy in ti.static(range(-nd, nd + 1)):
+                                            if ti.static(dz > 0 or dy >= 0):
+                                                czz = iz + dz
+                                                cyy = iy + dy
+                                                for ksetj in ti.static(range(2)):
+                                                    boundj = ti.static(ksetj == 0)
+                                                    sl = ti.static(2 * _row_slot(nd, dy, dz) + ksetj)
+                                                    rl[sl] = 0
+                                                    rh[sl] = 0
+                                                    if ti.static(not (boundi and boundj)):  # noqa: SIM102 (static branch)
+                                                        if czz < nz and 0 <= cyy < ny:
+                                                            row = (czz * ny + cyy) * nx
+                                                            xl, xh = row_range(pi, cyy, czz, dy, dz, ix, lo0, lo1, lo2,
+                                                                               cs, inv_csx, four_h2, h, ndx, nx)
+                                                            if ti.static(dz == 0 and dy == 0):
+                                                                xl = ix + 1  # own row: only the x cells ahead
+                                                            c_lo = row + xl
+                                                            c_hi = row + ti.max(xh + 1, xl)
+                                                            j0 = starts[c_lo + ksetj * ncells]
+                                                            if ti.static(dz == 0 and dy == 0 and not boundj):
+                                                                # own x cell's fluid: j > i (fluid i), all (boundary i)
+                                                                j0 = i + 1
+                                                                if ti.static(boundi):
+                                                                    j0 = starts[own + ncells]
+                                                            rl[sl] = j0
+                                                            rh[sl] = starts[c_hi + ksetj * ncells]
+                                                    rb[sl] = BOUND_BIT if ti.static(boundi or boundj) else 0
+                                    sx = 0.0
+                                    sy_ = 0.0
+                                    sz_ = 0.0
+                                    sr = 0.0
+                                    dsum = 0.0
+                                    nearb = 0.0
+                                    vdt = ti.cast(0, ity)
+                                    cnt = 0
+                                    for r in range(ti.static(n_ranges(nd))):
+                                        c = rl[r]
+                                        je = rh[r]
+                                        flag = rb[r]
+                                        while c < je:
+                                            m = ti.min(CHUNK, je - c)
+                                            if cnt > BATCH - CHUNK:
+                                                bx, by, bz, br, bd, bn, bv = _flush(
+                                                    jb, cnt, ox, oy, oz, oa, od, posp, velrho, acerho, aux, prm, pi, vi,
+                                                    ity, use_tensile, use_delta)
+                                                sx += bx
+                                                sy_ += by
+                                                sz_ += bz
+                                                sr += br
+                                                dsum += bd
+                                                nearb += bn
+                                                vdt = ti.max(vdt, bv)
+                                                cnt = 0
+                                            for q in range((m + PAD - 1) // PAD * PAD):
+                                                drx = pi[0] - xs[c + q]
+                                                dry = pi[1] - ys[c + q]
+                                                drz = pi[2] - zs[c + q]
+                                                r2 = drx * drx + dry * dry + drz * drz
+                                                fl[q] = ti.select((r2 < four_h2) & (r2 > 1e-18) & (q < m), 1, 0)
+                                            for q in range(m):
+                                                jb[cnt] = (c + q) | flag
+                                                cnt += fl[q]
+                                            c += m
+                                    bx, by, bz, br, bd, bn, bv = _flush(jb, cnt, ox, oy, oz, oa, od, posp, velrho,
+                                                                        acerho, aux, prm, pi, vi, ity, use_tensile,
+                                                                        use_delta)
+                                    acerho[i] = acerho[i] + ti.Vector([sx + bx, sy_ + by, sz_ + bz, sr + br])
+                                    if ti.static(use_delta and not boundi):
+                                        aux[i] = aux[i] + ti.Vector([dsum + bd, nearb + bn])
+                                    vdt_unit = ti.max(vdt_unit, ti.max(vdt, bv))
+                    # once per unit: one shared cache line
+                    ti.atomic_max(stats[1], ti.cast(ti.bit_cast(vdt_unit, fty), ti.f64))
+                    k = ti.atomic_add(work[0], 1)
+
+    return colour_pass_kernel
+
+
+@ti.kernel
+def finish(acerho: ti.types.ndarray(ndim=1), aux: ti.types.ndarray(ndim=1), code: ti.types.ndarray(ndim=1),
+           starts: ti.types.ndarray(ndim=1), stats: ti.types.ndarray(ndim=1), prm: ti.types.ndarray(ndim=1),
+           ncells: ti.i32, use_delta: ti.i32, block: ti.i32):
+    """Gravity and the delta-SPH term (fluid away from boundaries) and max|a|² of the fluid.
+
+    The maximum is reduced over ``block`` particles before one atomic per block: on the CPU one
+    atomic per particle on one shared address costs more than the rest of the kernel (measured).
+    """
+    n = starts[2 * ncells]
+    for b in range((n + block - 1) // block):
+        amax = 0.0
+        for i in range(b * block, ti.min(b * block + block, n)):
+            if code[i] == FLUID:
+                a = acerho[i]
+                ax = a[0] + prm[pm.I_GX]
+                ay = a[1] + prm[pm.I_GY]
+                az = a[2] + prm[pm.I_GZ]
+                ar = a[3]
+                if use_delta:  # noqa: SIM102 (aux holds one entry only without δ-SPH)
+                    if aux[i][1] == 0.0:
+                        ar += aux[i][0]
+                acerho[i] = ti.Vector([ax, ay, az, ar])
+                amax = ti.max(amax, ax * ax + ay * ay + az * az)
+        ti.atomic_max(stats[0], ti.cast(amax, ti.f64))

@@ -1,0 +1,82 @@
+"""Cell forces → nodal loads of the half model (METHOD §4.3, §4.4).
+
+Each cell's force vector (N) acts at the shield node at the centre of its
+2 × 2 group of bricks. The half model (y ≥ 0) takes the cells of side +1
+(quadrants 0 and 1); the FEM never asks which fluid model made them.
+"""
+
+from __future__ import annotations
+
+import warnings
+
+import numpy as np
+
+from hyparshield.cells import CellForces
+from hyparshield.errors import InputError, InputTypeError
+from hyparshield.geometry import Panel
+from hyparshield.structure.fem.mesh import BrickMesh
+
+
+def check_loads(loads: CellForces | None, panel: Panel, cells: int) -> None:
+    """Raise ``ValueError`` unless ``loads`` belong to ``panel`` and have ``cells`` per side.
+
+    Also warns when the two halves carry visibly different totals (the half
+    model assumes symmetry about y = 0).
+    """
+    if loads is None:
+        return
+    if not isinstance(loads, CellForces):
+        raise InputTypeError(f"loads must be a CellForces (or None), got {type(loads).__name__}")
+    if loads.n != cells:
+        raise InputError(f"loads have {loads.n} cells per side per quadrant but the FEM mesh has cells = {cells}; "
+                         f"use cells = {loads.n} (or coarsen the loads with CellForces.coarsen)")
+    loads.check_panel(panel)
+    plus, minus = loads.half_total(1), loads.half_total(-1)
+    mirror = minus * np.array([1.0, -1.0, 1.0])
+    scale = max(float(np.abs(plus).max()), float(np.abs(minus).max()), 1e-300)
+    if np.abs(plus - mirror).max() > 0.01 * scale:
+        warnings.warn("cell forces are not symmetric about y = 0 (halves differ by more than 1 %); the half "
+                      "model uses the y ≥ 0 half only", stacklevel=3)
+
+
+LOAD_POINTS = ("centre", "pressure")
+
+
+def _bracket(lines: np.ndarray, lo: np.ndarray, hi: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Index a of the node line below ``v`` within [lo, hi] (line indices) and the fraction t ∈ [0, 1] to a + 1."""
+    v = np.clip(v, lines[lo], lines[hi])
+    a = np.clip(np.searchsorted(lines, v, side="right") - 1, lo, hi - 1)
+    return a, (v - lines[a]) / (lines[a + 1] - lines[a])
+
+
+def nodal_cell_loads(mesh: BrickMesh, loads: CellForces | None, load_point: str = "centre") -> np.ndarray:
+    """(N, 3) nodal forces (N) of the half model from the cells of side +1.
+
+    ``load_point = "centre"`` (the paper's choice) puts each cell force on the
+    shield node at the centre of its 2 × 2 brick group; ``"pressure"`` shares it
+    among the four shield nodes around the cell's centre of pressure with the
+    weights of the (piecewise-bilinear) shape functions there,
+    ``loads.lam_point``, so that the resultant acts where the fluid load does
+    (the quadrants are bilinear in λ, so the node-weighted position is exactly
+    Π(λ_point)). Falls back to "centre" for loads without a centre of pressure.
+    """
+    if load_point not in LOAD_POINTS:
+        raise InputError(f"load_point = {load_point!r}: allowed values are {', '.join(LOAD_POINTS)}")
+    f = np.zeros((len(mesh.nodes), 3))
+    if loads is None:
+        return f
+    g = loads.grid
+    half = g.side == 1
+    if load_point == "centre" or loads.lam_point is None:
+        nodes = mesh.cell_centre_node(g.quadrant[half], g.i1[half], g.i2[half])
+        np.add.at(f, nodes, loads.force[half])
+        return f
+    n = g.n
+    q, i1, i2 = g.quadrant[half], g.i1[half], g.i2[half]
+    i, t1 = _bracket(mesh.l1, mesh.line_i(i1 / n), mesh.line_i((i1 + 1) / n), loads.lam_point[half, 0])
+    j, t2 = _bracket(mesh.s2, mesh.line_j(q + i2 / n), mesh.line_j(q + (i2 + 1) / n),
+                     q + loads.lam_point[half, 1])
+    for a, wa in ((0, 1.0 - t1), (1, t1)):
+        for b, wb in ((0, 1.0 - t2), (1, t2)):
+            np.add.at(f, mesh.node(i + a, j + b, 0), loads.force[half] * (wa * wb)[:, None])
+    return f
