@@ -41,9 +41,7 @@ def test_no_import_points_up_a_layer():
         here = _layer(mod)
         for imp in _imports(path):
             there = _layer(imp)
-            if there == here or there == "core" and imp != "hyparshield":
-                continue
-            if imp == "hyparshield":
+            if imp == "hyparshield" or there in (here, "core"):
                 continue
             if RANK.get(there, 0) >= RANK.get(here, 0):
                 bad.append(f"{mod} ({here}) imports {imp} ({there})")

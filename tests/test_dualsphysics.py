@@ -389,3 +389,13 @@ def test_cli_read_compares_gencase_counts(tmp_path, histories):
     assert r.stderr.count("warning:") == 1 and "leaked behind the panel" in r.stderr
     r = runner.invoke(app, [*base, "--gencase", str(tmp_path / "nothing")])
     assert r.exit_code == 2 and "does not exist" in r.output
+
+
+def test_dualsphysics_model_reads_through_the_fluid_interface(histories, validation_panel):
+    """Issue 17, item 2: the DualSPHysics import is a fluid model like the others."""
+    from hyparshield.config import Water
+    from hyparshield.fluid.models import fluid_model
+
+    folder, _, _, _ = histories
+    cf = fluid_model("dualsphysics", source=str(folder), window=7.5).cell_forces(validation_panel, Water(hw=7.4), 2)
+    np.testing.assert_array_equal(cf.force, read_forces(folder, validation_panel, 2, window=7.5).force)

@@ -758,3 +758,14 @@ def test_kernel_parameter_slots_are_named_and_filled(ti_cfg):
     assert vals[pm.I_GZ] == pytest.approx(-9.81, rel=1e-6)
     assert vals[pm.I_INV_RHO0] == pytest.approx(1e-3, rel=1e-6)
     assert vals[pm.I_H] == pytest.approx(phys.hs, rel=1e-6)
+
+
+def test_sph_model_runs_the_tank_through_the_fluid_interface(ti_cfg, tmp_path):
+    """Issue 17, item 2: the SPH tank is a fluid model like the others (a few steps of the small tank)."""
+    from hyparshield.config import Water
+    from hyparshield.fluid.models import Sph
+
+    s = _small_settings(t_end=0.004, window=0.002)
+    cf = Sph(s, out=str(tmp_path / "run")).cell_forces(SMALL, Water(hw=0.6), 2)
+    assert cf.model == "sph" and cf.grid.n == 2 and np.abs(cf.force).sum() > 0
+    assert (tmp_path / "run" / "summary.json").is_file()

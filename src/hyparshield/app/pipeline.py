@@ -16,7 +16,8 @@ from hyparshield import __version__
 from hyparshield._io import check_out_folder, write_text_atomic
 from hyparshield.analytic import reactions as closed_form_reactions
 from hyparshield.config import Case
-from hyparshield.fluid.exact import exact_cell_forces, exact_reactions
+from hyparshield.fluid.exact import exact_reactions
+from hyparshield.fluid.models import Exact
 from hyparshield.geometry import export_vtk
 from hyparshield.reactions import COMPONENTS, LABELS, relative_error
 
@@ -78,7 +79,7 @@ def run_case(case: Case, out: str | Path, quiet: bool = False, cells: int = 6, d
     stage("closed-form reactions", s)
     s = time.perf_counter()
     exa = exact_reactions(p, hw, case.water.rho, case.material.rho, case.water.g)
-    cf = exact_cell_forces(p, hw, cells, case.water.rho, case.water.g)
+    cf = Exact().cell_forces(p, case.water, cells)
     cf.save(out / "cell_forces_exact.csv")
     stage("exact integration", s)
     cmp_total = compare(ana.to_dict(), exa.to_dict())

@@ -159,10 +159,11 @@ def fluid_task(case_payload: dict[str, Any], fluid: FluidRun, cells: tuple[int, 
     work = cache_dir / f"{key}.work"  # an SPH run's checkpoints live here until the run is done
     with _atomic_dir(cache_dir / key) as tmp:
         if fluid.model == "exact":
-            from hyparshield.fluid.exact import exact_cell_forces
+            from hyparshield.config import Water
+            from hyparshield.fluid.models import Exact
 
-            forces = {n: exact_cell_forces(panel, case_payload["hw"], n, case_payload["rho_w"], case_payload["g"])
-                      for n in cells}
+            water = Water(hw=case_payload["hw"], rho=case_payload["rho_w"], g=case_payload["g"])
+            forces = {n: Exact().cell_forces(panel, water, n) for n in cells}
             meta: dict[str, Any] = {}
         else:
             forces, meta = _sph_forces(case_payload, fluid, cells, work, quiet)
@@ -186,7 +187,9 @@ def _sph_forces(case_payload: dict[str, Any], fluid: FluidRun, cells: tuple[int,
 
     ``workdir`` keeps the run's checkpoints: a study that was interrupted resumes the SPH run from
     its last checkpoint instead of starting it again."""
-    from hyparshield.fluid.sph import SphSettings, run_tank
+    from hyparshield.config import Water
+    from hyparshield.fluid.models import Sph
+    from hyparshield.fluid.sph import SphSettings
     from hyparshield.geometry import Panel
 
     panel = Panel(**case_payload["panel"])
@@ -201,8 +204,8 @@ def _sph_forces(case_payload: dict[str, Any], fluid: FluidRun, cells: tuple[int,
 
     out = workdir / "sph"
     resume = out if (out / CHECKPOINT_NAME).is_file() else None
-    res = run_tank(panel, case_payload["hw"], settings, rho0=case_payload["rho_w"], g=case_payload["g"],
-                   out=out, quiet=quiet, resume=resume)
+    water = Water(hw=case_payload["hw"], rho=case_payload["rho_w"], g=case_payload["g"])
+    res = Sph(settings, out=str(out), quiet=quiet, resume=str(resume) if resume else None).run(panel, water)
     return {n: res.cells_for(panel, n) for n in cells}, dict(res.summary)
 
 

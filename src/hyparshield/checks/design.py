@@ -435,8 +435,8 @@ def run_design(case: Case, surge: str | Path | None = None, waves: tuple[float, 
     from hyparshield.checks.surge import fit_return_levels, read_surge_csv
     from hyparshield.checks.uplift.polygon import force_polygon
     from hyparshield.checks.uplift.query import design_query
-    from hyparshield.fluid.exact import exact_cell_forces
-    from hyparshield.fluid.goda import goda_cell_forces, goda_for_panel, goda_reactions
+    from hyparshield.fluid.goda import goda_for_panel, goda_reactions
+    from hyparshield.fluid.models import Exact, Goda
     from hyparshield.structure.fem import ColumnSpring
     from hyparshield.structure.section import moment_curvature, squash_load
 
@@ -465,7 +465,7 @@ def run_design(case: Case, surge: str | Path | None = None, waves: tuple[float, 
     strip_mc = moment_curvature(strip_section, 0.0, label="panel strip")
     stage("panel strip moment–curvature", t)
     t = time.perf_counter()
-    hydro_loads = exact_cell_forces(p, hw, s.cells, w.rho, w.g)
+    hydro_loads = Exact().cell_forces(p, w, s.cells)
     n0, _ = squash_load(column_section)
     hydro = _load_case("hydrostatic", case, s, hydro_loads, strip_mc, column, column_section)
     stage("FEM + column moment–curvature (hydrostatic)", t)
@@ -500,7 +500,7 @@ def run_design(case: Case, surge: str | Path | None = None, waves: tuple[float, 
     if goda_res is not None:
         t = time.perf_counter()
         goda_r = goda_reactions(p, hw, *waves, w.rho, case.material.rho, w.g)
-        loads = goda_cell_forces(p, hw, *waves, s.cells, w.rho, w.g, include_hydrostatic=True)
+        loads = Goda(*waves, include_hydrostatic=True).cell_forces(p, w, s.cells)
         wave_case = _load_case(f"hydrostatic + Goda waves (H = {waves[0]:g} m, T = {waves[1]:g} s)", case, s,
                                loads, strip_mc, column, column_section)
         stage("Goda wave loads + FEM", t)

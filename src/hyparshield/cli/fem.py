@@ -51,10 +51,10 @@ def parse_zones(text: str) -> Any:
 
 
 def _loads(case: Any, spec: str, cells: int) -> Any:
-    from hyparshield.fluid.exact import exact_cell_forces
+    from hyparshield.fluid.models import fluid_model
 
     if spec == "exact":
-        return exact_cell_forces(case.panel, case.hw, cells, case.water.rho, case.water.g)
+        return fluid_model("exact").cell_forces(case.panel, case.water, cells)
     return None
 
 
