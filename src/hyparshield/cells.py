@@ -25,7 +25,7 @@ import numpy as np
 
 from hyparshield._io import write_text_atomic
 from hyparshield.errors import InputError
-from hyparshield.geometry import Panel, shield_points
+from hyparshield.geometry import PARAMETERS, Panel, shield_points
 
 QUADRANTS = ((1, 1), (1, 2), (-1, 1), (-1, 2))  # (side, beta) for q = 0..3
 _CSV_FIELDS = (
@@ -34,7 +34,7 @@ _CSV_FIELDS = (
     + ["fx", "fy", "fz"]
 )
 _CSV_POINT = ["lam1_p", "lam2_p"]  # optional: centre of pressure in λ coordinates
-_PANEL_KEYS = ("b1", "b2", "c", "r", "h", "tpv", "tpe")
+_PANEL_KEYS = PARAMETERS
 
 
 @dataclass(frozen=True)

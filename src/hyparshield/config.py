@@ -121,6 +121,10 @@ def take(section: str, raw: dict[str, Any], spec: dict[str, tuple[type, Any]]) -
     return out
 
 
+#: standard gravity (m/s²), the default of [water] g
+G = 9.81
+
+
 @dataclass(frozen=True)
 class Water:
     """Water on the shield: height hw (m) or hw_ratio (of h*), density rho (kg/m³), gravity g (m/s²)."""
@@ -128,7 +132,7 @@ class Water:
     hw: float | None = None
     hw_ratio: float | None = None
     rho: float = 1000.0
-    g: float = 9.81
+    g: float = G
 
     def __post_init__(self) -> None:
         if (self.hw is None) == (self.hw_ratio is None):

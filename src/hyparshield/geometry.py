@@ -109,6 +109,10 @@ _PARAM_BOUNDS = {
 }
 
 
+#: the seven parameters of a panel (m), in the order of :class:`Panel`'s fields and the paper's
+PARAMETERS = ("b1", "b2", "c", "r", "h", "tpv", "tpe")
+
+
 @dataclass(frozen=True)
 class Panel:
     """A deployed hypar panel, S = {b1, b2, c, r, h, tpv, tpe} in metres (METHOD §1.1).
@@ -130,7 +134,7 @@ class Panel:
     _theta: float = field(init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
-        for name in ("b1", "b2", "c", "r", "h", "tpv", "tpe"):
+        for name in PARAMETERS:
             value = getattr(self, name)
             if isinstance(value, bool) or not isinstance(value, (int, float, np.floating, np.integer)):
                 raise InputTypeError(f"panel.{name} must be a number in metres, got {value!r}")
@@ -268,7 +272,7 @@ class Panel:
 
     def to_dict(self) -> dict[str, float]:
         """The seven parameters (m)."""
-        return {k: getattr(self, k) for k in ("b1", "b2", "c", "r", "h", "tpv", "tpe")}
+        return {k: getattr(self, k) for k in PARAMETERS}
 
 
 # ----------------------------------------------------------------------------

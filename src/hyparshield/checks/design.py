@@ -199,12 +199,15 @@ def parse_waves(text: str) -> tuple[float, float]:
 
 @dataclass(frozen=True)
 class Check:
-    """One design check: demand and capacity (N·m or N), ratio = demand/capacity, passes when ratio ≤ 1."""
+    """One design check: demand and capacity (N·m or N), ratio = demand/capacity, passes when ratio ≤ 1.
+
+    ``name`` is what a reader sees; ``key`` ("column", "strip") is what code looks a check up by."""
 
     name: str
     demand: float
     capacity: float
     unit: str = "N·m"
+    key: str = ""
 
     @property
     def ratio(self) -> float:
@@ -385,8 +388,8 @@ def _checks(fem: Any, column_mc: Any, strip_mc: Any, capacity: str) -> tuple[Che
     def cap(r: Any) -> float:
         return r.yield_moment if capacity == "yield" and math.isfinite(r.yield_moment) else r.peak_moment
 
-    return (Check("column bending Mc", abs(fem.mc), cap(column_mc)),
-            Check("panel bending (1 m strip)", max(fem.max_mu, fem.max_mv), cap(strip_mc), "N·m/m"))
+    return (Check("column bending Mc", abs(fem.mc), cap(column_mc), key="column"),
+            Check("panel bending (1 m strip)", max(fem.max_mu, fem.max_mv), cap(strip_mc), "N·m/m", key="strip"))
 
 
 def _load_case(name: str, case: Case, s: DesignSettings, loads: Any, strip_mc: Any, column: Any,

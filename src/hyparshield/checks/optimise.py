@@ -31,7 +31,7 @@ from hyparshield._validate import check_int, check_range
 from hyparshield.analytic import closed_form
 from hyparshield.config import Case
 from hyparshield.errors import InputError
-from hyparshield.geometry import Panel
+from hyparshield.geometry import PARAMETERS, Panel
 
 
 @dataclass(frozen=True)
@@ -122,7 +122,7 @@ def optimise(case: Case, space: SearchSpace | None = None, quiet: bool = False) 
     hw = case.hw
     panels = candidates(case, space)
     field = lambda k: np.array([getattr(q, k) for q in panels])  # noqa: E731
-    screen = closed_form(*(field(k) for k in ("b1", "b2", "c", "r", "h", "tpv", "tpe")), hw,
+    screen = closed_form(*(field(k) for k in PARAMETERS), hw,
                          case.water.rho, case.material.rho, case.water.g)
     base_z = np.atleast_1d(screen.base_z)
     cands = [Candidate(q, q.weight(case.material.rho, case.water.g), float(bz)) for q, bz in zip(panels, base_z,
@@ -149,7 +149,7 @@ def optimise(case: Case, space: SearchSpace | None = None, quiet: bool = False) 
     return OptimiseResult(hw, tuple(cands), best, time.perf_counter() - t0)
 
 
-_STRIP = "panel bending (1 m strip)"
+_STRIP = "strip"  # the key of the panel strip's check (design.Check.key)
 
 
 def _design(case: Case, cand: Candidate, space: SearchSpace, run_design: Any) -> Candidate:
@@ -164,7 +164,7 @@ def _design(case: Case, cand: Candidate, space: SearchSpace, run_design: Any) ->
         res = run_design(replace(case, panel=cand.panel, sections={**case.sections, "design": settings}), quiet=True,
                          variants=False)
         result = replace(cand, designed=True, passes=res.passes, strip_spacing=spacing,
-                         ratios=tuple((c.name, float(c.ratio)) for c in res.hydrostatic.checks))
+                         ratios=tuple((c.key, float(c.ratio)) for c in res.hydrostatic.checks))
         ratios = dict(result.ratios)
         panel_ratio = ratios.get(_STRIP, math.inf)
         others_pass = all(r <= 1.0 for n, r in ratios.items() if n != _STRIP)

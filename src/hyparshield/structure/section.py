@@ -529,6 +529,14 @@ def _build_quiet(section: Section) -> tuple[Any, np.ndarray, float]:
     return ConcreteSection(geom), pts[:, 1], depth * 1e3
 
 
+
+def _solved_moment(state: Any) -> tuple[float, float]:
+    """(moment about x, N·m; the axial force's convergence) that concreteproperties' section integration left
+    in its ``MomentCurvatureResults`` state. concreteproperties keeps both only as private attributes
+    (``_m_x_i``, ``_failure_convergence``): its public moment–curvature driver steps curvature itself, and
+    ours must choose the curvatures (the design's targets), so this one function reads them (version 0.6)."""
+    return float(state._m_x_i), float(state._failure_convergence)
+
 class _Equilibrium:
     """Top-fibre strain that balances the axial load at a given curvature (θ = 0: compression on top)."""
 
@@ -564,8 +572,8 @@ class _Equilibrium:
                 raise AnalysisError(f"no equilibrium at curvature {kappa * 1e3:.4g} 1/m for the axial load "
                                     f"{self.state.n_target / 1e3:,.1f} kN") from exc
             self._force(x1, kappa)
-        st = self.state
-        return {"kappa": kappa, "eps0": x1, "m": float(st._m_x_i), "conv": float(st._failure_convergence),
+        m, conv = _solved_moment(self.state)
+        return {"kappa": kappa, "eps0": x1, "m": m, "conv": conv,
                 "bar": float(np.min(x1 - kappa * (self.depth - self.y_bars)))}
 
     def root(self, prev: dict[str, float], key: str, target: float, k_hi: float, rel: float) -> float:

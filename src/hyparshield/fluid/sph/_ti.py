@@ -44,7 +44,7 @@ _CONFIG: TiConfig | None = None
 
 def cuda_available() -> bool:
     """True when Taichi can see a CUDA device (probed without initialising Taichi for good)."""
-    try:
+    try:  # Taichi offers no public probe that does not initialise it for the process; its core module does
         from taichi._lib import core as _ti_core
 
         return bool(_ti_core.with_cuda()) and _has_cuda_driver()

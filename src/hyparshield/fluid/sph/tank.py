@@ -37,6 +37,7 @@ from typing import Any
 
 import numpy as np
 
+from hyparshield.cells import QUADRANTS
 from hyparshield.errors import InputError
 from hyparshield.fluid.sph.forces import BinMap
 from hyparshield.fluid.sph.neighbours import FLUID, WALL
@@ -44,7 +45,7 @@ from hyparshield.fluid.sph.settings import SphSettings
 from hyparshield.fluid.sph.solver import ParticleSet, Physics
 from hyparshield.geometry import Panel, bilinear_patch, shield_area_vector, shield_points
 
-QUADS = ((1, 1), (1, 2), (-1, 1), (-1, 2))  # (side, beta) for q = 0..3, as in hyparshield.cells
+QUADS = QUADRANTS  # (side, beta) for q = 0..3
 WALL_LAYERS = 3
 
 

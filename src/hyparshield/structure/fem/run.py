@@ -16,6 +16,7 @@ import numpy as np
 
 from hyparshield._validate import check_int, check_range
 from hyparshield.cells import CellForces
+from hyparshield.config import G
 from hyparshield.errors import InputError, InputTypeError
 from hyparshield.geometry import Panel
 from hyparshield.structure.fem.adapter import NUMBERERS, SYSTEMS, BrickModel, solve
@@ -118,7 +119,7 @@ def run_fem(panel: Panel, loads: CellForces | None, material: Any, cells: int = 
     0.5 m; :data:`~.supports.VERTEX_MODELS`); ``zones``: the support zones
     (m) left out of the design moments (None: only the stacks touching the
     vertex node); ``column``: a vertex spring in x;
-    ``rho_g``: unit weight ρs g (N/m³), default material.rho × 9.81; ``system``,
+    ``rho_g``: unit weight ρs g (N/m³), default material.rho × g (standard gravity, ``config.G``); ``system``,
     ``numberer``: the OpenSees linear solver and DOF numberer (None: BandSPD/Plain,
     or SparseSYM/Plain for the "plate" base, :func:`~.adapter.default_solver`); ``load_point``:
     "centre" (each cell force at its centre node, the paper's choice) or
@@ -130,7 +131,7 @@ def run_fem(panel: Panel, loads: CellForces | None, material: Any, cells: int = 
     cells, layers = check_inputs(panel, loads, material, cells, layers, base, column, rho_g, system, numberer,
                                  vertex, head_size, zones)
     E, nu, rho = check_material(material)
-    unit_weight = rho * 9.81 if rho_g is None else float(rho_g)
+    unit_weight = rho * G if rho_g is None else float(rho_g)
     x0 = loads.x0 if loads is not None else (0.0, 0.0, 0.0)
     head = head_size_of(head_size, column) if vertex == "head" else None
     mesh = build_mesh(panel, cells, layers, x0, head=head)

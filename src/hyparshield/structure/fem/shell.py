@@ -62,6 +62,7 @@ import numpy as np
 
 from hyparshield._validate import check_int, check_range
 from hyparshield.cells import CellForces
+from hyparshield.config import G
 from hyparshield.errors import InputError, InputTypeError
 from hyparshield.geometry import Panel, panel_points
 from hyparshield.structure.fem.mesh import MONITOR_POINTS, BrickMesh, build_mesh, footprint_bounds, mesh_lines
@@ -405,7 +406,7 @@ def run_shell(panel: Panel, loads: CellForces | None, material: Any, cells: int 
     ``vertex``: "point" or "head" (a column head of side ``head_size`` m,
     default the column's width or 0.5 m, HEAD_STIFFNESS × E over its
     footprint); ``column``: the vertex spring in x; ``rho_g``: unit weight
-    ρs g (N/m³), default material.rho × 9.81; ``zones``: the support zones (m)
+    ρs g (N/m³), default material.rho × config.G; ``zones``: the support zones (m)
     left out of the design moments (None: the elements touching the vertex);
     ``system``, ``numberer``: OpenSees' solver and DOF numberer.
     Raises ``ValueError``/``TypeError`` on bad input before OpenSees starts and
@@ -415,7 +416,7 @@ def run_shell(panel: Panel, loads: CellForces | None, material: Any, cells: int 
     cells = check_shell_inputs(panel, loads, material, cells, base, vertex, column, head_size, self_weight, rho_g,
                                zones, system, numberer)
     E, nu, rho = check_material(material)
-    unit_weight = rho * 9.81 if rho_g is None else float(rho_g)
+    unit_weight = rho * G if rho_g is None else float(rho_g)
     x0 = loads.x0 if loads is not None else (0.0, 0.0, 0.0)
     head = head_size_of(head_size, column) if vertex == "head" else None
     mesh = build_mesh(panel, cells, 2, x0, head=head)  # the brick model's stack grid: zones, monitor lines
