@@ -17,7 +17,8 @@ import tempfile
 import time
 from pathlib import Path
 
-from hyparshield.structure.section import ColumnSection, StripSection, _build, moment_curvature
+from hyparshield.structure.section import ColumnSection, StripSection, moment_curvature
+from hyparshield.structure.section.analysis import _build
 
 ROOT = Path(__file__).resolve().parents[1]
 CLI = str(Path(sys.executable).parent / "hyparshield")

@@ -9,7 +9,7 @@ SRC = Path(__file__).resolve().parents[1] / "src" / "hyparshield"
 #: layer of each sub-package; the top-level modules are the core (0). Equal ranks of different
 #: sub-packages may not import each other (a fluid model knows nothing of the structure).
 RANK = {"fluid": 1, "structure": 1, "checks": 2, "app": 3, "cli": 4}
-MAX_LINES = 700
+MAX_LINES = 600
 
 
 def _layer(module: str) -> str:

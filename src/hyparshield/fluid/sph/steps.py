@@ -1,0 +1,191 @@
+"""The SPH time-step kernels: the Verlet update, the symplectic predictor and corrector, the state of a fluid
+or boundary particle after a step (Tait's equation of state, the out-of-bounds rule), the panel's force bins
+and the flow statistics. :class:`~hyparshield.fluid.sph.solver.Solver` launches them; the pair interactions
+are in :mod:`~hyparshield.fluid.sph.symmetric` (CPU) and the solver's gather pass (CUDA).
+(No ``from __future__ import annotations``: Taichi reads the kernels' annotations as objects.)"""
+
+import taichi as ti
+
+from hyparshield.fluid.sph import params as pm
+from hyparshield.fluid.sph.neighbours import DEAD, FLUID
+
+
+@ti.func
+def press(rho, prm: ti.template()):
+    """Tait's P = B((ρ/ρ0)^γ − 1) (Pa); the default γ = 7 by multiplication (a pow call per particle was
+    most of the update kernel's time)."""
+    x = rho * prm[pm.I_INV_RHO0]
+    xg = x
+    if prm[pm.I_GAMMA] == 7.0:
+        x2 = x * x
+        xg = x2 * x2 * x2 * x
+    else:
+        xg = ti.pow(x, prm[pm.I_GAMMA])
+    return prm[pm.I_BPRESS] * (xg - 1.0)
+
+
+
+@ti.func
+def _reset_counters(counters: ti.template()):
+    """Zero the runaway and NaN counters of an update kernel (its first, one-iteration loop)."""
+    for _ in range(1):
+        counters[0] = 0
+        counters[1] = 0
+
+
+@ti.func
+def _set_fluid_state(i, vx, vy, vz, rho_new, px, py, pz, velrho: ti.template(), posp: ti.template(),
+                     prm: ti.template(), counters: ti.template(), code: ti.template()):
+    """Store fluid particle i's new velocity, density, position and pressure, then exclude it if the new
+    state is NaN (counters[1]) or a runaway (counters[0])."""
+    velrho[i] = ti.Vector([vx, vy, vz, rho_new])
+    posp[i] = ti.Vector([px, py, pz, press(rho_new, prm)])
+    if rho_new != rho_new or px != px or py != py or pz != pz:
+        ti.atomic_add(counters[1], 1)
+        code[i] = DEAD
+    elif (rho_new < prm[pm.I_RHO_MIN] or rho_new > prm[pm.I_RHO_MAX] or px < prm[pm.I_LO0] or px > prm[pm.I_HI0]
+          or py < prm[pm.I_LO1] or py > prm[pm.I_HI1] or pz < prm[pm.I_LO2] or pz > prm[pm.I_HI2]):
+        ti.atomic_add(counters[0], 1)
+        code[i] = DEAD
+
+
+@ti.func
+def _set_boundary_density(i, rho_new, velrho: ti.template(), posp: ti.template(), prm: ti.template(),
+                          counters: ti.template()):
+    """A boundary particle's new density, raised to ρ0 (DualSPHysics), and its pressure; NaN counted."""
+    if rho_new != rho_new:
+        ti.atomic_add(counters[1], 1)
+    rho_b = ti.max(rho_new, prm[pm.I_RHO0])
+    velrho[i][3] = rho_b
+    posp[i][3] = press(rho_b, prm)
+
+
+@ti.kernel
+def update(posp: ti.types.ndarray(ndim=1), velrho: ti.types.ndarray(ndim=1),
+            velrhom1: ti.types.ndarray(ndim=1), acerho: ti.types.ndarray(ndim=1), code: ti.types.ndarray(ndim=1),
+            starts: ti.types.ndarray(ndim=1), prm: ti.types.ndarray(ndim=1), counters: ti.types.ndarray(ndim=1),
+            ncells: ti.i32, dt: float, euler: ti.i32, damp: float):
+    _reset_counters(counters)
+    n = starts[2 * ncells]
+    for i in range(n):
+        a = acerho[i]
+        v = velrho[i]
+        vm = velrhom1[i]
+        rho_new = vm[3] + 2.0 * dt * a[3]
+        if euler:
+            rho_new = v[3] + dt * a[3]
+        if code[i] == FLUID:
+            vn = ti.Vector([vm[0] + 2.0 * dt * a[0], vm[1] + 2.0 * dt * a[1], vm[2] + 2.0 * dt * a[2]])
+            if euler:
+                vn = ti.Vector([v[0] + dt * a[0], v[1] + dt * a[1], v[2] + dt * a[2]])
+            p = posp[i]
+            hdt2 = 0.5 * dt * dt
+            px = p[0] + dt * v[0] + hdt2 * a[0]
+            py = p[1] + dt * v[1] + hdt2 * a[1]
+            pz = p[2] + dt * v[2] + hdt2 * a[2]
+            velrhom1[i] = ti.Vector([v[0] * damp, v[1] * damp, v[2] * damp, v[3]])
+            _set_fluid_state(i, vn[0] * damp, vn[1] * damp, vn[2] * damp, rho_new, px, py, pz, velrho, posp, prm,
+                             counters, code)
+        else:
+            velrhom1[i][3] = v[3]
+            _set_boundary_density(i, rho_new, velrho, posp, prm, counters)
+
+
+@ti.kernel
+def sym_predict(posp: ti.types.ndarray(ndim=1), velrho: ti.types.ndarray(ndim=1),
+                 velrhom1: ti.types.ndarray(ndim=1), acerho: ti.types.ndarray(ndim=1),
+                 code: ti.types.ndarray(ndim=1), starts: ti.types.ndarray(ndim=1), prm: ti.types.ndarray(ndim=1),
+                 counters: ti.types.ndarray(ndim=1), ncells: ti.i32, dt: float):
+    """Symplectic half step: keep (vⁿ, ρⁿ) in velrhom1, advance v, ρ and r by dt/2 with the forces at n."""
+    _reset_counters(counters)
+    n = starts[2 * ncells]
+    for i in range(n):
+        a = acerho[i]
+        v = velrho[i]
+        velrhom1[i] = v
+        rho_h = v[3] + 0.5 * dt * a[3]
+        if code[i] == FLUID:
+            p = posp[i]
+            px = p[0] + 0.5 * dt * v[0]
+            py = p[1] + 0.5 * dt * v[1]
+            pz = p[2] + 0.5 * dt * v[2]
+            _set_fluid_state(i, v[0] + 0.5 * dt * a[0], v[1] + 0.5 * dt * a[1], v[2] + 0.5 * dt * a[2], rho_h, px,
+                             py, pz, velrho, posp, prm, counters, code)
+        else:
+            _set_boundary_density(i, rho_h, velrho, posp, prm, counters)
+
+
+@ti.kernel
+def sym_correct(posp: ti.types.ndarray(ndim=1), velrho: ti.types.ndarray(ndim=1),
+                 velrhom1: ti.types.ndarray(ndim=1), acerho: ti.types.ndarray(ndim=1),
+                 code: ti.types.ndarray(ndim=1), starts: ti.types.ndarray(ndim=1), prm: ti.types.ndarray(ndim=1),
+                 counters: ti.types.ndarray(ndim=1), ncells: ti.i32, dt: float, damp: float):
+    """Symplectic full step with the forces at n + 1/2 (DualSPHysics' corrector).
+
+    vⁿ⁺¹ = vⁿ + dt a, r from n + 1/2 on by dt/2 vⁿ⁺¹ (so rⁿ⁺¹ = rⁿ + dt (vⁿ + vⁿ⁺¹)/2), and
+    ρⁿ⁺¹ = ρⁿ (2 − ε)/(2 + ε) with ε = −(dρ/dt) dt / ρⁿ⁺¹ᐟ².
+    """
+    _reset_counters(counters)
+    n = starts[2 * ncells]
+    for i in range(n):
+        a = acerho[i]
+        vh = velrho[i]
+        vm = velrhom1[i]
+        eps = -a[3] / vh[3] * dt
+        rho_new = vm[3] * (2.0 - eps) / (2.0 + eps)
+        if code[i] == FLUID:
+            vx = (vm[0] + dt * a[0]) * damp
+            vy = (vm[1] + dt * a[1]) * damp
+            vz = (vm[2] + dt * a[2]) * damp
+            p = posp[i]
+            px = p[0] + 0.5 * dt * vx
+            py = p[1] + 0.5 * dt * vy
+            pz = p[2] + 0.5 * dt * vz
+            _set_fluid_state(i, vx, vy, vz, rho_new, px, py, pz, velrho, posp, prm, counters, code)
+        else:
+            _set_boundary_density(i, rho_new, velrho, posp, prm, counters)
+
+
+@ti.kernel
+def panel_forces(acerho: ti.types.ndarray(ndim=1), code: ti.types.ndarray(ndim=1),
+                  starts: ti.types.ndarray(ndim=1), bins: ti.types.ndarray(ndim=2), mass: ti.f64, ncells: ti.i32,
+                  stable: ti.template()):
+    for b, k in bins:
+        bins[b, k] = 0.0
+    n = starts[2 * ncells]
+    if ti.static(stable):
+        for _ in range(1):
+            for i in range(n):
+                c = code[i]
+                if c >= 0:
+                    a = acerho[i]
+                    for k in ti.static(range(3)):
+                        bins[c, k] += mass * ti.cast(a[k], ti.f64)
+    else:
+        for i in range(n):
+            c = code[i]
+            if c >= 0:
+                a = acerho[i]
+                for k in ti.static(range(3)):
+                    ti.atomic_add(bins[c, k], mass * ti.cast(a[k], ti.f64))
+
+
+@ti.kernel
+def flow_stats(velrho: ti.types.ndarray(ndim=1), code: ti.types.ndarray(ndim=1), starts: ti.types.ndarray(ndim=1),
+                out: ti.types.ndarray(ndim=1), ncells: ti.i32, block: ti.template()):
+    """out = [Σ |v|², max |v|²] over the live fluid particles (m²/s²), reduced per ``block`` particles."""
+    for _ in range(1):
+        out[0] = 0.0
+        out[1] = 0.0
+    n = starts[2 * ncells]
+    for b in range((n + block - 1) // block):
+        s = 0.0
+        m = 0.0
+        for i in range(b * block, ti.min(b * block + block, n)):
+            if code[i] == FLUID:
+                v = velrho[i]
+                v2 = ti.cast(v[0] * v[0] + v[1] * v[1] + v[2] * v[2], ti.f64)
+                s += v2
+                m = ti.max(m, v2)
+        ti.atomic_add(out[0], s)
+        ti.atomic_max(out[1], m)
