@@ -19,7 +19,7 @@ from typing import Any
 
 from hyparshield._io import write_text_atomic
 from hyparshield.cells import CellForces
-from hyparshield.reactions import COMPONENTS, LABELS, relative_error
+from hyparshield.reactions import COMPONENTS, LABELS
 from hyparshield.structure.fem.run import run_fem
 from hyparshield.structure.fem.vtk import write_vtk
 
@@ -56,7 +56,7 @@ def fem_stage(case: Any, loads: CellForces, out: str | Path, closed: Any, quiet:
         write_text_atomic(out / f"fem_{base}.json", json.dumps(d, indent=2))
         if base == "pin":
             write_vtk(r, out / "fem_pin.vtu")
-        rel = {k: relative_error(getattr(r, k), ref[k]) for k in COMPONENTS}
+        rel = r.forces.relative_to(ref)
         entry[base] = {"reactions": r.reactions(), "rel_to_closed_form": rel, "gamma_c": r.gamma_c,
                        "monitor": {k: list(v) for k, v in r.monitor.items()}, "runtime_s": r.runtime_s}
         for k in COMPONENTS:

@@ -145,12 +145,10 @@ def fem(case: Annotated[Path, typer.Argument(help="case file (TOML)")],
         return
     typer.echo(r.table())
     if loads == "exact":
-        from hyparshield.reactions import relative_error
-
         ana = closed_form(c.panel, c.hw, c.water.rho, c.material.rho, c.water.g)
+        rel = r.forces.relative_to(ana)
         typer.echo("difference from the closed form: " + ", ".join(
-            f"{k} {100 * relative_error(getattr(r, k), getattr(ana, k)):+.2f} %"
-            for k in ("base_x", "base_z", "vertex_z")))
+            f"{k} {100 * rel[k]:+.2f} %" for k in ("base_x", "base_z", "vertex_z")))
     if vtk is not None:
         typer.echo(f"wrote {vtk}")
 

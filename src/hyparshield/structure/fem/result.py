@@ -7,6 +7,7 @@ from typing import Any
 
 import numpy as np
 
+from hyparshield.reactions import ForceSet
 from hyparshield.structure.fem.mesh import BrickMesh
 from hyparshield.structure.fem.moments import MomentField
 from hyparshield.structure.fem.supports import ColumnSpring
@@ -23,8 +24,24 @@ class ResultProperties:
     base_x: float
     base_z: float
     vertex_z: float
+    vertex_x: float
     half_y: float
     moments: MomentField | None
+
+    @property
+    def nc(self) -> float:
+        """The column's axial demand Nc (N): the vertex's vertical reaction."""
+        return self.vertex_z
+
+    @property
+    def vc(self) -> float:
+        """The column's shear demand Vc (N): the vertex's horizontal (spring) reaction."""
+        return self.vertex_x
+
+    @property
+    def forces(self) -> ForceSet:
+        """Base-X, Base-Z, Vertex-Z, Half-Y (N) as a :class:`~hyparshield.reactions.ForceSet` (``relative_to``)."""
+        return ForceSet(self.base_x, self.base_z, self.vertex_z, self.half_y)
 
     @property
     def vertical_sum(self) -> float:
@@ -89,8 +106,6 @@ class FemResult(ResultProperties):
     build_s: float
     solve_s: float
     moments: MomentField | None
-    nc: float
-    vc: float
     mc: float
     mesh: BrickMesh
     displacement: np.ndarray

@@ -164,6 +164,6 @@ def run_fem(panel: Panel, loads: CellForces | None, material: Any, cells: int = 
         base_x=base_x, base_z=base_z, vertex_z=vertex_z, vertex_x=vertex_x, half_y=half_y, applied=applied,
         volume_raw=sw.volume_raw, volume=sw.volume, gamma_c=sw.gamma_c, monitor=_monitor(mesh, sol.displacement),
         runtime_s=time.perf_counter() - t0, build_s=sol.build_s, solve_s=sol.solve_s, moments=mf,
-        nc=vertex_z, vc=vertex_x, mc=vertex_x * height, mesh=mesh, displacement=sol.displacement,
+        mc=vertex_x * height, mesh=mesh, displacement=sol.displacement,
         stress=sol.stress, loads_model=loads.model if loads is not None else None, system=sol.system,
     )

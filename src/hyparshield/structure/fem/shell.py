@@ -362,8 +362,6 @@ class ShellResult(ResultProperties):
     build_s: float
     solve_s: float
     moments: MomentField
-    nc: float
-    vc: float
     mc: float
     nodes: np.ndarray
     displacement: np.ndarray
@@ -445,7 +443,7 @@ def run_shell(panel: Panel, loads: CellForces | None, material: Any, cells: int 
         self_weight=bool(self_weight), base_x=base_x, base_z=base_z, vertex_z=vertex_z, vertex_x=vertex_x,
         half_y=half_y, applied=applied, volume_raw=built.volume_raw, volume=built.gamma_c * built.volume_raw,
         gamma_c=built.gamma_c, monitor=monitor, runtime_s=time.perf_counter() - t0, build_s=sol.build_s,
-        solve_s=sol.solve_s, moments=moments, nc=vertex_z, vc=vertex_x, mc=vertex_x * height,
+        solve_s=sol.solve_s, moments=moments, mc=vertex_x * height,
         nodes=built.model.nodes[:geo_n], displacement=sol.displacement[:geo_n], mesh=mesh,
         loads_model=loads.model if loads is not None else None, system=f"{system}/{numberer}",
     )
