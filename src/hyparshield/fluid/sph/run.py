@@ -189,6 +189,48 @@ def _check_resume_window(old: dict[str, Any], t: float, s: SphSettings) -> None:
                          "continues a run, it cannot shorten it")
 
 
+def _result(tank: Any, solver: Any, acc: _Accum, s: SphSettings, cfg: Any, panel: Panel, hw: float, status: str,
+            wall: float, wall_before: float, steps_before: int) -> SphResult:
+    """The run's result: the averaged cell forces, the series and the summary (what a run folder holds)."""
+    g = -tank.phys.gravity[2]
+    n_main = s.cells
+    ncell = 4 * n_main * n_main
+    if not acc.flow or acc.flow[-1][0] != solver.t:
+        acc.flow.append((solver.t, *solver.flow()))  # the state at the end, whatever the series interval
+    avg = acc.average()
+    cf_settings = {**s.to_dict(), "hw": hw, "hw_particles": tank.hw_particles,
+                   "arch": cfg.arch, "precision": cfg.precision, "averaged_from": s.t_avg_start,
+                   "averaged_to": solver.t, "status": status}
+    cf = cell_forces(tank.bins, avg, panel, n_main, s.x0, cf_settings)
+    series = np.array(acc.rows) if acc.rows else np.zeros((0, 4 + 3 * ncell))
+    header = ["t", "fx", "fy", "fz"] + [f"c{i}_{a}" for i in range(ncell) for a in ("fx", "fy", "fz")]
+    steps = solver.nstep - steps_before
+    flow = np.array(acc.flow) if acc.flow else np.zeros((0, 3))
+    in_window = flow[flow[:, 0] >= s.t_avg_start] if len(flow) else flow
+    peak = float(in_window[:, 2].max()) if len(in_window) else None
+    limit = SPURIOUS_SPEED * math.sqrt(g * tank.hw_particles)
+    summary = {
+        "version": __version__, "status": status, "particles": tank.parts.n, "fluid": tank.n_fluid,
+        "wall": tank.n_wall, "panel": tank.n_panel, "panel_layers": tank.panel_layers, "bins": tank.bins.size,
+        "floor_bins": tank.n_floor_bins, "steps": solver.nstep, "steps_this_run": steps,
+        "physical_time": solver.t,
+        "wall_time": wall_before + wall, "wall_time_this_run": wall,
+        "particle_steps_per_s": tank.parts.n * steps / wall if wall > 0 else math.nan,
+        "bytes_per_particle": solver.nbytes / tank.parts.n, "runaway": solver.runaway,
+        "arch": cfg.arch, "precision": cfg.precision, "hw": hw, "hw_particles": tank.hw_particles,
+        "panel_shift": tank.panel_shift, "c0": tank.phys.c0, "hs": tank.phys.hs, "mass": tank.phys.mass,
+        "averaged_from": s.t_avg_start,
+        "averaged_to": solver.t, "converged_at": acc.converged_at if math.isfinite(acc.converged_at) else None,
+        "convergence": [list(c) for c in acc.changes], "total_force": cf.total().tolist(),
+        "fluid_kinetic_energy": float(flow[-1, 1]) if len(flow) else None,
+        "fluid_max_speed": float(flow[-1, 2]) if len(flow) else None,
+        "fluid_max_speed_in_window": peak,
+        "spurious_flow_limit": limit, "spurious_flow": bool(peak is not None and peak > limit),
+        "settings": s.to_dict(),
+    }
+    return SphResult(cf, avg, tank.bins, series, header, summary, flow)
+
+
 def run_tank(panel: Panel, hw: float, settings: SphSettings | None = None, rho0: float = 1000.0, g: float = 9.81,
              out: str | Path | None = None, quiet: bool = False, resume: str | Path | None = None,
              stop_after_steps: int | None = None) -> SphResult:
@@ -276,40 +318,7 @@ def run_tank(panel: Panel, hw: float, settings: SphSettings | None = None, rho0:
                 raise SphInterrupted(f"SPH run stopped at step {solver.nstep} (t = {solver.t:.4g} s), "
                                      f"checkpoint written{where}")
     wall = time.perf_counter() - t0
-    if not acc.flow or acc.flow[-1][0] != solver.t:
-        acc.flow.append((solver.t, *solver.flow()))  # the state at the end, whatever the series interval
-    avg = acc.average()
-    cf_settings = {**s.to_dict(), "hw": hw, "hw_particles": tank.hw_particles,
-                   "arch": cfg.arch, "precision": cfg.precision, "averaged_from": s.t_avg_start,
-                   "averaged_to": solver.t, "status": status}
-    cf = cell_forces(tank.bins, avg, panel, n_main, s.x0, cf_settings)
-    series = np.array(acc.rows) if acc.rows else np.zeros((0, 4 + 3 * ncell))
-    header = ["t", "fx", "fy", "fz"] + [f"c{i}_{a}" for i in range(ncell) for a in ("fx", "fy", "fz")]
-    steps = solver.nstep - steps_before
-    flow = np.array(acc.flow) if acc.flow else np.zeros((0, 3))
-    in_window = flow[flow[:, 0] >= s.t_avg_start] if len(flow) else flow
-    peak = float(in_window[:, 2].max()) if len(in_window) else None
-    limit = SPURIOUS_SPEED * math.sqrt(g * tank.hw_particles)
-    summary = {
-        "version": __version__, "status": status, "particles": tank.parts.n, "fluid": tank.n_fluid,
-        "wall": tank.n_wall, "panel": tank.n_panel, "panel_layers": tank.panel_layers, "bins": tank.bins.size,
-        "floor_bins": tank.n_floor_bins, "steps": solver.nstep, "steps_this_run": steps,
-        "physical_time": solver.t,
-        "wall_time": wall_before + wall, "wall_time_this_run": wall,
-        "particle_steps_per_s": tank.parts.n * steps / wall if wall > 0 else math.nan,
-        "bytes_per_particle": solver.nbytes / tank.parts.n, "runaway": solver.runaway,
-        "arch": cfg.arch, "precision": cfg.precision, "hw": hw, "hw_particles": tank.hw_particles,
-        "panel_shift": tank.panel_shift, "c0": tank.phys.c0, "hs": tank.phys.hs, "mass": tank.phys.mass,
-        "averaged_from": s.t_avg_start,
-        "averaged_to": solver.t, "converged_at": acc.converged_at if math.isfinite(acc.converged_at) else None,
-        "convergence": [list(c) for c in acc.changes], "total_force": cf.total().tolist(),
-        "fluid_kinetic_energy": float(flow[-1, 1]) if len(flow) else None,
-        "fluid_max_speed": float(flow[-1, 2]) if len(flow) else None,
-        "fluid_max_speed_in_window": peak,
-        "spurious_flow_limit": limit, "spurious_flow": bool(peak is not None and peak > limit),
-        "settings": s.to_dict(),
-    }
-    result = SphResult(cf, avg, tank.bins, series, header, summary, flow)
+    result = _result(tank, solver, acc, s, cfg, panel, hw, status, wall, wall_before, steps_before)
     if out is not None:
         write_outputs(out, result)
         checkpoint(wall_before + wall)
