@@ -138,6 +138,98 @@ def _check_inputs(panel: Panel, hw: float, grid: CellGrid, s: SphSettings, box: 
         raise InputError(f"water.hw = {hw:g} m puts the free surface above the tank height {box[2]:g} m")
 
 
+def _constants(cdef: ET.Element, s: SphSettings, rho_w: float, g: float) -> None:
+    """<constantsdef>: gravity, density, equation of state and smoothing (DualSPHysics' names)."""
+    k = ET.SubElement(cdef, "constantsdef")
+    _xyz(k, "gravity", (0.0, 0.0, -float(g)))
+    ET.SubElement(k, "rhop0", value=_f(rho_w))
+    ET.SubElement(k, "rhopgradient", value="2")  # hydrostatic initial density (water column)
+    ET.SubElement(k, "hswl", value="0", auto="true")
+    ET.SubElement(k, "gamma", value=_f(s.gamma))
+    ET.SubElement(k, "speedsystem", value="0", auto="true")  # sqrt(g·hswl)
+    ET.SubElement(k, "coefsound", value=_f(s.coefsound))
+    ET.SubElement(k, "speedsound", value="0", auto="true")
+    ET.SubElement(k, "coefh", value=_f(s.coefh))  # hs = coefh·sqrt(3 dp²)
+    ET.SubElement(k, "cflnumber", value=_f(s.cfl))
+
+
+def _definition(geo: ET.Element, dp: float, box: tuple[float, float, float], t: float, z_w: float) -> None:
+    """<definition>: the lattice GenCase lays every particle on, and the domain around the tank."""
+    length, width, height = box
+    c = width / 2.0
+    d = ET.SubElement(geo, "definition", dp=_f(dp), units_comment="metres (m)")
+    pad = t + 2.0 * dp
+    # lattice: planes at x = 0 (front wall) and y = 0, and a z plane at z_w − dp/2 (the centre of the top fluid
+    # layer, so the water fills to z_w); pointmin lies on the same lattice (GenCase 5.0 anchors it there)
+    zref = z_w - 0.5 * dp - dp * math.floor((z_w - 0.5 * dp) / dp)
+    # y: floor(2c/dp) lattice points centred between the side walls (faces at y = ±c), dp/2 or more from them,
+    # so the water fills the panel's width (the walls' first layer lies beyond ±c)
+    ylo = -c + 0.5 * (width - math.floor(width / dp + 1e-9) * dp) + 0.5 * dp
+    yref = ylo - dp * math.floor(ylo / dp)
+    _xyz(d, "pointref", (0.0, yref, zref))
+    _xyz(d, "pointmin", (-dp * math.ceil(pad / dp - 1e-9), yref - dp * math.ceil((yref + c + pad) / dp - 1e-9),
+                         zref - dp * math.ceil((zref + pad) / dp - 1e-9)))
+    _xyz(d, "pointmax", (length + pad, c + pad, height + dp))
+
+
+def _draw_shield(ml: ET.Element, panel: Panel, grid: CellGrid, x0: tuple[float, ...], sub: int,
+                 offsets: np.ndarray, mkbound_first: int) -> int:
+    """The shield's cells, one mkbound each, drawn as layers of quads into the panel; returns the quad count."""
+    # the shield: one mkbound per cell, L + 1 layers of quads into the panel
+    pts, nrm = cell_quads(panel, grid, x0, sub)
+    n_quads = 0
+    for i in range(grid.size):
+        ml.append(ET.Comment(f" cell {i}: quadrant {grid.quadrant[i]} i1 {grid.i1[i]} i2 {grid.i2[i]} "
+                             f"lam1 {grid.lam1[i, 0]:g}-{grid.lam1[i, 1]:g} lam2 {grid.lam2[i, 0]:g}-"
+                             f"{grid.lam2[i, 1]:g}, Mk {mkbound_first + i + MK_OFFSET} "))
+        ET.SubElement(ml, "setmkbound", mk=str(mkbound_first + i))
+        for o in offsets:
+            layer = pts[i] + o * nrm[i]
+            for quad in layer:
+                q = ET.SubElement(ml, "drawquadri")
+                for p in quad:
+                    _xyz(q, "point", p)
+                n_quads += 1
+    return n_quads
+
+
+def _draw_tank(ml: ET.Element, box: tuple[float, float, float], t: float, L: int) -> None:
+    """The tank's floor and walls: solid slabs L·dp thick outside the water region (mkbound 0)."""
+    length, width, height = box
+    c = width / 2.0
+    # the tank: solid slabs of thickness L·dp outside the water region (mkbound 0)
+    ml.append(ET.Comment(f" tank {length:g} x {width:g} x {height:g} m: solid slabs {t:g} m ({L} dp) thick, drawn "
+                         "after the shield so that they overwrite any cell particle outside the tank "))
+    ET.SubElement(ml, "setmkbound", mk=str(MKBOUND_TANK))
+    slabs = {"floor": ((-t, -c - t, -t), (length + 2 * t, width + 2 * t, t)),
+             "front wall (x = 0)": ((-t, -c - t, 0.0), (t, width + 2 * t, height)),
+             "back wall": ((length, -c - t, 0.0), (t, width + 2 * t, height)),
+             "side wall y < 0": ((0.0, -c - t, 0.0), (length, t, height)),
+             "side wall y > 0": ((0.0, c, 0.0), (length, t, height))}
+    for name, (p, size) in slabs.items():
+        ml.append(ET.Comment(f" {name} "))
+        db = ET.SubElement(ml, "drawbox")
+        ET.SubElement(db, "boxfill").text = "solid"
+        _xyz(db, "point", p)
+        _xyz(db, "size", size)
+
+
+def _fill_water(ml: ET.Element, box: tuple[float, float, float], x0: tuple[float, ...], z_w: float, hw: float,
+                dp: float) -> None:
+    """The water: a flood fill of the void between the front wall and the shield up to the free surface z_w."""
+    length, width, _ = box
+    c = width / 2.0
+    # the water: flood fill of the void between the front wall and the shield up to the free surface
+    ml.append(ET.Comment(f" water up to z = {z_w:g} m (hw = {float(hw):g} m above the shield base) "))
+    ET.SubElement(ml, "setmkfluid", mk="0")
+    fb = ET.SubElement(ml, "fillbox", x=_f(x0[0] / 2.0), y="0", z=_f(z_w / 2.0))  # seed inside the water
+    ET.SubElement(fb, "modefill").text = "void"
+    _xyz(fb, "point", (0.0, -c, 0.0))
+    # the top layer at z_w − dp/2 fills its dp-cell up to z_w; the box ends between that layer and the next one
+    # (GenCase 5.0 takes a lattice point when its dp-cell lies in the box, so the top must exceed z_w)
+    _xyz(fb, "size", (length, width, z_w + 0.25 * dp))
+
+
 def case_xml(panel: Panel, hw: float, n: int, settings: SphSettings | None = None, *, rho_w: float = 1000.0,
              g: float = 9.81, sub: int | None = None, mkbound_first: int = MKBOUND_FIRST,
              ) -> tuple[ET.ElementTree, dict[str, Any]]:
@@ -166,40 +258,17 @@ def case_xml(panel: Panel, hw: float, n: int, settings: SphSettings | None = Non
                              f"{longest / 4000.0:.3g} m)")
     sub = check_int("sub", sub, lo=1, hi=1000)
     t = L * dp  # wall thickness (m)
-    length, width, height = box
-    c = width / 2.0
+    c = box[1] / 2.0
     z_base = x0[2] + panel.tpe * math.cos(panel.theta_star)
     z_w = z_base + float(hw)
     mk_last = mkbound_first + grid.size - 1
 
     root = ET.Element("case")
     cdef = ET.SubElement(root, "casedef")
-    k = ET.SubElement(cdef, "constantsdef")
-    _xyz(k, "gravity", (0.0, 0.0, -float(g)))
-    ET.SubElement(k, "rhop0", value=_f(rho_w))
-    ET.SubElement(k, "rhopgradient", value="2")  # hydrostatic initial density (water column)
-    ET.SubElement(k, "hswl", value="0", auto="true")
-    ET.SubElement(k, "gamma", value=_f(s.gamma))
-    ET.SubElement(k, "speedsystem", value="0", auto="true")  # sqrt(g·hswl)
-    ET.SubElement(k, "coefsound", value=_f(s.coefsound))
-    ET.SubElement(k, "speedsound", value="0", auto="true")
-    ET.SubElement(k, "coefh", value=_f(s.coefh))  # hs = coefh·sqrt(3 dp²)
-    ET.SubElement(k, "cflnumber", value=_f(s.cfl))
+    _constants(cdef, s, rho_w, g)
     ET.SubElement(cdef, "mkconfig", boundcount=str(max(241, mk_last + 1)), fluidcount=str(FLUIDCOUNT))
     geo = ET.SubElement(cdef, "geometry")
-    d = ET.SubElement(geo, "definition", dp=_f(dp), units_comment="metres (m)")
-    pad = t + 2.0 * dp
-    # lattice: planes at x = 0 (front wall) and y = 0, and a z plane at z_w − dp/2 (the centre of the top fluid
-    # layer, so the water fills to z_w); pointmin lies on the same lattice (GenCase 5.0 anchors it there)
-    zref = z_w - 0.5 * dp - dp * math.floor((z_w - 0.5 * dp) / dp)
-    # y: floor(2c/dp) lattice points centred between the side walls (faces at y = ±c), dp/2 or more from them,
-    # so the water fills the panel's width (the walls' first layer lies beyond ±c)
-    ylo = -c + 0.5 * (width - math.floor(width / dp + 1e-9) * dp) + 0.5 * dp
-    yref = ylo - dp * math.floor(ylo / dp)
-    _xyz(d, "pointref", (0.0, yref, zref))
-    _xyz(d, "pointmin", (-dp * math.ceil(pad / dp - 1e-9), yref - dp * math.ceil((yref + c + pad) / dp - 1e-9),
-                         zref - dp * math.ceil((zref + pad) / dp - 1e-9)))
-    _xyz(d, "pointmax", (length + pad, c + pad, height + dp))
+    _definition(geo, dp, box, t, z_w)
     ml = ET.SubElement(ET.SubElement(geo, "commands"), "mainlist")
     ET.SubElement(ml, "setshapemode").text = "actual | bound"
     ET.SubElement(ml, "setdrawmode", mode="full")
@@ -214,46 +283,9 @@ def case_xml(panel: Panel, hw: float, n: int, settings: SphSettings | None = Non
             for p in base + np.array([o, 0.0, 0.0]):
                 _xyz(q, "point", p)
 
-    # the shield: one mkbound per cell, L + 1 layers of quads into the panel
-    pts, nrm = cell_quads(panel, grid, x0, sub)
-    n_quads = 0
-    for i in range(grid.size):
-        ml.append(ET.Comment(f" cell {i}: quadrant {grid.quadrant[i]} i1 {grid.i1[i]} i2 {grid.i2[i]} "
-                             f"lam1 {grid.lam1[i, 0]:g}-{grid.lam1[i, 1]:g} lam2 {grid.lam2[i, 0]:g}-"
-                             f"{grid.lam2[i, 1]:g}, Mk {mkbound_first + i + MK_OFFSET} "))
-        ET.SubElement(ml, "setmkbound", mk=str(mkbound_first + i))
-        for o in offsets:
-            layer = pts[i] + o * nrm[i]
-            for quad in layer:
-                q = ET.SubElement(ml, "drawquadri")
-                for p in quad:
-                    _xyz(q, "point", p)
-                n_quads += 1
-
-    # the tank: solid slabs of thickness L·dp outside the water region (mkbound 0)
-    ml.append(ET.Comment(f" tank {length:g} x {width:g} x {height:g} m: solid slabs {t:g} m ({L} dp) thick, drawn "
-                         "after the shield so that they overwrite any cell particle outside the tank "))
-    ET.SubElement(ml, "setmkbound", mk=str(MKBOUND_TANK))
-    slabs = {"floor": ((-t, -c - t, -t), (length + 2 * t, width + 2 * t, t)),
-             "front wall (x = 0)": ((-t, -c - t, 0.0), (t, width + 2 * t, height)),
-             "back wall": ((length, -c - t, 0.0), (t, width + 2 * t, height)),
-             "side wall y < 0": ((0.0, -c - t, 0.0), (length, t, height)),
-             "side wall y > 0": ((0.0, c, 0.0), (length, t, height))}
-    for name, (p, size) in slabs.items():
-        ml.append(ET.Comment(f" {name} "))
-        db = ET.SubElement(ml, "drawbox")
-        ET.SubElement(db, "boxfill").text = "solid"
-        _xyz(db, "point", p)
-        _xyz(db, "size", size)
-    # the water: flood fill of the void between the front wall and the shield up to the free surface
-    ml.append(ET.Comment(f" water up to z = {z_w:g} m (hw = {float(hw):g} m above the shield base) "))
-    ET.SubElement(ml, "setmkfluid", mk="0")
-    fb = ET.SubElement(ml, "fillbox", x=_f(x0[0] / 2.0), y="0", z=_f(z_w / 2.0))  # seed inside the water
-    ET.SubElement(fb, "modefill").text = "void"
-    _xyz(fb, "point", (0.0, -c, 0.0))
-    # the top layer at z_w − dp/2 fills its dp-cell up to z_w; the box ends between that layer and the next one
-    # (GenCase 5.0 takes a lattice point when its dp-cell lies in the box, so the top must exceed z_w)
-    _xyz(fb, "size", (length, width, z_w + 0.25 * dp))
+    n_quads = _draw_shield(ml, panel, grid, x0, sub, offsets, mkbound_first)
+    _draw_tank(ml, box, t, L)
+    _fill_water(ml, box, x0, z_w, hw, dp)
 
     ex = ET.SubElement(root, "execution")
     par = ET.SubElement(ex, "parameters")
