@@ -18,10 +18,14 @@ import io
 import json
 import math
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from hyparshield import __version__
 from hyparshield._io import write_text_atomic
+
+if TYPE_CHECKING:
+    from hyparshield.checks.design import DesignResult
+    from hyparshield.structure.fem.result import FemResult
 
 _CSS = """
 body{font-family:system-ui,-apple-system,Segoe UI,Roboto,sans-serif;max-width:1100px;margin:2em auto;
@@ -78,7 +82,7 @@ def _kn(v: float) -> str:
     return "—" if v is None or not math.isfinite(v) else f"{v / 1e3:,.2f}"
 
 
-def expected_figures(result: Any) -> list[str]:
+def expected_figures(result: DesignResult) -> list[str]:
     """The ``data-figure`` names a report of ``result`` holds."""
     names = ["panel", "force_polygon", "moments_mu", "moments_mv", "mk_column", "mk_strip"]
     if result.surge is not None:
@@ -96,7 +100,7 @@ def _section(sid: str, title: str, body: str) -> str:
     return f'<section id="{sid}"><h2>{html.escape(title)}</h2>{body}</section>'
 
 
-def _summary(result: Any) -> str:
+def _summary(result: DesignResult) -> str:
     from hyparshield.checks.design import summary_rows
 
     verdict = result.verdict
@@ -117,7 +121,7 @@ def _summary(result: Any) -> str:
             + _supports_table(result) + notes)
 
 
-def _supports_table(result: Any) -> str:
+def _supports_table(result: DesignResult) -> str:
     """Demand/capacity of each check under the default and the other support models, and what it means."""
     if not result.variants:
         return ""
@@ -141,7 +145,7 @@ def _supports_table(result: Any) -> str:
               "vertex (hatched on the moment maps).</p>")
 
 
-def _panel(result: Any) -> str:
+def _panel(result: DesignResult) -> str:
     from hyparshield.geometry import plot_panel
 
     d = result.panel.derived()
@@ -156,7 +160,7 @@ def _panel(result: Any) -> str:
                                                          lambda: plot_panel(result.panel))
 
 
-def _uplift(result: Any) -> str:
+def _uplift(result: DesignResult) -> str:
     from hyparshield.checks.uplift.polygon import plot_force_polygon
 
     r, q = result.closed_form, result.query
@@ -171,7 +175,7 @@ def _uplift(result: Any) -> str:
                       lambda: plot_force_polygon(result.polygon)))
 
 
-def _where(fem: Any, comp: str) -> str:
+def _where(fem: FemResult, comp: str) -> str:
     pk = fem.moments.peaks() if fem.moments is not None else {}
     if f"max_{comp}_lam1" not in pk:
         return ""
@@ -180,7 +184,7 @@ def _where(fem: Any, comp: str) -> str:
             "(0 base edge, 1 spine, 2 top edge)")
 
 
-def _demands(result: Any) -> str:
+def _demands(result: DesignResult) -> str:
     from hyparshield.structure.fem import plot_moments
 
     lc = result.hydrostatic
@@ -213,7 +217,7 @@ def _demands(result: Any) -> str:
                       "capacity", lambda: plot_moments(f, "mv", capacity=cap)))
 
 
-def _capacities(result: Any) -> str:
+def _capacities(result: DesignResult) -> str:
     curves = [("column", result.hydrostatic.column_mc), ("panel strip", result.strip_mc)]
     if result.waves is not None:
         curves.append(("column (with waves)", result.waves.column_mc))
@@ -243,7 +247,7 @@ def _capacities(result: Any) -> str:
                       lambda: result.strip_mc.plot(per_width=s.strip_width)))
 
 
-def _surge(result: Any) -> str:
+def _surge(result: DesignResult) -> str:
     if result.surge is None:
         return '<p class="note">No storm-surge record given (use --surge FILE.csv).</p>'
     rec, fit = result.surge, result.surge_fit
@@ -271,7 +275,7 @@ def _surge(result: Any) -> str:
     return body
 
 
-def _waves(result: Any) -> str:
+def _waves(result: DesignResult) -> str:
     if result.goda is None:
         return '<p class="note">No wave condition given (use --waves H,T).</p>'
     from hyparshield.structure.fem import plot_moments
@@ -295,7 +299,7 @@ def _waves(result: Any) -> str:
     return body
 
 
-def _case(result: Any) -> str:
+def _case(result: DesignResult) -> str:
     """The inputs the design ran on (SI units shown as engineers read them)."""
     p, s = result.panel, result.settings
     geo = [("b1, b2, c (m)", f"{p.b1:g}, {p.b2:g}, {p.c:g}"), ("rise r (m)", f"{p.r:g}"),
@@ -318,7 +322,7 @@ def _setting(v: Any) -> str:
     return str(v)
 
 
-def _method(result: Any) -> str:
+def _method(result: DesignResult) -> str:
     stages = [(k, f"{v:.2f}") for k, v in result.stages_s.items()]
     return ("<p>Demands from the OpenSees SSPbrick half-panel model under exact hydrostatic cell forces (plus "
             "Goda's wave pressure applied normal to the shield when waves are given), the column as a linear "
@@ -341,7 +345,7 @@ _PARTS = (("summary", "Summary", _summary), ("case", "The case", _case), ("panel
 SECTIONS = tuple(sid for sid, _, _ in _PARTS)
 
 
-def render_report(result: Any) -> str:
+def render_report(result: DesignResult) -> str:
     """The whole report as one self-contained HTML string."""
     body = "".join(_section(sid, title, fn(result)) for sid, title, fn in _PARTS)
     toc = ('<nav class="toc"><b>Contents</b><ol>'
@@ -355,7 +359,7 @@ def render_report(result: Any) -> str:
             "</body></html>")
 
 
-def write_report(result: Any, out: str | Path) -> dict[str, Path]:
+def write_report(result: DesignResult, out: str | Path) -> dict[str, Path]:
     """Write ``report.html`` and ``summary.json`` into folder ``out`` (atomically); returns their paths."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)

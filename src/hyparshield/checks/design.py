@@ -35,11 +35,22 @@ import math
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from hyparshield._validate import check_int, check_range
 from hyparshield.config import Case
 from hyparshield.errors import InputError
+
+if TYPE_CHECKING:  # the types of the results this module assembles (imported lazily where they are made)
+    from hyparshield.checks.surge import SurgeFit, SurgeRecord
+    from hyparshield.checks.uplift.polygon import ForcePolygon
+    from hyparshield.checks.uplift.query import DesignQuery
+    from hyparshield.fluid.goda import GodaResult
+    from hyparshield.geometry import Panel
+    from hyparshield.reactions import Reactions
+    from hyparshield.structure.fem.result import FemResult
+    from hyparshield.structure.fem.shell import ShellResult
+    from hyparshield.structure.section import MomentCurvature
 
 DEFAULT_DESIGN_HEIGHTS = (0.5, 0.75, 1.0)
 
@@ -151,7 +162,7 @@ class DesignSettings:
                              bar_area=a, tie_diameter=bar(self.tie_bar)[0], tie_spacing=self.tie_spacing,
                              cover=self.cover, concrete=conc, steel=steel)
 
-    def strip_section(self, panel: Any) -> Any:
+    def strip_section(self, panel: Panel) -> Any:
         """The 1 m panel strip; thickness defaults to the panel's true thickness at the vertex."""
         from hyparshield.structure.section import StripSection, bar
 
@@ -230,8 +241,8 @@ class LoadCase:
     """FEM demands, capacities and checks under one load (hydrostatic, or hydrostatic + waves)."""
 
     name: str
-    fem: Any
-    column_mc: Any
+    fem: FemResult
+    column_mc: MomentCurvature
     checks: tuple[Check, ...]
 
     @property
@@ -257,23 +268,23 @@ class DesignResult:
     """Everything the design command computed; :meth:`to_dict` is the JSON summary."""
 
     case: str
-    panel: Any
+    panel: Panel
     hw: float
     settings: DesignSettings
     hydrostatic: LoadCase
-    strip_mc: Any
-    closed_form: Any
-    polygon: Any
-    query: Any
-    surge: Any = None
-    surge_fit: Any = None
-    goda: Any = None
-    goda_reactions: Any = None
+    strip_mc: MomentCurvature
+    closed_form: Reactions
+    polygon: ForcePolygon
+    query: DesignQuery
+    surge: SurgeRecord | None = None
+    surge_fit: SurgeFit | None = None
+    goda: GodaResult | None = None
+    goda_reactions: Reactions | None = None
     waves: LoadCase | None = None
     stages_s: dict[str, float] = field(default_factory=dict)
     notes: tuple[str, ...] = ()
     variants: tuple[LoadCase, ...] = ()  # the hydrostatic case under the other support models
-    shell: Any = None  # the shell model's check of the hydrostatic demands (structure.fem.shell.ShellResult)
+    shell: ShellResult | None = None  # the shell model's check of the hydrostatic demands
 
     @property
     def passes(self) -> bool:

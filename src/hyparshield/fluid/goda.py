@@ -66,6 +66,7 @@ from hyparshield._validate import check_int, check_range
 from hyparshield.cells import QUADRANTS, CellForces, cell_grid
 from hyparshield.errors import InputError
 from hyparshield.geometry import Panel, bilinear_patch
+from hyparshield.reactions import Reactions
 
 #: Allowed values of ``wavelength_depth``: the depth at which Goda's wavelength L is evaluated.
 WAVELENGTH_DEPTHS = ("h", "hb")
@@ -369,7 +370,7 @@ def goda_cell_forces(panel: Panel, hw: float, H: float, T: float, n: int, rho_w:
 
 
 def goda_reactions(panel: Panel, hw: float, H: float, T: float, rho_w: float = 1000.0, rho_s: float = 2400.0,
-                   g: float = 9.81, n: int = 4, **goda_kwargs: Any) -> Any:
+                   g: float = 9.81, n: int = 4, **goda_kwargs: Any) -> Reactions:
     """Support reactions (N) of the full panel under hydrostatic + Goda wave pressure + self-weight, by statics."""
     from hyparshield.fluid.exact import _cell_integrals, reactions_from_loads
 
