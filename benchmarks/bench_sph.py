@@ -126,7 +126,7 @@ def cmd_tank(a) -> dict:
         r = run_tank(panel, hw, s, quiet=True)
         ex = exact_cell_forces(panel, hw, a.cells, x0=s.x0).total()
         tot = r.cell_forces.total()
-        sm = r.summary
+        sm = r.summary.to_dict()
         row = {"dp": dp, "particles": sm["particles"], "steps": sm["steps"], "t_end": a.t_end,
                "wall": sm["wall_time"], "particle_steps_per_s": sm["particle_steps_per_s"],
                "hw_particles": sm["hw_particles"], "fx": tot[0], "fz": tot[2], "exact_fx": ex[0], "exact_fz": ex[2],
@@ -156,10 +156,10 @@ def cmd_converge(a) -> dict:
         r = run_tank(panel, hw, SphSettings(**common, **kw), quiet=True)
         err = float(np.linalg.norm(r.cell_forces.force - ex.force) / np.linalg.norm(ex.force))
         tot_err = float(np.linalg.norm(r.cell_forces.total() - ex.total()) / np.linalg.norm(ex.total()))
-        out[name] = {"physical_time": r.summary["physical_time"], "physical_time_full_scale":
-                     r.summary["physical_time"] / ts, "steps": r.summary["steps"], "wall": r.summary["wall_time"],
-                     "status": r.summary["status"], "cell_error": err, "total_error": tot_err,
-                     "particles": r.summary["particles"]}
+        out[name] = {"physical_time": r.summary.physical_time, "physical_time_full_scale":
+                     r.summary.physical_time / ts, "steps": r.summary.steps, "wall": r.summary.wall_time,
+                     "status": r.summary.status, "cell_error": err, "total_error": tot_err,
+                     "particles": r.summary.particles}
         print(name, json.dumps(out[name]), flush=True)
     out["time_saved"] = 1 - out["monitor"]["physical_time"] / out["recipe"]["physical_time"]
     print(json.dumps({"time_saved": out["time_saved"]}))

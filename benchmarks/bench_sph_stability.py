@@ -67,8 +67,8 @@ def cmd_longrun(a) -> None:
                     verlet_steps=a.verlet_steps, scheme=a.scheme, arch="cpu", series_every=min(0.1, a.t_end / 10))
     r = run_tank(Panel(**PANEL), HW, s, quiet=True)
     ser = r.series
-    step = min(1.0, r.summary["physical_time"] / 5)  # 1 s means (finer for a short run)
-    for t in np.arange(0.5 * step, r.summary["physical_time"], step):
+    step = min(1.0, r.summary.physical_time / 5)  # 1 s means (finer for a short run)
+    for t in np.arange(0.5 * step, r.summary.physical_time, step):
         m = (ser[:, 0] > t - 0.5 * step) & (ser[:, 0] <= t + 0.5 * step)
         f = r.flow[(r.flow[:, 0] > t - 0.5 * step) & (r.flow[:, 0] <= t + 0.5 * step)]
         if not m.any() or not len(f):
@@ -78,7 +78,7 @@ def cmd_longrun(a) -> None:
               f"{f[:, 2].max():.2f} m/s", flush=True)
     keys = ("particles", "steps", "wall_time", "particle_steps_per_s", "runaway", "total_force",
             "fluid_kinetic_energy", "fluid_max_speed", "fluid_max_speed_in_window", "spurious_flow")
-    print(json.dumps({"pairs": a.pairs, **{k: r.summary[k] for k in keys}}))
+    print(json.dumps({"pairs": a.pairs, **{k: r.summary.to_dict()[k] for k in keys}}))
 
 
 def cmd_switch(a) -> None:

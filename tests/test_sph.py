@@ -424,9 +424,9 @@ def test_resume_equals_uninterrupted(ti_cfg, tmp_path, arch, scheme):
     s = _small_settings(scheme=scheme)
     full = run_tank(SMALL, 0.6, s, out=tmp_path / "full", quiet=True)
     with pytest.raises(SphInterrupted):
-        run_tank(SMALL, 0.6, s, out=tmp_path / "cut", quiet=True, stop_after_steps=full.summary["steps"] // 2)
+        run_tank(SMALL, 0.6, s, out=tmp_path / "cut", quiet=True, stop_after_steps=full.summary.steps // 2)
     resumed = run_tank(SMALL, 0.6, s, out=tmp_path / "cut", quiet=True, resume=tmp_path / "cut")
-    assert resumed.summary["steps"] == full.summary["steps"]
+    assert resumed.summary.steps == full.summary.steps
     if arch == "cpu":  # stable counting sort: bitwise
         np.testing.assert_array_equal(resumed.cell_forces.force, full.cell_forces.force)
     else:
@@ -653,7 +653,7 @@ def test_resume_refuses_a_changed_averaging_window(ti_cfg, tmp_path):
     s = _small_settings()
     full = run_tank(SMALL, 0.6, s, quiet=True)
     with pytest.raises(SphInterrupted):
-        run_tank(SMALL, 0.6, s, out=tmp_path / "cut", quiet=True, stop_after_steps=3 * full.summary["steps"] // 4)
+        run_tank(SMALL, 0.6, s, out=tmp_path / "cut", quiet=True, stop_after_steps=3 * full.summary.steps // 4)
     state, _, meta = load_checkpoint(tmp_path / "cut")
     t_cut = float(state["t"])
     assert meta["t_avg_start"] == pytest.approx(s.t_avg_start) and t_cut > s.t_avg_start  # averaging began

@@ -206,7 +206,7 @@ def _sph_forces(case_payload: dict[str, Any], fluid: FluidRun, cells: tuple[int,
     resume = out if (out / CHECKPOINT_NAME).is_file() else None
     water = Water(hw=case_payload["hw"], rho=case_payload["rho_w"], g=case_payload["g"])
     res = Sph(settings, out=str(out), quiet=quiet, resume=str(resume) if resume else None).run(panel, water)
-    return {n: res.cells_for(panel, n) for n in cells}, dict(res.summary)
+    return {n: res.cells_for(panel, n) for n in cells}, res.summary.to_dict()
 
 
 def fem_task(case_payload: dict[str, Any], fluid_result: dict[str, Any], n: int, layers: int, base: str,

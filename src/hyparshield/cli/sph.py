@@ -53,15 +53,15 @@ def sph(case: Annotated[Path, typer.Argument(help="case file (TOML); its [sph] s
         raise typer.Exit(code=130) from None
     tot = r.cell_forces.total()
     sm = r.summary
-    typer.echo(f"wrote {out}: {sm['particles']} particles, {sm['steps']} steps, t = {sm['physical_time']:.3f} s "
-               f"({sm['status']}), {sm['particle_steps_per_s'] / 1e6:.2f} M particle-steps/s; total force "
+    typer.echo(f"wrote {out}: {sm.particles} particles, {sm.steps} steps, t = {sm.physical_time:.3f} s "
+               f"({sm.status}), {sm.particle_steps_per_s / 1e6:.2f} M particle-steps/s; total force "
                f"({kn(tot[0])}, {kn(tot[1])}, {kn(tot[2])}) kN")
-    if sm.get("fluid_max_speed") is not None:
-        typer.echo(f"fluid at the end: kinetic energy {sm['fluid_kinetic_energy']:.4g} J, largest speed "
-                   f"{sm['fluid_max_speed']:.3g} m/s (the tank starts at rest: motion there is spurious)")
+    if sm.fluid_max_speed is not None:
+        typer.echo(f"fluid at the end: kinetic energy {sm.fluid_kinetic_energy:.4g} J, largest speed "
+                   f"{sm.fluid_max_speed:.3g} m/s (the tank starts at rest: motion there is spurious)")
     from hyparshield.fluid.sph.run import spurious_flow_warning
 
-    if (msg := spurious_flow_warning(sm)) is not None:
+    if (msg := spurious_flow_warning(sm.to_dict())) is not None:
         typer.echo(f"warning: {msg} and its cell forces should not be used; see fluid_timeseries.csv", err=True)
 
 

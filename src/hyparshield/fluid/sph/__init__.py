@@ -21,7 +21,7 @@ __all__ = ["SphSettings", "cell_forces_from_run", "parse_sph", "run_tank"]
 
 
 def __getattr__(name: str):  # lazy: keeps Taichi out of ``import hyparshield.fluid.sph``
-    if name in ("run_tank", "cell_forces_from_run", "SphResult"):
+    if name in ("run_tank", "cell_forces_from_run", "SphResult", "SphSummary"):
         from hyparshield.fluid.sph import run
 
         return getattr(run, name)

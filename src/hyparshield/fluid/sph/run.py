@@ -49,15 +49,63 @@ class SphInterrupted(KeyboardInterrupt):
 
 
 @dataclass(frozen=True)
+class SphSummary:
+    """What a run did and how it ended (SI units); :meth:`to_dict` is its summary.json."""
+
+    version: str
+    status: str  # "finished" or "converged"
+    particles: int
+    fluid: int
+    wall: int
+    panel: int
+    panel_layers: int
+    bins: int
+    floor_bins: int
+    steps: int
+    steps_this_run: int
+    physical_time: float  # s
+    wall_time: float  # s, all the runs of a resumed run
+    wall_time_this_run: float  # s
+    particle_steps_per_s: float
+    bytes_per_particle: float
+    runaway: int  # particles removed (out of the domain or the density range)
+    arch: str
+    precision: str
+    hw: float  # m above the shield base
+    hw_particles: float  # the particles' free surface above the shield base (m)
+    panel_shift: float  # m
+    c0: float  # m/s
+    hs: float  # m
+    mass: float  # kg per particle
+    averaged_from: float  # s
+    averaged_to: float  # s
+    converged_at: float | None  # s
+    convergence: list[list[float]]  # (t s, relative change of the running average)
+    total_force: list[float]  # N, the shield's averaged force
+    fluid_kinetic_energy: float | None  # J at the end
+    fluid_max_speed: float | None  # m/s at the end
+    fluid_max_speed_in_window: float | None  # m/s, the largest in the averaging window
+    spurious_flow_limit: float  # m/s
+    spurious_flow: bool
+    settings: dict[str, Any]
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-ready dict (summary.json)."""
+        from dataclasses import asdict
+
+        return asdict(self)
+
+
+@dataclass(frozen=True)
 class SphResult:
-    """Outcome of a run: averaged cell forces (N), bin forces, time series and a summary dict."""
+    """Outcome of a run: averaged cell forces (N), bin forces, time series and its :class:`SphSummary`."""
 
     cell_forces: CellForces
     bin_force: np.ndarray  # (B, 3) N, time average over the window
     bins: BinMap
     series: np.ndarray  # rows: t (s), total fx, fy, fz (N), then each cell's fx, fy, fz
     series_header: list[str]
-    summary: dict[str, Any] = field(default_factory=dict)
+    summary: SphSummary
     flow: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))  # t (s), fluid KE (J), max speed (m/s)
 
     def cells_for(self, panel: Panel, n: int) -> CellForces:
@@ -209,7 +257,7 @@ def _result(tank: Any, solver: Any, acc: _Accum, s: SphSettings, cfg: Any, panel
     in_window = flow[flow[:, 0] >= s.t_avg_start] if len(flow) else flow
     peak = float(in_window[:, 2].max()) if len(in_window) else None
     limit = SPURIOUS_SPEED * math.sqrt(g * tank.hw_particles)
-    summary = {
+    summary = SphSummary(**{
         "version": __version__, "status": status, "particles": tank.parts.n, "fluid": tank.n_fluid,
         "wall": tank.n_wall, "panel": tank.n_panel, "panel_layers": tank.panel_layers, "bins": tank.bins.size,
         "floor_bins": tank.n_floor_bins, "steps": solver.nstep, "steps_this_run": steps,
@@ -227,7 +275,7 @@ def _result(tank: Any, solver: Any, acc: _Accum, s: SphSettings, cfg: Any, panel
         "fluid_max_speed_in_window": peak,
         "spurious_flow_limit": limit, "spurious_flow": bool(peak is not None and peak > limit),
         "settings": s.to_dict(),
-    }
+    })
     return SphResult(cf, avg, tank.bins, series, header, summary, flow)
 
 
@@ -326,7 +374,8 @@ def run_tank(panel: Panel, hw: float, settings: SphSettings | None = None, rho0:
 
 
 def spurious_flow_warning(summary: dict[str, Any]) -> str | None:
-    """The warning for a run flagged ``spurious_flow`` in its summary (None for a calm run)."""
+    """The warning for a run flagged ``spurious_flow`` in its summary dict (summary.json, or
+    :meth:`SphSummary.to_dict`; None for a calm run)."""
     if not summary.get("spurious_flow"):
         return None
     hint = ("; for water at rest set scheme = \"symplectic\" in [sph], or verlet_steps = 200 if it was lowered "
@@ -371,7 +420,7 @@ def write_outputs(out: str | Path, r: SphResult) -> None:
     with atomic_path(out / "panel_bins.npz") as tmp, open(tmp, "wb") as fh:
         np.savez(fh, quadrant=r.bins.quadrant, lam1=r.bins.lam1, lam2=r.bins.lam2, half1=r.bins.half1,
                  half2=r.bins.half2, floor=r.bins.on_floor, force=r.bin_force)
-    write_text_atomic(out / "summary.json", json.dumps(r.summary, indent=1))
+    write_text_atomic(out / "summary.json", json.dumps(r.summary.to_dict(), indent=1))
 
 
 def cell_forces_from_run(out: str | Path, panel: Panel, n: int) -> CellForces:
