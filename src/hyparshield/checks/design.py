@@ -446,7 +446,7 @@ def run_design(case: Case, surge: str | Path | None = None, waves: tuple[float, 
     from rich.console import Console
 
     from hyparshield.analytic import reactions as closed_form
-    from hyparshield.checks.surge import fit_return_levels, read_surge_csv
+    from hyparshield.checks.surge import read_surge_csv
     from hyparshield.checks.uplift.polygon import force_polygon
     from hyparshield.checks.uplift.query import design_query
     from hyparshield.fluid.goda import goda_for_panel, goda_reactions
@@ -500,15 +500,8 @@ def run_design(case: Case, surge: str | Path | None = None, waves: tuple[float, 
         stage("shell model check", t)
     fit = None
     if record is not None:
-        if record.skipped:
-            notes.append(f"surge record: skipped {len(record.skipped)} bad row(s) (lines "
-                         + ", ".join(str(n) for n, _ in record.skipped[:10]) + ")")
         t = time.perf_counter()
-        try:
-            fit = fit_return_levels(record, s.surge_distribution, return_periods=s.return_periods,
-                                    period_years=s.surge_period_years)
-        except ValueError as exc:
-            notes.append(f"surge record: no extreme-value fit ({exc})")
+        fit = _surge_fit(record, s, notes)
         stage("surge statistics and fit", t)
     wave_case = goda_r = None
     if goda_res is not None:
@@ -520,6 +513,22 @@ def run_design(case: Case, surge: str | Path | None = None, waves: tuple[float, 
         stage("Goda wave loads + FEM", t)
     return DesignResult(case.name, p, hw, s, hydro, strip_mc, ana, poly, query, record, fit, goda_res, goda_r,
                         wave_case, stages, tuple(notes), others, shell)
+
+
+def _surge_fit(record: SurgeRecord, s: DesignSettings, notes: list[str]) -> SurgeFit | None:
+    """The extreme-value fit of a surge record (None, with a note, when it cannot be fitted); notes the rows
+    the reader skipped."""
+    from hyparshield.checks.surge import fit_return_levels
+
+    if record.skipped:
+        notes.append(f"surge record: skipped {len(record.skipped)} bad row(s) (lines "
+                     + ", ".join(str(n) for n, _ in record.skipped[:10]) + ")")
+    try:
+        return fit_return_levels(record, s.surge_distribution, return_periods=s.return_periods,
+                                 period_years=s.surge_period_years)
+    except ValueError as exc:
+        notes.append(f"surge record: no extreme-value fit ({exc})")
+        return None
 
 
 def _variants(s: DesignSettings) -> list[tuple[str, str]]:
