@@ -48,3 +48,17 @@ def write_text_atomic(path: str | Path, text: str) -> Path:
     with atomic_path(path) as tmp:
         tmp.write_text(text, encoding="utf-8")
     return Path(path)
+
+
+def read_text_file(path: str | Path, what: str, encoding: str = "utf-8") -> str:
+    """The text of an input file; ``what`` names it in the one-line error ("case file", "surge record") when the
+    file does not exist or is not text in ``encoding`` (the byte where it stops being so)."""
+    from hyparshield.errors import InputError
+
+    path = Path(path)
+    if not path.is_file():
+        raise InputError(f"{what} {str(path)!r} does not exist")
+    try:
+        return path.read_text(encoding=encoding)
+    except UnicodeDecodeError as exc:
+        raise InputError(f"{what} {str(path)!r} is not UTF-8 text (byte {exc.start}): {exc.reason}") from exc

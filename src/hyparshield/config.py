@@ -22,6 +22,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from hyparshield._io import read_text_file
 from hyparshield._validate import check_range
 from hyparshield.errors import InputError, InputTypeError
 from hyparshield.geometry import Panel
@@ -248,13 +249,7 @@ def check_overtopping(panel: Panel, hw: float, name: str = "hw") -> float:
 def load_case(path: str | Path) -> Case:
     """Read and validate a TOML case file."""
     path = Path(path)
-    if not path.is_file():
-        raise InputError(f"case file {str(path)!r} does not exist")
-    try:
-        text = path.read_text(encoding="utf-8")
-    except UnicodeDecodeError as exc:
-        raise InputError(f"case file {str(path)!r} is not UTF-8 text (byte {exc.start}): a case file is TOML "
-                         "text") from exc
+    text = read_text_file(path, "case file")
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:

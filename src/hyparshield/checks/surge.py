@@ -36,6 +36,7 @@ from typing import Any
 
 import numpy as np
 
+from hyparshield._io import read_text_file
 from hyparshield._validate import check_int, check_range
 from hyparshield.errors import InputError
 
@@ -230,13 +231,7 @@ def parse_surge_csv(text: str, source: str = "<text>", strict: bool = False) -> 
 
 def read_surge_csv(path: str | Path, strict: bool = False) -> SurgeRecord:
     """Read a surge record CSV file (see :func:`parse_surge_csv`)."""
-    path = Path(path)
-    if not path.is_file():
-        raise InputError(f"surge record {str(path)!r} does not exist")
-    try:
-        text = path.read_text(encoding="utf-8-sig")
-    except UnicodeDecodeError as exc:
-        raise InputError(f"surge record {path}: not a UTF-8 text CSV file ({exc.reason})") from exc
+    text = read_text_file(path, "surge record", encoding="utf-8-sig")
     return parse_surge_csv(text, str(path), strict)
 
 
