@@ -341,8 +341,9 @@ def test_tank_bins_cells_and_hydrostatic_start():
     the cells with weights that add up to one, and every cell gets some."""
     from scipy.spatial import cKDTree
 
+    from hyparshield.cells import QUADRANTS
     from hyparshield.fluid.sph.neighbours import FLUID
-    from hyparshield.fluid.sph.tank import QUADS, build_tank
+    from hyparshield.fluid.sph.tank import build_tank
     from hyparshield.geometry import shield_points
 
     s = _small_settings()
@@ -354,7 +355,7 @@ def test_tank_bins_cells_and_hydrostatic_start():
     # against an independent dense sample of the shield: panel particles within the layer, water off it
     g = np.linspace(0.0, 1.0, 121)
     l1, l2 = (a.ravel() for a in np.meshgrid(g, g, indexing="ij"))
-    surf = np.concatenate([shield_points(SMALL, l1, l2, beta=b, side=sd, x0=s.x0) for sd, b in QUADS])
+    surf = np.concatenate([shield_points(SMALL, l1, l2, beta=b, side=sd, x0=s.x0) for sd, b in QUADRANTS])
     d_panel, _ = cKDTree(surf).query(pos[code >= 0])
     assert d_panel.max() <= (t.panel_layers + 1) * s.dp  # the layer, and the wedge behind a seam
     d_water, _ = cKDTree(pos[code >= 0]).query(pos[code == FLUID])

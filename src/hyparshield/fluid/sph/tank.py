@@ -45,7 +45,6 @@ from hyparshield.fluid.sph.settings import SphSettings
 from hyparshield.fluid.sph.solver import ParticleSet, Physics
 from hyparshield.geometry import Panel, bilinear_patch, shield_area_vector, shield_points
 
-QUADS = QUADRANTS  # (side, beta) for q = 0..3
 WALL_LAYERS = 3
 
 
@@ -126,7 +125,7 @@ def physics_from(settings: SphSettings, rho0: float, g: float, hswl: float) -> P
 def shield_corners(panel: Panel, x0: Any) -> np.ndarray:
     """The corners of the four shield quadrants (16, 3) m."""
     return np.concatenate([shield_points(panel, np.array([0.0, 1.0, 0.0, 1.0]), np.array([0.0, 0.0, 1.0, 1.0]),
-                                         beta=b, side=sd, x0=x0) for sd, b in QUADS])
+                                         beta=b, side=sd, x0=x0) for sd, b in QUADRANTS])
 
 
 def check_tank(panel: Panel, hw: float, s: SphSettings) -> tuple[float, float, float]:
@@ -171,7 +170,7 @@ def _shield_samples(panel: Panel, s: SphSettings, spacing: float) -> dict[str, n
     """Points on the shield about ``spacing`` (m) apart: positions, unit normals (into the panel),
     quadrant, (λ1, λ2) and whether the point lies on an outer edge of the shield (not a seam)."""
     out: dict[str, list[np.ndarray]] = {k: [] for k in ("pos", "nrm", "q", "l1", "l2", "outer")}
-    for q, (side, beta) in enumerate(QUADS):
+    for q, (side, beta) in enumerate(QUADRANTS):
         lens = (panel.c, float(panel.angles(0.0).k1 if beta == 1 else panel.angles(0.0).k2))
         m1, m2 = (max(4, math.ceil(v / spacing)) for v in lens)
         l1, l2 = (a.ravel() for a in np.meshgrid((np.arange(m1) + 0.5) / m1, (np.arange(m2) + 0.5) / m2,
@@ -238,7 +237,7 @@ def _panel_bins(panel: Panel, s: SphSettings, samples: dict[str, np.ndarray], id
     """One bin per panel particle from its foot (sample index): quadrant, λ and its dp × dp share in λ."""
     q, l1, l2 = samples["q"][idx], samples["l1"][idx], samples["l2"][idx]
     h1, h2 = np.empty(idx.size), np.empty(idx.size)
-    for k, (side, beta) in enumerate(QUADS):
+    for k, (side, beta) in enumerate(QUADRANTS):
         m = q == k
         if np.any(m):
             pa = bilinear_patch(panel, beta, side, "shield")
@@ -295,10 +294,11 @@ def build_tank(panel: Panel, hw: float, s: SphSettings, rho0: float = 1000.0, g:
                  & (pts[:, 0] <= x_max + dp)]
     walls = box_walls((lx, w, lz), dp, WALL_LAYERS, y0=-w / 2)
     walls = np.concatenate([walls[(walls[:, 0] <= x_max + 2.0 * s.hs) & (walls[:, 2] <= lz)], plinth])
-    # with the base on the floor face, the floor behind the shield's plane (within the panel's depth) are
-    # bins whose horizontal force is the shield's
+    # with the base on the floor face (no plinth), the floor particles behind the shield's plane within the
+    # kernel's reach of its base edge are bins whose horizontal force is the shield's
     on_floor = zb < 1e-9 * max(1.0, dp)
-    under = np.flatnonzero((walls[:, 2] < 0.0) & (np.abs(walls[:, 1]) < 0.5 * w) & (walls[:, 0] > 0.0) & on_floor)
+    under = np.flatnonzero((walls[:, 2] < 0.0) & (np.abs(walls[:, 1]) < 0.5 * w) & (walls[:, 0] > 0.0)
+                           & on_floor)
     fsamp, ffoot = _shield_foot(panel, s, walls[under])
     fmask = (ffoot.d >= 0.0) & (_base_distance(panel, s, walls[under]) < 2.0 * s.hs)  # within the kernel's reach
     fidx = under[fmask]
