@@ -86,6 +86,8 @@ HOSTILE = [
     ("design: surge heights 1e6 m", ["design", POC, "--out", "{out}", "--surge", "{surge_huge}"], "height"),
     ("design: output is a file", ["design", POC, "--out", "{file}"], "file"),
     ("run: output is a file", ["run", POC, "--out", "{file}"], "file"),
+    ("run: threads = 0", ["run", POC, "--out", "{out}", "--threads", "0"], "--threads = 0"),
+    ("design: threads = -1", ["design", POC, "--out", "{out}", "--threads", "-1"], "--threads = -1"),
     ("sph: output is a file", ["sph", POC, "--out", "{file}", "--dp", "0.5"], "file"),
     ("sph: unknown arch", ["sph", POC, "--out", "{out}", "--arch", "tpu"], "arch"),
     ("sph: threads = 0", ["sph", POC, "--out", "{out}", "--threads", "0"], "threads"),

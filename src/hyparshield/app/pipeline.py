@@ -15,6 +15,7 @@ from typing import TYPE_CHECKING, Any
 
 from hyparshield import __version__
 from hyparshield._io import check_out_folder, write_text_atomic
+from hyparshield._validate import check_int
 from hyparshield.analytic import reactions as closed_form_reactions
 from hyparshield.config import Case
 from hyparshield.fluid.exact import exact_reactions
@@ -103,23 +104,25 @@ class ChainSummary:
         return d
 
 
-def _design_stage(case: Case, out: Path, quiet: bool) -> DesignSummary:
-    """Member checks (10-layer FEM, column spring, sections) and the HTML report in ``out``."""
+def _design_stage(case: Case, out: Path, quiet: bool, workers: int) -> DesignSummary:
+    """Member checks (10-layer FEM, column spring, sections) and the HTML report in ``out``; ``workers``
+    processes for the independent support models."""
     from hyparshield.app.report import write_report
     from hyparshield.checks.design import run_design
 
-    res = run_design(case, quiet=quiet)
+    res = run_design(case, quiet=quiet, workers=workers)
     paths = write_report(res, out)
     return DesignSummary(passes=res.passes, uplift=res.closed_form.uplift,
                          demands=res.hydrostatic.demands, checks=res.hydrostatic.checks, report=paths["report"])
 
 
-def run_case(case: Case, out: str | Path, quiet: bool = False, cells: int = 6, design: bool = True) -> ChainSummary:
+def run_case(case: Case, out: str | Path, quiet: bool = False, cells: int = 6, design: bool = True,
+             workers: int = 1) -> ChainSummary:
     """Run the chain on ``case`` and write its outputs to ``out``; returns its :class:`ChainSummary`.
 
     geometry → closed-form reactions → exact integration and its cell forces →
     FEM (every base support model, fem.stage.BASE_LAYERS) → member checks and the HTML report
-    (``design=False`` skips the last stage).
+    (``design=False`` skips the last stage). ``workers``: processes for the design's independent FEM models.
     """
     from rich.console import Console
     from rich.table import Table
@@ -127,6 +130,7 @@ def run_case(case: Case, out: str | Path, quiet: bool = False, cells: int = 6, d
     console = Console(stderr=True, quiet=quiet)
     out = Path(out)
     check_out_folder(out)
+    check_int("threads", workers, lo=1, hi=1024)
     if design and case.panel.tpv > 0.0 and case.panel.tpe > 0.0:
         from hyparshield.checks.design import check_design
 
@@ -172,7 +176,7 @@ def run_case(case: Case, out: str | Path, quiet: bool = False, cells: int = 6, d
     checked = None
     if design and fem.skipped is None:
         s = time.perf_counter()
-        checked = _design_stage(case, out / "design", quiet)
+        checked = _design_stage(case, out / "design", quiet, workers)
         stage("design checks and report", s)
         checks = ", ".join(f"{c.name} {c.ratio:.2f}" for c in checked.checks)
         Console(quiet=quiet).print(f"member checks (demand/capacity): {checks} → "

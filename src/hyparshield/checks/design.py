@@ -441,16 +441,18 @@ def check_design(case: Case) -> DesignSettings:
 
 
 def run_design(case: Case, surge: str | Path | None = None, waves: tuple[float, float] | None = None,
-               quiet: bool = False, variants: bool = True) -> DesignResult:
+               quiet: bool = False, variants: bool = True, workers: int = 1) -> DesignResult:
     """Run the member design of ``case`` (see the module docstring); ``surge`` a CSV path, ``waves`` (H m, T s).
 
     Every input (case, surge file, wave values, sections, the column's axial
     load against its squash load) is checked before the long steps. With
     ``variants`` the hydrostatic case is also run under every other support
-    model (:attr:`DesignResult.variants`); the optimiser leaves them out.
+    model (:attr:`DesignResult.variants`); the optimiser leaves them out. ``workers`` processes run those
+    independent models side by side (:func:`hyparshield._parallel.map_processes`; the same results).
     """
     from rich.console import Console
 
+    from hyparshield._parallel import map_processes
     from hyparshield.analytic import reactions as closed_form
     from hyparshield.checks.surge import read_surge_csv
     from hyparshield.checks.uplift.polygon import force_polygon
@@ -462,6 +464,7 @@ def run_design(case: Case, surge: str | Path | None = None, waves: tuple[float, 
 
     console = Console(stderr=True, quiet=quiet)
     s = check_design(case)
+    check_int("threads", workers, lo=1, hi=1024)
     if waves is None and s.wave_height is not None:
         waves = (s.wave_height, s.wave_period)
     p, hw, w = case.panel, case.hw, case.water
@@ -493,8 +496,9 @@ def run_design(case: Case, surge: str | Path | None = None, waves: tuple[float, 
         notes.append(f"column axial load Nc = {hydro.fem.nc / 1e3:,.0f} kN exceeds half the squash load "
                      f"({n0 / 1e3:,.0f} kN)")
     t = time.perf_counter()
-    others = tuple(_load_case(f"hydrostatic, base = {b}, vertex = {v}", case, s, hydro_loads, strip_mc, column,
-                              column_section, base=b, vertex=v) for b, v in (_variants(s) if variants else ()))
+    others = tuple(map_processes(_load_case, [(f"hydrostatic, base = {b}, vertex = {v}", case, s, hydro_loads,
+                                               strip_mc, column, column_section, b, v)
+                                              for b, v in (_variants(s) if variants else ())], workers))
     stage(f"FEM under the other support models ({len(others)})", t)
     shell = None
     if variants:

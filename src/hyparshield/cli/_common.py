@@ -136,3 +136,11 @@ def kn(v: float) -> str:
 def stderr_is_tty() -> bool:
     """True when progress bars may draw."""
     return sys.stderr.isatty()
+
+
+def check_threads(threads: int | None, option: str = "--threads") -> int:
+    """The process count of ``--threads`` (None: every core), checked to be an integer in [1, 1024]."""
+    from hyparshield._parallel import default_workers
+    from hyparshield._validate import check_int
+
+    return default_workers() if threads is None else check_int(option, threads, lo=1, hi=1024)

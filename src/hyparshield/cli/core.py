@@ -11,6 +11,7 @@ from hyparshield.cli._common import (
     FIGURE_SUFFIXES,
     check_out_file,
     check_out_folder,
+    check_threads,
     guard,
     kn,
     print_json,
@@ -92,6 +93,8 @@ def run(case: Annotated[Path, typer.Argument(help="case file (TOML)")],
         out: Annotated[Path, typer.Option("--out", help="output folder")] = Path("results"),
         quiet: Annotated[bool, typer.Option("--quiet", help="no progress output")] = False,
         json_out: Annotated[bool, typer.Option("--json", help="print the summary as JSON")] = False,
+        threads: Annotated[int | None, typer.Option("--threads", help="processes for the design's independent FEM "
+                                                     "models (default: every core)")] = None,
         ) -> None:
     """The main job: every stage of the chain available for CASE, with a report in OUT."""
     from hyparshield.app.pipeline import run_case
@@ -99,8 +102,9 @@ def run(case: Annotated[Path, typer.Argument(help="case file (TOML)")],
 
     with guard():
         check_out_folder(out)
+        workers = check_threads(threads)
         c = load_case(case)
-        summary = run_case(c, out, quiet=quiet or json_out)
+        summary = run_case(c, out, quiet=quiet or json_out, workers=workers)
     if json_out:
         print_json(summary.to_dict())
 

@@ -7,7 +7,7 @@ from typing import Annotated
 
 import typer
 
-from hyparshield.cli._common import check_out_folder, guard, print_json
+from hyparshield.cli._common import check_out_folder, check_threads, guard, print_json
 from hyparshield.errors import InputError
 
 
@@ -22,6 +22,9 @@ def design(case: Annotated[Path, typer.Argument(help="case file (TOML); its [des
            quiet: Annotated[bool, typer.Option("--quiet", help="no progress output")] = False,
            optimise: Annotated[bool, typer.Option("--optimise", help="search r/A, b1/b2, thickness and strip bars "
                                                   "for the lightest panel without uplift that passes")] = False,
+           threads: Annotated[int | None, typer.Option("--threads", help="processes for the independent FEM "
+                                                       "models of the support study (default: every core)")]
+           = None,
            ) -> None:
     """Member design (METHOD §5): FEM demands, RC capacities, checks, uplift, surge and waves; HTML report.
 
@@ -42,11 +45,12 @@ def design(case: Annotated[Path, typer.Argument(help="case file (TOML); its [des
         return
     with guard():
         check_out_folder(out)
+        workers = check_threads(threads)
         c = load_case(case)
         wv = parse_waves(waves) if waves is not None else None
         if surge is not None and not surge.is_file():
             raise InputError(f"--surge {str(surge)!r} does not exist")
-        result = run_design(c, surge, wv, quiet=quiet or json_out)
+        result = run_design(c, surge, wv, quiet=quiet or json_out, workers=workers)
         paths = write_report(result, out)
     if json_out:
         print_json(result.to_dict())
