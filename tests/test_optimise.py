@@ -66,3 +66,18 @@ def test_cli_optimise_json(tmp_path) -> None:
     assert res.exit_code == 0, res.output
     d = json.loads(res.stdout)
     assert {"best", "candidates", "screened", "designed"} <= set(d)
+
+
+def test_candidates_designed_side_by_side_give_the_one_at_a_time_result(coarse_case) -> None:
+    # 50 mm fails the strip with bars at 170 mm, 60 mm passes: the second of a batch of two is the best,
+    # and the 90 mm candidate behind it is never designed, as in the one-at-a-time search
+    space = SearchSpace(r_over_area=(0.005, 0.055), b1_b2=(2.0,), thickness=(0.05, 0.06, 0.09),
+                        strip_spacing=(0.17,), per_thickness=1, max_designs=3)
+    one = optimise(coarse_case, space, quiet=True, workers=1)
+    two = optimise(coarse_case, space, quiet=True, workers=2)
+    assert [c.designed for c in one.candidates] == [c.designed for c in two.candidates]
+    assert [(c.panel.tpv, c.passes) for c in one.candidates if c.designed] == [(0.05, False), (0.06, True)]
+    a, b = one.to_dict(), two.to_dict()
+    a.pop("wall_s", None)
+    b.pop("wall_s", None)
+    assert a == b

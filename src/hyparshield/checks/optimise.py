@@ -111,12 +111,18 @@ def candidates(case: Case, space: SearchSpace) -> list[Panel]:
     return out
 
 
-def optimise(case: Case, space: SearchSpace | None = None, quiet: bool = False) -> OptimiseResult:
-    """Search ``space`` for the lightest panel without uplift that passes the member design at hw (m)."""
+def optimise(case: Case, space: SearchSpace | None = None, quiet: bool = False, workers: int = 1) -> OptimiseResult:
+    """Search ``space`` for the lightest panel without uplift that passes the member design at hw (m).
+
+    Candidates are designed lightest first until one passes; ``workers`` processes design the next
+    ``workers`` candidates side by side (:func:`hyparshield._parallel.map_processes`), and only those up to
+    the first that passes are kept, so the result is the same as one at a time.
+    """
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
 
-    from hyparshield.checks.design import run_design
+    from hyparshield._parallel import map_processes
 
+    workers = check_int("threads", workers, lo=1, hi=1024)
     space = space or SearchSpace()
     t0 = time.perf_counter()
     hw = case.hw
@@ -139,12 +145,20 @@ def optimise(case: Case, space: SearchSpace | None = None, quiet: bool = False) 
     progress = Progress(TextColumn("designs"), BarColumn(), MofNCompleteColumn(), TimeRemainingColumn(),
                         disable=quiet)
     with progress:
-        bar = progress.add_task("designs", total=min(len(order), space.max_designs))
-        for i in order[: space.max_designs]:
-            cands[i] = _design(case, cands[i], space, run_design)
-            progress.advance(bar)
-            if cands[i].passes:
-                best = cands[i]
+        todo = order[: space.max_designs]
+        bar = progress.add_task("designs", total=len(todo))
+        for k in range(0, len(todo), workers):
+            batch = todo[k:k + workers]
+            done = map_processes(_design_or_error, [(case, cands[i], space) for i in batch], workers)
+            for i, cand in zip(batch, done, strict=True):
+                if isinstance(cand, Exception):
+                    raise cand  # where the one-at-a-time search would have met it
+                cands[i] = cand
+                progress.advance(bar)
+                if cand.passes:
+                    best = cand
+                    break
+            if best is not None:
                 break
     return OptimiseResult(hw, tuple(cands), best, time.perf_counter() - t0)
 
@@ -152,9 +166,18 @@ def optimise(case: Case, space: SearchSpace | None = None, quiet: bool = False) 
 _STRIP = "strip"  # the key of the panel strip's check (design.Check.key)
 
 
-def _design(case: Case, cand: Candidate, space: SearchSpace, run_design: Any) -> Candidate:
+def _design_or_error(case: Case, cand: Candidate, space: SearchSpace) -> Candidate | Exception:
+    """:func:`_design`, or the exception it raised (a candidate past the first that passes must not stop the
+    search with an error that the one-at-a-time search would never have met)."""
+    try:
+        return _design(case, cand, space)
+    except Exception as exc:  # handed back, raised in the search's order
+        return exc
+
+
+def _design(case: Case, cand: Candidate, space: SearchSpace) -> Candidate:
     """Design one candidate: sparsest strip mesh first, then the spacing its panel ratio calls for."""
-    from hyparshield.checks.design import DesignSettings
+    from hyparshield.checks.design import DesignSettings, run_design
 
     base = case.sections.get("design") or DesignSettings()
     spacings = sorted(space.strip_spacing, reverse=True)

@@ -23,7 +23,8 @@ def design(case: Annotated[Path, typer.Argument(help="case file (TOML); its [des
            optimise: Annotated[bool, typer.Option("--optimise", help="search r/A, b1/b2, thickness and strip bars "
                                                   "for the lightest panel without uplift that passes")] = False,
            threads: Annotated[int | None, typer.Option("--threads", help="processes for the independent FEM "
-                                                       "models of the support study (default: every core)")]
+                                                       "models: the support study, or --optimise's candidates "
+                                                       "(default: every core)")]
            = None,
            ) -> None:
     """Member design (METHOD §5): FEM demands, RC capacities, checks, uplift, surge and waves; HTML report.
@@ -41,7 +42,7 @@ def design(case: Annotated[Path, typer.Argument(help="case file (TOML); its [des
 
     use_headless_backend()
     if optimise:
-        _optimise(case, json_out, quiet)
+        _optimise(case, json_out, quiet, threads)
         return
     with guard():
         check_out_folder(out)
@@ -72,13 +73,14 @@ def design(case: Annotated[Path, typer.Argument(help="case file (TOML); its [des
         raise typer.Exit(code=1)
 
 
-def _optimise(case: Path, json_out: bool, quiet: bool) -> None:
+def _optimise(case: Path, json_out: bool, quiet: bool, threads: int | None) -> None:
     from hyparshield.checks.optimise import optimise, table
     from hyparshield.config import load_case
 
     with guard():
+        workers = check_threads(threads)
         c = load_case(case)
-        result = optimise(c, quiet=quiet or json_out)
+        result = optimise(c, quiet=quiet or json_out, workers=workers)
     if json_out:
         print_json(result.to_dict())
     else:
