@@ -36,6 +36,13 @@ CASES = {
     "r_negative": VAL.replace("r = 1.92 ", "r = -3.0 "),
     "bad_base": VAL + "\n[fem]\nbase = \"fixed\"\n",
     "sph_dp": VAL + "\n[sph]\ndp = 0.0\n",
+    # the wave flume (issue 18): the water 2 m deep in the flume, [sph] dp 0.1 m
+    "waves_breaking": VAL + "\n[waves]\nH = 1.7\nT = 10.0\ndepth = 2.0\n",
+    "waves_short": VAL + "\n[waves]\nH = 0.5\nT = 10.0\ndepth = 2.0\nlength = 20.0\n",
+    "waves_stroke": VAL + "\n[waves]\nH = 1.2\nT = 20.0\ndepth = 2.0\nlength = 100.0\n",
+    "waves_period": VAL + "\n[waves]\nH = 0.5\nT = 0.0\ndepth = 2.0\n",
+    "waves_steep": VAL + "\n[waves]\nH = 1.0\nT = 1.0\ndepth = 2.0\n",
+    "waves_none": VAL,
 }
 
 
@@ -101,6 +108,12 @@ HOSTILE = [
      "dp = 1e-06 m is too fine"),
     ("dualsphysics read: no folder", ["dualsphysics", "read", POC, "{tmp}/nothing", "--cells", "6", "--out",
                                       "{out}/f.csv"], "no such file or folder"),
+    ("flume: a wave that breaks by depth", ["flume", "{case:waves_breaking}", "--out", "{out}"], "H/h = 0.85"),
+    ("flume: shorter than a wavelength", ["flume", "{case:waves_short}", "--out", "{out}"], "wavelength"),
+    ("flume: stroke too large", ["flume", "{case:waves_stroke}", "--out", "{out}"], "stroke"),
+    ("flume: T = 0", ["flume", "{case:waves_period}", "--out", "{out}"], "waves T"),
+    ("flume: a wave steeper than Miche's limit", ["flume", "{case:waves_steep}", "--out", "{out}"], "steepness"),
+    ("flume: no [waves] section", ["flume", "{case:waves_none}", "--out", "{out}"], "[waves]"),
     ("validate: unknown base", ["validate", POC, "--base", "hinge", "--out", "{out}"], "base"),
     ("validate: cells out of range", ["validate", POC, "--cells", "0-99", "--out", "{out}"], "cells"),
 ]

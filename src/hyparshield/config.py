@@ -33,6 +33,7 @@ SECTION_PARSERS: dict[str, str] = {
     "fem": "hyparshield.structure.fem.settings:parse_fem_section",
     "sph": "hyparshield.fluid.sph.settings:parse_sph",
     "design": "hyparshield.checks.design:parse_design_section",
+    "waves": "hyparshield.fluid.sph.wave_settings:parse_waves",
 }
 
 
@@ -76,7 +77,7 @@ def spec_of(cls: type, exclude: tuple[str, ...] = ()) -> dict[str, tuple[type, A
             default = f.default_factory()
         else:
             default = ...
-        out[f.name] = (typ, list(default) if typ is list and default is not ... else default)
+        out[f.name] = (typ, list(default) if typ is list and default is not ... and default is not None else default)
     return out
 
 

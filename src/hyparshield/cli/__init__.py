@@ -25,6 +25,7 @@ app.add_typer(plot_app, name="plot")
 COMMAND_MODULES = [
     "hyparshield.cli.core",
     "hyparshield.cli.sph",
+    "hyparshield.cli.flume",
     "hyparshield.cli.dualsphysics",
     "hyparshield.cli.validate",
     "hyparshield.cli.uplift",

@@ -36,6 +36,7 @@ from hyparshield.errors import InputError
 FLUID = -1
 WALL = -2
 DEAD = -3
+MOVING = -4  # boundary particles of a body whose motion is prescribed (the flume's piston paddle)
 SCAN_BLOCK = 1024
 
 

@@ -17,10 +17,7 @@ from __future__ import annotations
 import contextlib
 import json
 import math
-import signal
-import threading
 import time
-from collections.abc import Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -33,6 +30,7 @@ from hyparshield.cells import CellForces
 from hyparshield.errors import InputError
 from hyparshield.fluid.sph.checkpoint import CHECKPOINT_NAME, load_checkpoint, save_checkpoint
 from hyparshield.fluid.sph.forces import BinMap, cell_forces
+from hyparshield.fluid.sph.loop import progress, signals
 from hyparshield.fluid.sph.settings import SphSettings
 from hyparshield.geometry import Panel
 
@@ -193,27 +191,6 @@ class _Accum:
         return False
 
 
-@contextlib.contextmanager
-def _signals() -> Iterator[dict[str, int]]:
-    """Turn SIGINT/SIGTERM into a flag the loop checks after each step (main thread only)."""
-    flag: dict[str, int] = {}
-    if threading.current_thread() is not threading.main_thread():
-        yield flag
-        return
-    old = {sig: signal.getsignal(sig) for sig in (signal.SIGINT, signal.SIGTERM)}
-
-    def handler(signum: int, _frame: Any) -> None:
-        flag["signal"] = signum
-
-    for sig in old:
-        signal.signal(sig, handler)
-    try:
-        yield flag
-    finally:
-        for sig, h in old.items():
-            signal.signal(sig, h)
-
-
 def _meta(s: SphSettings, n: int, panel: Panel, hw: float) -> dict[str, Any]:
     d = {k: v for k, v in s.to_dict().items() if k not in _RESUMABLE}
     return {"settings": d, "particles": n, "panel": panel.to_dict(), "hw": hw}
@@ -334,7 +311,7 @@ def run_tank(panel: Panel, hw: float, settings: SphSettings | None = None, rho0:
     t_last_ckpt = t0
     status = "finished"
     k = s.force_every
-    with _signals() as flag, _progress(quiet, s.t_end, solver.t) as bar:
+    with signals() as flag, progress(quiet, s.t_end, solver.t) as bar:
         while solver.t < s.t_end:
             rate = s.settle_damping * (1.0 - solver.t / s.settle_time) if solver.t < s.settle_time else 0.0
             try:
@@ -442,27 +419,3 @@ def _vtk(out: Path, solver: Any, k: int) -> None:
 
     write_particles(out / "vtk" / f"particles_{k:05d}.vtu", solver.particles(), solver.t)
     write_collection(out / "vtk")
-
-
-@contextlib.contextmanager
-def _progress(quiet: bool, t_end: float, t_start: float) -> Iterator[Any]:
-    """A rich progress bar over physical time with steps/s and ETA; a no-op when quiet."""
-    if quiet:
-        yield lambda t, sps: None
-        return
-    from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
-
-    with Progress(TextColumn("SPH"), BarColumn(), TextColumn("t = {task.completed:.3f} / {task.total:.3g} s"),
-                  TextColumn("{task.fields[sps]:.1f} steps/s"), TimeElapsedColumn(), TextColumn("ETA"),
-                  TimeRemainingColumn(), transient=False) as prog:
-        task = prog.add_task("sph", total=t_end, completed=t_start, sps=0.0)
-        last = [0.0]
-
-        def update(t: float, sps: float) -> None:
-            now = time.perf_counter()
-            if now - last[0] > 0.5:
-                prog.update(task, completed=min(t, t_end), sps=sps)
-                last[0] = now
-
-        yield update
-        prog.update(task, completed=t_end)

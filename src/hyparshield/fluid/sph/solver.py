@@ -492,6 +492,23 @@ class Solver:
         self.runaway += run
         return StepInfo(dt, self.t, int(stats[2]), run)
 
+    def move_boundary(self, which: int, dx: float, vx: float) -> None:
+        """Move the boundary particles of code ``which`` by dx (m) along x, with velocity vx (m/s)."""
+        steps.move_boundary(self.a[0], self.a[1], self.a[3], self.ntot, int(which), float(dx), float(vx))
+
+    def damp_zone(self, x0: float, x1: float, rate: float, dt: float) -> None:
+        """Damp the fluid's velocities in the zone from x0 to x1 (m) by exp(−rate·dt·f²) (rate 1/s, dt s)."""
+        steps.damp_zone(self.a[0], self.a[1], self.a[2], self.a[3], self.ntot, float(x0), float(x1),
+                        float(rate * dt))
+
+    def live(self) -> tuple[np.ndarray, np.ndarray]:
+        """Positions and pressures (N, 4: x, y, z m, p Pa) and codes of the live particles, for gauges and probes
+        (float64; one copy from the device, cheaper than :meth:`particles`)."""
+        posp = self.a[0].to_numpy()
+        code = self.a[3].to_numpy()
+        live = code != DEAD
+        return posp[live].astype(float), code[live]
+
     def panel_forces(self) -> np.ndarray:
         """Force (N) of the fluid on each panel bin at the last interaction, (nbins, 3) float64."""
         steps.panel_forces(self.acerho, self.a[3], self.cells.starts, self.bins, self.phys.mass, self.grid.ncells,

@@ -189,3 +189,35 @@ def flow_stats(velrho: ti.types.ndarray(ndim=1), code: ti.types.ndarray(ndim=1),
                 m = ti.max(m, v2)
         ti.atomic_add(out[0], s)
         ti.atomic_max(out[1], m)
+
+
+@ti.kernel
+def move_boundary(posp: ti.types.ndarray(ndim=1), velrho: ti.types.ndarray(ndim=1),
+                  code: ti.types.ndarray(ndim=1), n: ti.i32, which: ti.i32, dx: float, vx: float):
+    """Translate the boundary particles of code ``which`` by dx (m) along x and give them the velocity vx (m/s)
+    (a prescribed motion: their pair forces then see the moving wall). It visits all n particles, not the
+    live count of the last sort, which a solver just loaded from a checkpoint has not made yet."""
+    for i in range(n):
+        if code[i] == which:
+            posp[i][0] += dx
+            velrho[i][0] = vx
+
+
+@ti.kernel
+def damp_zone(posp: ti.types.ndarray(ndim=1), velrho: ti.types.ndarray(ndim=1),
+              velrhom1: ti.types.ndarray(ndim=1), code: ti.types.ndarray(ndim=1), n: ti.i32, x0: float, x1: float,
+              rate_dt: float):
+    """A damping (sponge) zone from x0 to x1 (m; x1 < x0 for one that faces −x): fluid velocities are
+    multiplied by exp(−rate·dt·f²), f the fraction of the way from x0 to x1 (1 beyond x1), so the damping
+    grows smoothly from nothing and reflects little itself."""
+    inv = 1.0 / (x1 - x0)
+    for i in range(n):
+        if code[i] == FLUID:
+            f = (posp[i][0] - x0) * inv
+            if f > 0.0:
+                f = ti.min(f, 1.0)
+                d = ti.exp(-rate_dt * f * f)
+                v = velrho[i]
+                velrho[i] = ti.Vector([v[0] * d, v[1] * d, v[2] * d, v[3]])
+                vm = velrhom1[i]
+                velrhom1[i] = ti.Vector([vm[0] * d, vm[1] * d, vm[2] * d, vm[3]])

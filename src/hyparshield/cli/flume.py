@@ -1,0 +1,71 @@
+"""The ``flume`` command: the SPH wave flume of the case's ``[waves]`` section (issue 18)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from hyparshield.cli._common import check_out_folder, guard
+from hyparshield.errors import InputError
+
+
+def flume(case: Annotated[Path, typer.Argument(help="case file (TOML) with a [waves] section; [sph] sets the "
+                                                    "numerics")],
+          out: Annotated[Path, typer.Option("--out", help="output folder")] = Path("flume_out"),
+          dp: Annotated[float | None, typer.Option(help="particle spacing (m)")] = None,
+          t_end: Annotated[float | None, typer.Option("--t-end", help="physical time to simulate (s)")] = None,
+          resume: Annotated[Path | None, typer.Option(help="continue from the checkpoint in this folder")] = None,
+          threads: Annotated[int | None, typer.Option("--threads", help="CPU threads (default: every core)")] = None,
+          arch: Annotated[str | None, typer.Option(help="cpu, cuda or auto")] = None,
+          quiet: Annotated[bool, typer.Option("--quiet", help="no progress output")] = False,
+          ) -> None:
+    """Run the wave flume (a piston paddle, the case's wave, a wall or a sponge at the far end) and write
+    gauges.csv, wall_force.csv and summary.json to OUT, with the wave measured at each gauge against the
+    target."""
+    from dataclasses import replace
+
+    from hyparshield.config import load_case
+    from hyparshield.fluid.sph.settings import SphSettings
+
+    with guard():
+        check_out_folder(out)
+        c = load_case(case)
+        waves = c.sections.get("waves")
+        if waves is None:
+            raise InputError(f"{case} has no [waves] section: give at least H and T (m, s) there")
+        s: SphSettings = c.sections.get("sph") or SphSettings()
+        s = s.with_(**{k: v for k, v in (("dp", dp), ("threads", threads), ("arch", arch)) if v is not None})
+        if t_end is not None:
+            waves = replace(waves, t_end=t_end)
+        rw = waves.resolve(c.hw, s, c.water.g)
+        from hyparshield.fluid.sph import _ti
+        from hyparshield.fluid.sph.flume import build_flume
+
+        _ti.check_arch(s.arch)
+        fl = build_flume(rw.wave, rw.length, rw.width, s, c.water.rho, rw.end, rw.damping)
+    from hyparshield.fluid.sph.flume_run import FlumeInterrupted, run_flume
+
+    try:
+        with guard():
+            r = run_flume(fl, s, rw.t_end, rw.gauges, rw.ramp, rw.sample_every, rw.damping_rate, out=out,
+                          quiet=quiet, resume=resume)
+    except FlumeInterrupted as exc:
+        typer.echo(f"interrupted: {exc}", err=True)
+        raise typer.Exit(code=130) from None
+    sm = r.summary
+    typer.echo(f"wrote {out}: {sm['particles']} particles, {sm['steps']} steps, t = {sm['physical_time']:.3f} s, "
+               f"{sm['particle_steps_per_s'] / 1e6:.2f} M particle-steps/s")
+    for g in sm.get("gauge_analysis", []):
+        if not g["waves"]:
+            typer.echo(f"gauge x = {g['x']:g} m: no whole wave between {g['t_from']:.2f} and {g['t_to']:.2f} s "
+                       "(run longer, or lengthen the flume)")
+            continue
+        typer.echo(f"gauge x = {g['x']:g} m: H = {g['H']:.4g} m ({100 * g['H_rel']:+.1f} %), T = {g['T']:.4g} s "
+                   f"({100 * g['T_rel']:+.2f} %) over {g['waves']} waves in {g['t_from']:.2f}–{g['t_to']:.2f} s")
+
+
+def register(app: typer.Typer, plot_app: typer.Typer) -> None:
+    """Add the flume command."""
+    app.command("flume")(flume)

@@ -1,0 +1,189 @@
+"""The SPH wave flume's driver (issue 18): the paddle's prescribed motion, the damping zone, the gauges and the
+end wall's force, sampled in time.
+
+:func:`run_flume` steps the solver with the paddle at X(t) (:class:`~hyparshield.fluid.wavemaker.PistonMotion`)
+and velocity dX/dt at the start of every step, damps the sponge after every step, and every ``sample_every``
+seconds records the paddle's displacement, the free-surface elevation at each gauge
+(:func:`~hyparshield.fluid.sph.gauges.water_depth`, relative to the still water's own reading) and the end
+wall's force per lattice row. It shows a progress bar, writes a checkpoint every ``checkpoint_every`` s of
+wall time and on Ctrl-C/SIGTERM (and resumes from one), and writes ``gauges.csv``, ``wall_force.csv`` and
+``summary.json`` (last) to ``out``.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import json
+import math
+import time
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from hyparshield import __version__
+from hyparshield._io import write_text_atomic
+from hyparshield.fluid.sph.checkpoint import CHECKPOINT_NAME, load_checkpoint, save_checkpoint
+from hyparshield.fluid.sph.flume import Flume
+from hyparshield.fluid.sph.gauges import steady_window, water_depth, zero_up_crossing
+from hyparshield.fluid.sph.loop import progress, signals
+from hyparshield.fluid.sph.settings import SphSettings
+from hyparshield.fluid.wavemaker import PistonMotion
+
+FLUME_OUTPUTS = ("summary.json", "gauges.csv", "wall_force.csv")
+
+
+class FlumeInterrupted(KeyboardInterrupt):
+    """The flume run was interrupted (Ctrl-C, SIGTERM or a step limit) after writing a checkpoint."""
+
+
+@dataclass(frozen=True)
+class FlumeResult:
+    """Time series of a flume run (SI): sample times t (S,) s, paddle displacement (S,) m, elevation at each
+    gauge (S, G) m, the end wall's force per row (S, R, 3) N, and the run's summary."""
+
+    t: np.ndarray
+    paddle: np.ndarray
+    gauge_x: tuple[float, ...]
+    eta: np.ndarray
+    wall_rows: np.ndarray
+    summary: dict[str, Any]
+
+    @property
+    def wall_force(self) -> np.ndarray:
+        """The end wall's horizontal force (S,) N (its rows summed; +x pushes the wall away from the paddle)."""
+        return self.wall_rows[:, :, 0].sum(axis=1)
+
+
+def _volumes(posp: np.ndarray, phys: Any) -> np.ndarray:
+    return phys.mass / phys.density(posp[:, 3])
+
+
+def run_flume(flume: Flume, s: SphSettings, t_end: float, gauges: tuple[float, ...] = (), ramp: float | None = None,
+              sample_every: float | None = None, damping_rate: float = 10.0, out: str | Path | None = None,
+              quiet: bool = False, resume: str | Path | None = None,
+              stop_after_steps: int | None = None) -> FlumeResult:
+    """Run ``flume`` to ``t_end`` (s) with its wave's paddle (ramped over ``ramp`` s, default 2 T); ``gauges``:
+    x of the wave gauges (m from the paddle's face at rest); ``sample_every`` (s, default T/50);
+    ``damping_rate`` (1/s) of the sponge, if the flume has one."""
+    from hyparshield.fluid.sph import _ti
+    from hyparshield.fluid.sph.neighbours import FLUID, MOVING
+    from hyparshield.fluid.sph.solver import Solver
+
+    wave = flume.wave
+    ramp = 2.0 * wave.T if ramp is None else float(ramp)
+    motion = PistonMotion(wave, ramp)
+    dt_s = wave.T / 50.0 if sample_every is None else float(sample_every)
+    gx = np.asarray(gauges, float)
+    cfg = _ti.ensure_init(s.arch, s.precision, s.threads)
+    solver = Solver(flume.parts, flume.phys, flume.n_bins)
+
+    def reading() -> np.ndarray:
+        posp, code = solver.live()
+        f = code == FLUID
+        return water_depth(posp[f, :3], _volumes(posp[f], flume.phys), gx, flume.phys.hs, flume.wet_width)
+
+    still = reading()
+    rows: list[np.ndarray] = []
+    x_now = 0.0
+    wall_before = 0.0
+    steps_before = 0
+    meta = {"settings": {k: v for k, v in s.to_dict().items() if k not in ("t_end", "checkpoint_every", "threads",
+                                                                             "arch")},
+            "wave": [wave.H, wave.T, wave.h], "length": flume.length, "width": flume.width, "end": flume.end,
+            "damping": flume.damping, "particles": flume.parts.n, "gauges": gx.tolist(), "ramp": ramp}
+    if resume is not None:
+        state, acc, old = load_checkpoint(resume, meta)
+        solver.set_state(state)
+        rows = [r for r in np.asarray(acc["rows"])]
+        still = np.asarray(acc["still"], float)
+        x_now = float(acc["x_now"])
+        wall_before, steps_before = float(old.get("wall", 0.0)), int(state["nstep"])
+    out = Path(out) if out is not None else None
+    ckpt = out / CHECKPOINT_NAME if out is not None else None
+    if out is not None and resume is None:
+        for name in (*FLUME_OUTPUTS, CHECKPOINT_NAME):
+            with contextlib.suppress(FileNotFoundError):
+                (out / name).unlink()
+    ncol = 2 + gx.size + 3 * flume.n_bins
+
+    def checkpoint(wall: float) -> None:
+        if ckpt is not None:
+            acc = {"rows": np.array(rows) if rows else np.zeros((0, ncol)), "still": still, "x_now": x_now}
+            save_checkpoint(ckpt, solver.get_state(), acc, {**meta, "wall": wall})
+
+    next_sample = (math.floor(solver.t / dt_s + 1e-9) + 1) * dt_s if rows else 0.0
+    t0 = time.perf_counter()
+    t_ckpt = t0
+    with signals() as flag, progress(quiet, t_end, solver.t, "flume") as bar:
+        while solver.t < t_end:
+            x_new = motion.displacement(solver.t)
+            solver.move_boundary(MOVING, x_new - x_now, motion.velocity(solver.t))
+            x_now = x_new
+            info = solver.step()
+            if flume.damping > 0:
+                solver.damp_zone(flume.length - flume.damping, flume.length, damping_rate, info.dt)
+            if solver.t >= next_sample:
+                fb = solver.panel_forces()
+                eta = reading() - still
+                rows.append(np.concatenate([[solver.t, x_now], eta, fb.ravel()]))
+                next_sample += dt_s
+            now = time.perf_counter()
+            bar(solver.t, (solver.nstep - steps_before) / max(now - t0, 1e-9))
+            if now - t_ckpt >= s.checkpoint_every:
+                checkpoint(wall_before + now - t0)
+                t_ckpt = now
+            if flag or (stop_after_steps is not None and solver.nstep - steps_before >= stop_after_steps):
+                checkpoint(wall_before + now - t0)
+                raise FlumeInterrupted(f"flume run stopped at step {solver.nstep} (t = {solver.t:.4g} s), checkpoint "
+                                       "written" + (f"; resume with --resume {out}" if out is not None else ""))
+    wall = time.perf_counter() - t0
+    data = np.array(rows) if rows else np.zeros((0, ncol))
+    steps = solver.nstep - steps_before
+    summary = {"version": __version__, "particles": flume.parts.n, "fluid": flume.n_fluid, "paddle": flume.n_paddle,
+               "steps": solver.nstep, "physical_time": solver.t, "wall_time": wall_before + wall,
+               "particle_steps_per_s": flume.parts.n * steps / wall if wall > 0 else math.nan,
+               "runaway": solver.runaway, "arch": cfg.arch, "precision": cfg.precision,
+               "wave": {**asdict(wave), "wavelength": wave.wavelength, "stroke": wave.stroke, "kh": wave.kh},
+               "depth": flume.depth, "length": flume.length, "width": flume.width, "end": flume.end,
+               "damping": flume.damping, "ramp": ramp, "gauges": gx.tolist(), "c0": flume.phys.c0,
+               "hs": flume.phys.hs, "settings": s.to_dict(),
+               "gauge_analysis": _analyse(data, gx, flume, ramp, solver.t)}
+    result = FlumeResult(data[:, 0], data[:, 1], tuple(gx.tolist()), data[:, 2:2 + gx.size],
+                         data[:, 2 + gx.size:].reshape(len(data), flume.n_bins, 3), summary)
+    if out is not None:
+        write_flume_outputs(out, result, flume)
+        checkpoint(wall_before + wall)
+    return result
+
+
+def _analyse(data: np.ndarray, gx: np.ndarray, flume: Flume, ramp: float, t_end: float) -> list[dict[str, Any]]:
+    """Each gauge's measured wave in its steady window (zero up-crossing: mean H m, mean T s) against the
+    target; None where the record holds no whole wave."""
+    wave = flume.wave
+    out = []
+    for j, x in enumerate(gx.tolist()):
+        ta, tb = steady_window(x, ramp, wave.T, wave.group_velocity, flume.length, t_end, flume.end == "wall")
+        m = (data[:, 0] >= ta) & (data[:, 0] <= tb) if len(data) else np.zeros(0, bool)
+        h, t, n = zero_up_crossing(data[m, 0], data[m, 2 + j]) if m.sum() > 3 else (math.nan, math.nan, 0)
+        ok = n > 0
+        out.append({"x": x, "t_from": ta, "t_to": tb, "waves": n, "H": h if ok else None, "T": t if ok else None,
+                    "H_rel": h / wave.H - 1.0 if ok else None, "T_rel": t / wave.T - 1.0 if ok else None})
+    return out
+
+
+def write_flume_outputs(out: str | Path, r: FlumeResult, flume: Flume) -> None:
+    """gauges.csv (t s, paddle m, η at each gauge m), wall_force.csv (t s, the end wall's force per metre N/m
+    and per row N) and summary.json, written last."""
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    head = ["t", "paddle"] + [f"eta_x{x:g}" for x in r.gauge_x]
+    lines = [",".join(head)] + [",".join(repr(float(v)) for v in row)
+                                for row in np.column_stack([r.t, r.paddle, r.eta])]
+    write_text_atomic(out / "gauges.csv", "\n".join(lines) + "\n")
+    head = ["t", "fx_per_m"] + [f"row{k}_fx" for k in range(flume.n_bins)]
+    body = np.column_stack([r.t, r.wall_force / flume.wet_width, r.wall_rows[:, :, 0]])
+    lines = [",".join(head)] + [",".join(repr(float(v)) for v in row) for row in body]
+    write_text_atomic(out / "wall_force.csv", "\n".join(lines) + "\n")
+    write_text_atomic(out / "summary.json", json.dumps(r.summary, indent=1))

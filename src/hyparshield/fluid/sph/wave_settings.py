@@ -1,0 +1,114 @@
+"""The ``[waves]`` section of a case file: the SPH wave flume's wave, layout and records (SI units).
+
+Keys (m, s, 1/s): ``H`` and ``T`` (required), ``depth`` (default: the case's water height hw), ``length`` (paddle
+to the far end; default three wavelengths), ``width`` (default 6 hs, a narrow flume), ``end`` ("wall": a
+vertical wall whose force is recorded, or "sponge": a damping zone of ``damping`` metres in front of it, by
+default one wavelength, at ``damping_rate``), ``ramp`` (default 2 T), ``t_end`` (default ramp + 10 T),
+``sample_every`` (default T/50) and ``gauges`` (x of the wave gauges from the paddle's face at rest; default
+one and one and a half wavelengths, where they fit). The numerics (dp, hs, c0, the scheme) are ``[sph]``'s.
+Everything is checked here, before any particle is made.
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass
+from typing import Any
+
+from hyparshield._validate import check_range
+from hyparshield.errors import InputError
+from hyparshield.fluid.sph.flume import ENDS, check_flume
+from hyparshield.fluid.sph.settings import SphSettings
+from hyparshield.fluid.wavemaker import RegularWave
+
+
+@dataclass(frozen=True)
+class WaveSettings:
+    """The ``[waves]`` section as given (None: the default that :meth:`resolve` fills in)."""
+
+    H: float
+    T: float
+    depth: float | None = None
+    length: float | None = None
+    width: float | None = None
+    end: str = "wall"
+    damping: float | None = None
+    damping_rate: float = 10.0
+    ramp: float | None = None
+    t_end: float | None = None
+    sample_every: float | None = None
+    gauges: tuple[float, ...] | None = None
+
+    def __post_init__(self) -> None:
+        if self.end not in ENDS:
+            raise InputError(f"[waves] end = {self.end!r} is unknown; allowed: {', '.join(ENDS)}")
+        check_range("[waves] damping_rate", self.damping_rate, lo=0.0, lo_inclusive=False, hi=1e4, unit="1/s")
+        for name in ("ramp", "t_end", "sample_every"):
+            v = getattr(self, name)
+            if v is not None:
+                check_range(f"[waves] {name}", v, lo=0.0, lo_inclusive=name == "ramp", hi=1e5, unit="s")
+
+    def wave(self, hw: float, g: float = 9.81) -> RegularWave:
+        """The target wave in the flume's depth (``depth``, else the case's hw in m); raises on a wave that would
+        break."""
+        return RegularWave(self.H, self.T, hw if self.depth is None else self.depth, g)
+
+    def resolve(self, hw: float, sph: SphSettings, g: float = 9.81) -> ResolvedWaves:
+        """Every value filled in and checked against the flume it describes (one line naming the field)."""
+        w = self.wave(hw, g)
+        lw = w.wavelength
+        length = 3.0 * lw if self.length is None else self.length
+        width = 6.0 * sph.hs if self.width is None else self.width
+        damping = (lw if self.damping is None else self.damping) if self.end == "sponge" else 0.0
+        check_flume(w, length, width, sph, self.end, damping)
+        ramp = 2.0 * w.T if self.ramp is None else self.ramp
+        t_end = ramp + 10.0 * w.T if self.t_end is None else self.t_end
+        if self.gauges is None:
+            reach = length - damping - 2.0 * sph.hs
+            gauges = tuple(x for x in (lw, 1.5 * lw) if x < reach)
+        else:
+            gauges = self.gauges
+        for x in gauges:
+            if not 2.0 * sph.hs <= x <= length - 2.0 * sph.hs:
+                raise InputError(f"[waves] gauges: x = {x:g} m is outside the flume's water (from {2 * sph.hs:.3g} "
+                                 f"to {length - 2 * sph.hs:.4g} m, 2 hs clear of the paddle and the end wall)")
+        every = w.T / 50.0 if self.sample_every is None else self.sample_every
+        if every > 0.25 * w.T:
+            raise InputError(f"[waves] sample_every = {every:g} s is too coarse for T = {w.T:g} s (at most T/4 = "
+                             f"{0.25 * w.T:g} s)")
+        return ResolvedWaves(w, length, width, self.end, damping, self.damping_rate, ramp, t_end, every, gauges)
+
+
+@dataclass(frozen=True)
+class ResolvedWaves:
+    """The flume run's values, every default filled in (SI)."""
+
+    wave: RegularWave
+    length: float
+    width: float
+    end: str
+    damping: float
+    damping_rate: float
+    ramp: float
+    t_end: float
+    sample_every: float
+    gauges: tuple[float, ...]
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-ready values (the wave as H, T, depth)."""
+        d = asdict(self)
+        d["wave"] = {"H": self.wave.H, "T": self.wave.T, "depth": self.wave.h}
+        d["gauges"] = list(self.gauges)
+        return d
+
+
+def parse_waves(raw: dict[str, Any], section: str = "waves") -> WaveSettings:
+    """Parse the ``[waves]`` section (rejects unknown keys and wrong types, naming the key)."""
+    from hyparshield.config import spec_of, take
+
+    d = take(section, raw, spec_of(WaveSettings))
+    if d["gauges"] is not None:
+        vals = d["gauges"]
+        if not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in vals):
+            raise InputError(f"[{section}] gauges = {vals!r} must be a list of x positions (m)")
+        d["gauges"] = tuple(float(v) for v in vals)
+    return WaveSettings(**d)

@@ -1,0 +1,143 @@
+"""The SPH wave flume (issue 18) at small resolution: the paddle moves as prescribed, the wave it makes reaches
+the gauge with the paddle's period, a checkpointed run resumes to the same records, the gauges read a known
+depth and a known wave, and the [waves] section resolves its defaults.
+
+The accuracy of the generated wave height (within 5 % at 10 particles per H) is a benchmark
+(``benchmarks/bench_flume.py``); this resolution only has 1–2 particles per H.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from hyparshield.errors import InputError
+from hyparshield.fluid.sph.flume import build_flume
+from hyparshield.fluid.sph.gauges import steady_window, water_depth, zero_up_crossing
+from hyparshield.fluid.sph.neighbours import FLUID, MOVING
+from hyparshield.fluid.sph.settings import SphSettings
+from hyparshield.fluid.sph.wave_settings import parse_waves
+from hyparshield.fluid.wavemaker import PistonMotion, RegularWave
+
+WAVE = RegularWave(H=0.02, T=0.7, h=0.12)
+SPH = SphSettings(dp=0.02, coefsound=10.0, arch="cpu")
+
+
+def test_gauge_reads_the_depth_of_a_still_lattice_and_a_known_wave():
+    dp, hs = 0.02, SPH.hs
+    x, y, z = np.meshgrid((np.arange(100) + 0.5) * dp, (np.arange(8) + 0.5) * dp, (np.arange(6) + 0.5) * dp,
+                          indexing="ij")
+    pos = np.stack([x.ravel(), y.ravel(), z.ravel()], axis=1)
+    vol = np.full(len(pos), dp**3)
+    d = water_depth(pos, vol, [0.5, 1.0, 1.5], hs, 8 * dp)
+    np.testing.assert_allclose(d, 6 * dp, rtol=1e-2)  # a kernel sum on a lattice: 0.7 % (why η is relative)
+    # a sine of 1 m wavelength stretched into the columns: the gauge follows it (smoothed by the kernel)
+    eta = 0.01 * np.sin(2 * math.pi * pos[:, 0])
+    stretched = pos.copy()
+    stretched[:, 2] *= 1.0 + eta / (6 * dp)
+    vol2 = vol * (1.0 + eta / (6 * dp))
+    xs = np.array([0.25, 0.75])
+    got = water_depth(stretched, vol2, xs, hs, 8 * dp) - water_depth(pos, vol, xs, hs, 8 * dp)
+    np.testing.assert_allclose(got, [0.01, -0.01], rtol=0.02)
+
+
+def test_zero_up_crossing_of_a_sine():
+    t = np.linspace(0.0, 10.0, 5001)
+    h, period, n = zero_up_crossing(t, 0.05 * np.sin(2 * math.pi * t / 1.25 + 0.3) + 0.2)
+    assert n == 7 and period == pytest.approx(1.25, rel=1e-4) and h == pytest.approx(0.1, rel=1e-3)
+    assert zero_up_crossing(t[:10], np.ones(10))[2] == 0
+
+
+def test_steady_window_ends_when_the_reflection_arrives():
+    ta, tb = steady_window(1.0, 2.0, 1.0, 0.5, 3.0, 100.0, reflecting=True)
+    assert ta == pytest.approx(2.0 + 2.0 + 1.0) and tb == pytest.approx((6.0 - 1.0) / 0.5)
+    assert steady_window(1.0, 2.0, 1.0, 0.5, 3.0, 7.0, reflecting=False)[1] == 7.0
+
+
+def test_waves_section_defaults_and_checks():
+    w = parse_waves({"H": 0.02, "T": 0.7, "end": "sponge"})
+    r = w.resolve(0.12, SPH)
+    lw = r.wave.wavelength
+    assert r.length == pytest.approx(3 * lw) and r.damping == pytest.approx(lw) and r.ramp == pytest.approx(1.4)
+    assert r.gauges == pytest.approx((lw, 1.5 * lw)) and r.t_end == pytest.approx(1.4 + 7.0)
+    with pytest.raises(InputError, match="unknown key"):
+        parse_waves({"H": 0.02, "T": 0.7, "heigth": 1})
+    with pytest.raises(InputError, match="end = 'beach'"):
+        parse_waves({"H": 0.02, "T": 0.7, "end": "beach"})
+    with pytest.raises(InputError, match="gauges: x = 9"):
+        parse_waves({"H": 0.02, "T": 0.7, "gauges": [9.0]}).resolve(0.12, SPH)
+    with pytest.raises(InputError, match="narrower"):
+        parse_waves({"H": 0.02, "T": 0.7, "width": 0.05}).resolve(0.12, SPH)
+
+
+def test_paddle_particles_follow_the_prescribed_motion():
+    from hyparshield.fluid.sph import _ti
+    from hyparshield.fluid.sph.solver import Solver
+
+    fl = build_flume(WAVE, 2.0 * WAVE.wavelength, 0.17, SPH, end="wall")
+    assert fl.depth == pytest.approx(0.12) and fl.n_paddle > 0
+    _ti.ensure_init("cpu", "f32")
+    solver = Solver(fl.parts, fl.phys, fl.n_bins)
+    motion = PistonMotion(fl.wave, ramp=0.2)
+    x_now = t_last = 0.0
+    for _ in range(60):
+        t_last = solver.t
+        x_new = motion.displacement(t_last)
+        solver.move_boundary(MOVING, x_new - x_now, motion.velocity(t_last))
+        x_now = x_new
+        solver.step()
+    start = fl.parts.pos[fl.parts.code == MOVING]
+    p = solver.particles()
+    moved = p["pos"][p["code"] == MOVING]
+    order = np.lexsort(start.T[::-1])
+    np.testing.assert_allclose(np.sort(moved[:, 0]), np.sort(start[:, 0] + x_now), atol=2e-6)
+    np.testing.assert_allclose(np.sort(moved[:, 1:], axis=0), np.sort(start[order][:, 1:], axis=0), atol=1e-6)
+    assert x_now > 1e-4  # it has moved
+    # their velocity is the motion's at the start of the last step, and nothing else moves them
+    vel = p["vel"][p["code"] == MOVING]
+    np.testing.assert_allclose(vel, np.broadcast_to([motion.velocity(t_last), 0.0, 0.0], vel.shape), rtol=1e-5,
+                               atol=1e-9)
+    assert (p["code"] == FLUID).sum() == fl.n_fluid  # no particle lost
+
+
+@pytest.fixture(scope="module")
+def short_run(tmp_path_factory):
+    from hyparshield.fluid.sph.flume_run import run_flume
+
+    rw = parse_waves({"H": 0.02, "T": 0.7, "end": "sponge", "length": 2.0 * WAVE.wavelength,
+                      "damping": 0.6 * WAVE.wavelength, "ramp": 0.7, "gauges": [0.5 * WAVE.wavelength]}
+                     ).resolve(0.12, SPH)
+    fl = build_flume(rw.wave, rw.length, rw.width, SPH, end=rw.end, damping=rw.damping)
+    out = tmp_path_factory.mktemp("flume")
+    r = run_flume(fl, SPH, 4.2, rw.gauges, rw.ramp, rw.sample_every, rw.damping_rate, out=out, quiet=True)
+    return rw, fl, r, out
+
+
+def test_the_wave_reaches_the_gauge_with_the_paddles_period(short_run):
+    rw, fl, r, out = short_run
+    g = r.summary["gauge_analysis"][0]
+    assert g["waves"] >= 2
+    assert abs(g["T_rel"]) < 0.03  # the period is kept even at 1 particle per H
+    assert 0.4 < g["H"] / rw.wave.H < 1.2  # a wave of about the target's height (coarse: it decays)
+    assert (out / "summary.json").is_file() and (out / "gauges.csv").is_file() and (out / "wall_force.csv").is_file()
+    # the paddle's record is the prescribed motion
+    motion = PistonMotion(fl.wave, rw.ramp)
+    assert np.max(np.abs(r.paddle)) == pytest.approx(0.5 * fl.wave.stroke, rel=0.02)
+    assert np.isfinite(r.eta).all() and np.abs(r.eta).max() < 2 * rw.wave.H
+    assert motion.displacement(0.0) == 0.0
+
+
+def test_a_resumed_flume_run_gives_the_same_records(tmp_path):
+    from hyparshield.fluid.sph.flume_run import FlumeInterrupted, run_flume
+
+    fl = build_flume(WAVE, 2.0 * WAVE.wavelength, 0.17, SPH, end="wall")
+    kw = dict(gauges=(0.4,), ramp=0.35, sample_every=0.01, quiet=True)
+    whole = run_flume(fl, SPH, 0.12, **kw)
+    with pytest.raises(FlumeInterrupted):
+        run_flume(fl, SPH, 0.12, out=tmp_path, stop_after_steps=100, **kw)
+    again = run_flume(fl, SPH, 0.12, out=tmp_path, resume=tmp_path, **kw)
+    np.testing.assert_array_equal(whole.t, again.t)
+    np.testing.assert_array_equal(whole.eta, again.eta)
+    np.testing.assert_array_equal(whole.wall_rows, again.wall_rows)
