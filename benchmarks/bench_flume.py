@@ -1,0 +1,148 @@
+"""The SPH wave flume against wave theory (issue 18): generated waves, a standing wave on a vertical wall, cost.
+
+    .venv/bin/python benchmarks/bench_flume.py generate [--per-h 10] [--case A,B] [--arch cpu|cuda] [--out DIR]
+    .venv/bin/python benchmarks/bench_flume.py wall [--per-h 10] [--case A] [--arch cpu|cuda] [--out DIR]
+
+Both print a markdown table for RESULTS.md and save a figure (``--out``, default results/flume). The resolution
+is set as particles per wave height (dp = H / per_h; the issue asks for at least 10). On 2 CPU cores 10 per H is
+hours (a 3-D flume of near-linear waves holds about a million particles); a GPU machine runs it as is
+(``--arch cuda``). ``--per-h 2`` gives a coarse run in minutes that shows the set-up working, not the accuracy.
+
+- ``generate``: a flume three wavelengths long ending in a damping zone one wavelength long; gauges at one and
+  one and a half wavelengths from the paddle; each gauge's mean wave height and period by zero up-crossing in
+  its steady window (after the ramp's end has reached it), against the target (linear piston theory,
+  ``hyparshield.fluid.wavemaker``). Conditions: A = H 0.04 m, T 1.2 s, depth 0.4 m (kh 1.3, H/h 0.10);
+  B = H 0.05 m, T 1.6 s, depth 0.4 m (kh 0.86, H/h 0.125).
+- ``wall``: the same wave on a vertical wall at the far end of a flume 2.5 wavelengths long; the wall's
+  largest horizontal force per metre over the steady standing wave (after the incident wave's steady part
+  has reflected, before the wave re-reflected by the paddle returns), against linear standing-wave theory
+  (Dean & Dalrymple §4.10), Sainflou (1928, as in the Shore Protection Manual) and Goda (2000); hydrostatic
+  force included in each.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import time
+from pathlib import Path
+
+import numpy as np
+
+from bench_sph import machine
+
+CASES = {"A": (0.04, 1.2, 0.4), "B": (0.05, 1.6, 0.4)}  # H (m), T (s), depth (m)
+
+
+def _settings(dp: float, arch: str):
+    from hyparshield.fluid.sph.settings import SphSettings
+
+    return SphSettings(dp=dp, arch=arch)
+
+
+def _run(name: str, per_h: float, arch: str, end: str, out: Path, lengths: float):
+    from hyparshield.fluid.sph.flume import build_flume
+    from hyparshield.fluid.sph.flume_run import run_flume
+    from hyparshield.fluid.sph.wave_settings import WaveSettings
+
+    H, T, h = CASES[name]
+    s = _settings(H / per_h, arch)
+    ws = WaveSettings(H=H, T=T, depth=h, end=end)
+    w = ws.wave(h)
+    ws = WaveSettings(H=H, T=T, depth=h, end=end, length=lengths * w.wavelength,
+                      gauges=(w.wavelength, 1.5 * w.wavelength) if end == "sponge" else (0.5 * w.wavelength,),
+                      t_end=None if end == "sponge" else 2 * T + 3.0 * lengths * w.wavelength / w.group_velocity)
+    rw = ws.resolve(h, s)
+    fl = build_flume(rw.wave, rw.length, rw.width, s, 1000.0, rw.end, rw.damping)
+    folder = out / f"{end}_{name}_perH{per_h:g}"
+    t = time.perf_counter()
+    r = run_flume(fl, s, rw.t_end, rw.gauges, rw.ramp, rw.sample_every, rw.damping_rate, out=folder)
+    return fl, rw, r, time.perf_counter() - t, folder
+
+
+def generate(args: argparse.Namespace) -> None:
+    from hyparshield.fluid.sph.flume_plots import plot_gauge
+    from hyparshield.plotting import save_figure, use_headless_backend
+
+    use_headless_backend()
+    import matplotlib.pyplot as plt
+
+    print(f"machine: {machine()}")
+    print("| case | H (m) | T (s) | depth (m) | dp (m) | particles | gauge x (m) | waves | H measured | error "
+          "| T measured | error | steps | wall (s) | M particle-steps/s |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    for name in args.case.split(","):
+        fl, rw, r, wall, folder = _run(name, args.per_h, args.arch, "sponge", Path(args.out), 3.0)
+        fig, axes = plt.subplots(len(r.gauge_x), 1, figsize=(8.0, 3.0 * len(r.gauge_x)), squeeze=False)
+        for j, g in enumerate(r.summary["gauge_analysis"]):
+            plot_gauge(r, j, axes[j, 0])
+            hm = f"{g['H']:.4g}" if g["waves"] else "—"
+            he = f"{100 * g['H_rel']:+.1f} %" if g["waves"] else "—"
+            tm = f"{g['T']:.4g}" if g["waves"] else "—"
+            te = f"{100 * g['T_rel']:+.2f} %" if g["waves"] else "—"
+            print(f"| {name} | {rw.wave.H:g} | {rw.wave.T:g} | {fl.depth:g} | {fl.phys.dp:.4g} | {fl.parts.n} | "
+                  f"{g['x']:.3f} | {g['waves']} | {hm} | {he} | {tm} | {te} | {r.summary['steps']} | {wall:.0f} | "
+                  f"{r.summary['particle_steps_per_s'] / 1e6:.2f} |")
+        axes[0, 0].set_title(f"case {name}: H = {rw.wave.H:g} m, T = {rw.wave.T:g} s, depth {fl.depth:g} m, "
+                             f"dp = {fl.phys.dp:.3g} m ({args.per_h:g} per H)", fontsize=9)
+        fig.tight_layout()
+        print(f"  figure: {save_figure(fig, folder / 'gauges.png')}")
+
+
+def wall(args: argparse.Namespace) -> None:
+    from hyparshield.fluid.goda import goda
+    from hyparshield.fluid.sph.flume_plots import plot_wall_force
+    from hyparshield.plotting import save_figure, use_headless_backend
+
+    use_headless_backend()
+    import matplotlib.pyplot as plt
+
+    print(f"machine: {machine()}")
+    print("| case | dp (m) | particles | window (s) | SPH largest (kN/m) | linear | Sainflou | Goda | "
+          "SPH / Sainflou − 1 | steps | wall (s) |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    for name in args.case.split(","):
+        fl, rw, r, wt, folder = _run(name, args.per_h, args.arch, "wall", Path(args.out), 2.5)
+        w = fl.wave
+        cg = w.group_velocity
+        t_a = rw.ramp + 2.0 * fl.length / cg + w.T  # the steady incident wave has reflected off the wall
+        t_b = 3.0 * fl.length / cg  # the wave reflected by the paddle arrives back
+        per_m = r.wall_force / fl.wet_width
+        m = (r.t >= t_a) & (r.t <= t_b)
+        peak = float(per_m[m].max()) if m.any() else float("nan")
+        rho, g = 1000.0, w.g
+        lin = w.wall_force_linear(rho)[0]
+        sain = w.sainflou(rho)["force_crest"]
+        gd = goda(w.H, w.T, w.h, rho=rho).force + 0.5 * rho * g * w.h**2
+        print(f"| {name} | {fl.phys.dp:.4g} | {fl.parts.n} | {t_a:.2f}–{t_b:.2f} | {peak / 1e3:.4g} | "
+              f"{lin / 1e3:.4g} | {sain / 1e3:.4g} | {gd / 1e3:.4g} | {100 * (peak / sain - 1):+.1f} % | "
+              f"{r.summary['steps']} | {wt:.0f} |")
+        fig, ax = plt.subplots(figsize=(8.0, 3.4))
+        plot_wall_force(r, fl.wet_width, {"linear standing wave, largest": lin, "Sainflou, crest": sain,
+                                          "Goda": gd, "hydrostatic": 0.5 * rho * g * w.h**2}, ax)
+        ax.axvspan(t_a, t_b, color="C2", alpha=0.12)
+        ax.set_title(f"case {name} on a vertical wall: dp = {fl.phys.dp:.3g} m ({args.per_h:g} per H); shaded: "
+                     "the steady standing wave", fontsize=9)
+        fig.tight_layout()
+        print(f"  figure: {save_figure(fig, folder / 'wall_force.png')}")
+        (folder / "wall_check.json").write_text(json.dumps({"peak": peak, "linear": lin, "sainflou": sain,
+                                                             "goda": gd, "window": [t_a, t_b]}, indent=1))
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    sub = ap.add_subparsers(dest="cmd", required=True)
+    for name, fn in (("generate", generate), ("wall", wall)):
+        p = sub.add_parser(name)
+        p.add_argument("--per-h", type=float, default=10.0)
+        p.add_argument("--case", default="A,B" if name == "generate" else "A")
+        p.add_argument("--arch", default="cpu")
+        p.add_argument("--out", default="results/flume")
+        p.set_defaults(fn=fn)
+    a = ap.parse_args()
+    np.set_printoptions(precision=4)
+    a.fn(a)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,59 @@
+"""Figures of a flume run (issue 18): a gauge's elevation against the target wave, and the end wall's force per
+metre against standing-wave theory. Each returns its matplotlib ``Axes``."""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+if TYPE_CHECKING:
+    from matplotlib.axes import Axes
+
+    from hyparshield.fluid.sph.flume_run import FlumeResult
+
+
+def plot_gauge(result: FlumeResult, j: int = 0, ax: Axes | None = None) -> Axes:
+    """Gauge ``j``'s elevation (mm) over time (s), the target crest and trough (±H/2) and its steady window
+    shaded, with the measured mean height and period in the legend."""
+    import matplotlib.pyplot as plt
+
+    if ax is None:
+        _, ax = plt.subplots(figsize=(8.0, 3.2))
+    sm = result.summary
+    g = sm["gauge_analysis"][j]
+    H = float(sm["wave"]["H"])
+    ax.plot(result.t, 1e3 * result.eta[:, j], color="C0", lw=1.2, label=f"SPH, gauge x = {g['x']:.3g} m")
+    ax.axhline(500.0 * H, color="k", ls="--", lw=0.8, label=f"target ±H/2 (H = {1e3 * H:.4g} mm)")
+    ax.axhline(-500.0 * H, color="k", ls="--", lw=0.8)
+    ax.axvspan(g["t_from"], g["t_to"], color="C2", alpha=0.12, label="steady window")
+    if g["waves"]:
+        ax.plot([], [], " ", label=f"measured H = {1e3 * g['H']:.4g} mm ({100 * g['H_rel']:+.1f} %), "
+                                   f"T = {g['T']:.4g} s ({100 * g['T_rel']:+.2f} %)")
+    ax.set_xlabel("time t (s)")
+    ax.set_ylabel("elevation η (mm)")
+    top = max(float(np.nanmax(np.abs(result.eta[:, j]))) * 1e3 if len(result.t) else 0.0, 500.0 * H)
+    ax.set_ylim(-1.6 * top, 2.4 * top)  # room for the legend above the record
+    ax.legend(loc="upper left", fontsize=8, ncol=2, frameon=False)
+    ax.grid(alpha=0.3)
+    return ax
+
+
+def plot_wall_force(result: FlumeResult, wet_width: float, theory: dict[str, float] | None = None,
+                    ax: Axes | None = None) -> Axes:
+    """The end wall's horizontal force per metre of wall (kN/m) over time (s), with horizontal lines for each
+    entry of ``theory`` (name → N/m), e.g. the linear standing wave's largest force, Sainflou's or Goda's."""
+    import matplotlib.pyplot as plt
+
+    if ax is None:
+        _, ax = plt.subplots(figsize=(8.0, 3.2))
+    ax.plot(result.t, result.wall_force / wet_width / 1e3, color="C0", lw=1.0, label="SPH, end wall")
+    styles: list[dict[str, Any]] = [{"color": "k", "ls": "--"}, {"color": "C3", "ls": "-."}, {"color": "C1", "ls": ":"},
+                                    {"color": "C4", "ls": "--"}]
+    for (name, value), st in zip((theory or {}).items(), styles * 4, strict=False):
+        ax.axhline(value / 1e3, lw=1.0, label=name, **st)
+    ax.set_xlabel("time t (s)")
+    ax.set_ylabel("force on the wall (kN/m)")
+    ax.legend(loc="lower right", fontsize=8, frameon=False)
+    ax.grid(alpha=0.3)
+    return ax
