@@ -141,3 +141,38 @@ def test_a_resumed_flume_run_gives_the_same_records(tmp_path):
     np.testing.assert_array_equal(whole.t, again.t)
     np.testing.assert_array_equal(whole.eta, again.eta)
     np.testing.assert_array_equal(whole.wall_rows, again.wall_rows)
+
+
+def test_panel_flume_records_the_cells_the_moment_and_the_load_cases(tmp_path):
+    """The umbrella at the end of the flume (the validation panel at 1:20, Froude-scaled waves of 2 m, 10 s in
+    0.75 h*), run for 0.1 s from rest at dp = 0.04 m (7 layers of water: coarse). The water's tipping moment
+    from the bins is within 10 % of the exact hydrostatic one (-4 % measured) and the horizontal force within
+    15 % (-10 %); the load cases are CellForces that the FEM's loader reads back for the same panel."""
+    from hyparshield.cells import load_cell_forces
+    from hyparshield.fluid.exact import exact_cell_forces, exact_reactions
+    from hyparshield.fluid.sph.flume_run import run_flume
+    from hyparshield.fluid.sph.panel_flume import PanelRecorder, build_panel_flume
+    from hyparshield.geometry import Panel
+
+    p = Panel(b1=0.2, b2=0.2, c=0.2, r=0.096, h=0.15, tpv=0.00445, tpe=0.00445)
+    hw = 0.75 * p.h_star
+    w = RegularWave(0.1, 10.0 / math.sqrt(20.0), hw)
+    s = SphSettings(dp=0.04, cells=2, arch="cpu")
+    fl, loads = build_panel_flume(p, w, s, 1.05 * w.wavelength)
+    assert fl.n_paddle > 0 and fl.parts.pos[fl.parts.code == MOVING, 0].max() < 0.0
+    assert loads.x0[0] == pytest.approx(fl.length)
+    rec = PanelRecorder(loads, (0.0, 0.1))
+    r = run_flume(fl, s, 0.1, gauges=(1.0,), ramp=2 * w.T, sample_every=0.005, quiet=True, recorder=rec,
+                  out=tmp_path)
+    exact = exact_reactions(p, hw)
+    assert np.mean(r.moment) == pytest.approx(exact.hydrostatic.vertex_z * p.db, rel=0.10)
+    fx = exact_cell_forces(p, hw, 2).total()[0]
+    assert np.mean(r.wall_force) == pytest.approx(fx, rel=0.15)
+    assert set(r.load_cases) == {"mean", "max_moment", "max_uplift"}
+    for name, cf in r.load_cases.items():
+        back = load_cell_forces(tmp_path / f"cell_forces_{name}.csv")
+        back.check_panel(p)
+        np.testing.assert_allclose(back.force, cf.force)
+    i = int(np.argmax(r.moment))
+    assert r.load_cases["max_moment"].settings["t"] == pytest.approx(r.t[i])
+    np.testing.assert_allclose(r.load_cases["max_moment"].total(), r.wall_rows[i].sum(axis=0), rtol=1e-9)

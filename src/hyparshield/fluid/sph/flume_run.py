@@ -16,7 +16,7 @@ import contextlib
 import json
 import math
 import time
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -31,7 +31,8 @@ from hyparshield.fluid.sph.loop import progress, signals
 from hyparshield.fluid.sph.settings import SphSettings
 from hyparshield.fluid.wavemaker import PistonMotion
 
-FLUME_OUTPUTS = ("summary.json", "gauges.csv", "wall_force.csv")
+FLUME_OUTPUTS = ("summary.json", "gauges.csv", "wall_force.csv", "panel_timeseries.csv",
+                 *(f"cell_forces_{k}{e}" for k in ("mean", "max_moment", "max_uplift") for e in (".csv", ".meta.json")))
 
 
 class FlumeInterrupted(KeyboardInterrupt):
@@ -41,7 +42,9 @@ class FlumeInterrupted(KeyboardInterrupt):
 @dataclass(frozen=True)
 class FlumeResult:
     """Time series of a flume run (SI): sample times t (S,) s, paddle displacement (S,) m, elevation at each
-    gauge (S, G) m, the end wall's force per row (S, R, 3) N, and the run's summary."""
+    gauge (S, G) m, the forces on the structure (S, R, 3) N — per row of the end wall, or per cell of the
+    panel — and for a panel the water's tipping moment about the base hinge (S,) N·m and its part of the
+    base's vertical reaction (S,) N; the panel's load cases (CellForces by name) and the run's summary."""
 
     t: np.ndarray
     paddle: np.ndarray
@@ -49,10 +52,14 @@ class FlumeResult:
     eta: np.ndarray
     wall_rows: np.ndarray
     summary: dict[str, Any]
+    moment: np.ndarray | None = None
+    base_z: np.ndarray | None = None
+    load_cases: dict[str, Any] = field(default_factory=dict)
 
     @property
     def wall_force(self) -> np.ndarray:
-        """The end wall's horizontal force (S,) N (its rows summed; +x pushes the wall away from the paddle)."""
+        """The structure's horizontal force (S,) N (its rows or cells summed; +x pushes it away from the
+        paddle)."""
         return self.wall_rows[:, :, 0].sum(axis=1)
 
 
@@ -63,10 +70,12 @@ def _volumes(posp: np.ndarray, phys: Any) -> np.ndarray:
 def run_flume(flume: Flume, s: SphSettings, t_end: float, gauges: tuple[float, ...] = (), ramp: float | None = None,
               sample_every: float | None = None, damping_rate: float = 10.0, out: str | Path | None = None,
               quiet: bool = False, resume: str | Path | None = None,
-              stop_after_steps: int | None = None) -> FlumeResult:
+              stop_after_steps: int | None = None, recorder: Any = None) -> FlumeResult:
     """Run ``flume`` to ``t_end`` (s) with its wave's paddle (ramped over ``ramp`` s, default 2 T); ``gauges``:
     x of the wave gauges (m from the paddle's face at rest); ``sample_every`` (s, default T/50);
-    ``damping_rate`` (1/s) of the sponge, if the flume has one."""
+    ``damping_rate`` (1/s) of the sponge, if the flume has one. ``recorder``
+    (:class:`~hyparshield.fluid.sph.panel_flume.PanelRecorder`) records a panel's cells, moment and load
+    cases instead of the raw bins."""
     from hyparshield.fluid.sph import _ti
     from hyparshield.fluid.sph.neighbours import FLUID, MOVING
     from hyparshield.fluid.sph.solver import Solver
@@ -98,6 +107,8 @@ def run_flume(flume: Flume, s: SphSettings, t_end: float, gauges: tuple[float, .
         solver.set_state(state)
         rows = [r for r in np.asarray(acc["rows"])]
         still = np.asarray(acc["still"], float)
+        if recorder is not None:
+            recorder.load(acc)
         x_now = float(acc["x_now"])
         wall_before, steps_before = float(old.get("wall", 0.0)), int(state["nstep"])
     out = Path(out) if out is not None else None
@@ -106,11 +117,12 @@ def run_flume(flume: Flume, s: SphSettings, t_end: float, gauges: tuple[float, .
         for name in (*FLUME_OUTPUTS, CHECKPOINT_NAME):
             with contextlib.suppress(FileNotFoundError):
                 (out / name).unlink()
-    ncol = 2 + gx.size + 3 * flume.n_bins
+    ncol = 2 + gx.size + (recorder.width if recorder is not None else 3 * flume.n_bins)
 
     def checkpoint(wall: float) -> None:
         if ckpt is not None:
-            acc = {"rows": np.array(rows) if rows else np.zeros((0, ncol)), "still": still, "x_now": x_now}
+            acc = {"rows": np.array(rows) if rows else np.zeros((0, ncol)), "still": still, "x_now": x_now,
+                   **(recorder.state() if recorder is not None else {})}
             save_checkpoint(ckpt, solver.get_state(), acc, {**meta, "wall": wall})
 
     next_sample = (math.floor(solver.t / dt_s + 1e-9) + 1) * dt_s if rows else 0.0
@@ -127,7 +139,8 @@ def run_flume(flume: Flume, s: SphSettings, t_end: float, gauges: tuple[float, .
             if solver.t >= next_sample:
                 fb = solver.panel_forces()
                 eta = reading() - still
-                rows.append(np.concatenate([[solver.t, x_now], eta, fb.ravel()]))
+                rec = recorder.sample(solver.t, fb) if recorder is not None else fb.ravel()
+                rows.append(np.concatenate([[solver.t, x_now], eta, rec]))
                 next_sample += dt_s
             now = time.perf_counter()
             bar(solver.t, (solver.nstep - steps_before) / max(now - t0, 1e-9))
@@ -150,8 +163,16 @@ def run_flume(flume: Flume, s: SphSettings, t_end: float, gauges: tuple[float, .
                "damping": flume.damping, "ramp": ramp, "gauges": gx.tolist(), "c0": flume.phys.c0,
                "hs": flume.phys.hs, "settings": s.to_dict(),
                "gauge_analysis": _analyse(data, gx, flume, ramp, solver.t)}
+    body = data[:, 2 + gx.size:]
+    extra: dict[str, Any] = {}
+    if recorder is not None:
+        extra = {"moment": body[:, -2], "base_z": body[:, -1],
+                 "load_cases": recorder.load_cases({**s.to_dict(), "wave": summary["wave"], "flume": "panel"})}
+        body = body[:, :-2]
+        summary["load_cases"] = {k: {"t": v.settings.get("t"), "value": v.settings.get("value"),
+                                     "total_force": v.total().tolist()} for k, v in extra["load_cases"].items()}
     result = FlumeResult(data[:, 0], data[:, 1], tuple(gx.tolist()), data[:, 2:2 + gx.size],
-                         data[:, 2 + gx.size:].reshape(len(data), flume.n_bins, 3), summary)
+                         body.reshape(len(data), -1, 3), summary, **extra)
     if out is not None:
         write_flume_outputs(out, result, flume)
         checkpoint(wall_before + wall)
@@ -174,16 +195,24 @@ def _analyse(data: np.ndarray, gx: np.ndarray, flume: Flume, ramp: float, t_end:
 
 
 def write_flume_outputs(out: str | Path, r: FlumeResult, flume: Flume) -> None:
-    """gauges.csv (t s, paddle m, η at each gauge m), wall_force.csv (t s, the end wall's force per metre N/m
-    and per row N) and summary.json, written last."""
+    """gauges.csv (t s, paddle m, η at each gauge m), wall_force.csv (t s, the structure's horizontal force per
+    metre N/m and per row or cell N), for a panel panel_timeseries.csv (t s, moment N·m, base reaction N) and
+    its load cases cell_forces_<name>.csv, and summary.json, written last."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     head = ["t", "paddle"] + [f"eta_x{x:g}" for x in r.gauge_x]
     lines = [",".join(head)] + [",".join(repr(float(v)) for v in row)
                                 for row in np.column_stack([r.t, r.paddle, r.eta])]
     write_text_atomic(out / "gauges.csv", "\n".join(lines) + "\n")
-    head = ["t", "fx_per_m"] + [f"row{k}_fx" for k in range(flume.n_bins)]
+    item = "cell" if r.moment is not None else "row"
+    head = ["t", "fx_per_m"] + [f"{item}{k}_fx" for k in range(r.wall_rows.shape[1])]
     body = np.column_stack([r.t, r.wall_force / flume.wet_width, r.wall_rows[:, :, 0]])
     lines = [",".join(head)] + [",".join(repr(float(v)) for v in row) for row in body]
     write_text_atomic(out / "wall_force.csv", "\n".join(lines) + "\n")
+    for name, cf in r.load_cases.items():
+        cf.save(out / f"cell_forces_{name}.csv")
+    if r.moment is not None:
+        lines = ["t,moment,base_z_water"] + [f"{t!r},{m!r},{b!r}" for t, m, b in
+                                             zip(r.t.tolist(), r.moment.tolist(), r.base_z.tolist(), strict=True)]
+        write_text_atomic(out / "panel_timeseries.csv", "\n".join(lines) + "\n")
     write_text_atomic(out / "summary.json", json.dumps(r.summary, indent=1))

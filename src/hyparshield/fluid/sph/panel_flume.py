@@ -1,0 +1,185 @@
+"""The umbrella in the wave flume (issue 18): the validation tank of METHOD §4.2 with its front wall made a
+piston paddle, ``length`` metres of water in front of the shield.
+
+:func:`build_panel_flume` builds the tank (:func:`hyparshield.fluid.sph.tank.build_tank`: the panel and its
+force bins on the one lattice, the free surface exactly hw above the shield base) with the shield at
+x0 = (length, 0, 0), turns the front wall's three layers into the paddle (code MOVING) and extends the floor
+and the side walls behind it over its travel. The flume's width is the panel's, 2c, between side walls: with the
+waves head on, a row of identical umbrellas has a plane of symmetry at each panel edge, which the walls
+stand for (up to their wall friction; periodic side boundaries are not built yet).
+
+:class:`PanelLoads` turns bin forces into what the FEM needs at an instant: the shield's cell forces
+(:func:`hyparshield.fluid.sph.forces.cell_forces`) and the two numbers that pick the instants, the water's
+tipping moment about the base hinge line (N·m, positive toward +x, as :mod:`hyparshield.fluid.exact` defines
+it) and the water's part of the base's vertical reaction (N, negative = uplift).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from hyparshield.cells import QUADRANTS, CellForces
+from hyparshield.errors import InputError
+from hyparshield.fluid.sph.flume import Flume, check_flume
+from hyparshield.fluid.sph.forces import BinMap, cell_forces
+from hyparshield.fluid.sph.neighbours import MOVING, WALL
+from hyparshield.fluid.sph.settings import SphSettings
+from hyparshield.fluid.sph.solver import ParticleSet
+from hyparshield.fluid.sph.tank import WALL_LAYERS, build_tank, shield_corners, width_lattice
+from hyparshield.fluid.wavemaker import RegularWave
+from hyparshield.geometry import Panel, shield_points
+
+
+@dataclass(frozen=True)
+class PanelLoads:
+    """Bin forces → the shield's loads: the bins, the panel, its offset x0 (m), the cells per quadrant, and
+    each bin's lever about the base hinge line (m; the moment is Σ (lz fx − lx fz))."""
+
+    bins: BinMap
+    panel: Panel
+    x0: tuple[float, float, float]
+    cells: int
+    lever_x: np.ndarray
+    lever_z: np.ndarray
+
+    def moment(self, bin_force: np.ndarray) -> float:
+        """The water's tipping moment about the base hinge line (N·m, positive toward +x)."""
+        f = self.bins.shield_force(bin_force)
+        return float(np.sum(self.lever_z * f[:, 0] - self.lever_x * f[:, 2]))
+
+    def base_z_water(self, bin_force: np.ndarray) -> float:
+        """The water's part of the base's vertical reaction (N): −Fz − M/db (negative: the water lifts the base)."""
+        f = self.bins.shield_force(bin_force)
+        return float(-f[:, 2].sum() - self.moment(bin_force) / self.panel.db)
+
+    def to_cells(self, bin_force: np.ndarray, settings: dict) -> CellForces:
+        """The shield's CellForces (model "sph") of these bin forces."""
+        return cell_forces(self.bins, bin_force, self.panel, self.cells, self.x0, settings)
+
+
+def panel_loads(bins: BinMap, panel: Panel, x0: tuple[float, float, float], cells: int) -> PanelLoads:
+    """The :class:`PanelLoads` of a tank's bins: each bin's foot on the shield and its lever about the hinge."""
+    foot = np.empty((bins.size, 3))
+    for q, (side, beta) in enumerate(QUADRANTS):
+        m = bins.quadrant == q
+        if np.any(m):
+            foot[m] = shield_points(panel, bins.lam1[m], bins.lam2[m], beta=beta, side=side, x0=x0)
+    hinge = np.array([panel.base_hinge_x(x0), 0.0, x0[2]])
+    r = foot - hinge
+    return PanelLoads(bins, panel, tuple(float(v) for v in x0), cells, r[:, 0], r[:, 2])
+
+
+def build_panel_flume(panel: Panel, wave: RegularWave, s: SphSettings, length: float, rho0: float = 1000.0
+                      ) -> tuple[Flume, PanelLoads]:
+    """The flume with the umbrella ``panel`` at its end: ``length`` (m) of water from the paddle's face at rest
+    to the shield's foot, the wave's depth the water height hw above the shield base (m)."""
+    hw = wave.h
+    if hw > panel.h_star:
+        raise InputError(f"waves depth = {hw:g} m is above the top of the panel h* = {panel.h_star:g} m: the waves "
+                         "would overtop the shield")
+    check_flume(wave, length, 2.0 * panel.c, s)
+    dp = s.dp
+    extent = float(shield_corners(panel, (0.0, 0.0, 0.0))[:, 0].max()) + 2.0 * s.hs + 2.0 * dp
+    lz = max(panel.h_star, hw + dp + 3.0 * wave.H) + 4.0 * dp
+    ts = replace(s, box=(length + extent, 2.0 * panel.c, lz), x0=(length, 0.0, 0.0))
+    tank = build_tank(panel, hw, ts, rho0, wave.g)
+    depth = tank.z_surface  # water from the floor: hw above the shield base plus the plinth
+    wave = RegularWave(wave.H, wave.T, depth, wave.g)
+    p = tank.parts
+    w = 2.0 * panel.c
+    inside = np.abs(p.pos[:, 1]) < 0.5 * w
+    paddle = (p.code == WALL) & (p.pos[:, 0] < 0.0) & inside & (p.pos[:, 2] > 0.0)
+    code = p.code.copy()
+    code[paddle] = MOVING
+    # the floor and the side walls behind the paddle, over its travel
+    back = math.ceil(0.5 * wave.stroke / dp) + 1
+    wl = (np.arange(WALL_LAYERS) + 0.5) * dp
+    ylo, ny = width_lattice(w, dp, -0.5 * w)
+    ys = np.concatenate([-0.5 * w - wl[::-1], ylo + (np.arange(ny) + 0.5) * dp, 0.5 * w + wl])
+    zs = np.concatenate([-wl[::-1], (np.arange(max(1, round(lz / dp))) + 0.5) * dp])
+    xs = -(np.arange(WALL_LAYERS, WALL_LAYERS + back) + 0.5) * dp
+    gx, gy, gz = np.meshgrid(xs, ys, zs, indexing="ij")
+    extra = np.stack([gx.ravel(), gy.ravel(), gz.ravel()], axis=1)
+    extra = extra[(extra[:, 2] < 0.0) | (np.abs(extra[:, 1]) > 0.5 * w)]
+    rho_extra = np.interp(extra[:, 2], p.pos[:, 2][np.argsort(p.pos[:, 2])], p.rho[np.argsort(p.pos[:, 2])])
+    pos = np.concatenate([p.pos, extra])
+    code = np.concatenate([code, np.full(len(extra), WALL, dtype=np.int32)])
+    rho = np.concatenate([p.rho, rho_extra])
+    margin = 2.0 * s.hs
+    lo = np.minimum(p.lo, pos.min(axis=0) - margin)
+    hi = p.hi.copy()
+    hi[2] += wave.H + margin
+    parts = ParticleSet(pos, np.zeros_like(pos), rho, code, lo, hi)
+    x0 = (length, 0.0, ts.x0[2] + tank.panel_shift)
+    fl = Flume(parts, tank.phys, wave, depth, length, w, ny * dp, "panel", 0.0, tank.n_fluid,
+               int(paddle.sum()), tank.bins.size, np.zeros(0))
+    return fl, panel_loads(tank.bins, panel, x0, s.cells)
+
+
+class PanelRecorder:
+    """What a panel flume records of each sample (accumulators, checkpointed with the run): the cells' forces,
+    the water's tipping moment and base reaction, and, inside the steady ``window`` (s), the time average of
+    the bin forces and the bin forces at the instants of the largest moment and of the largest uplift."""
+
+    def __init__(self, loads: PanelLoads, window: tuple[float, float]) -> None:
+        self.loads = loads
+        self.window = (float(window[0]), float(window[1]))
+        nb = loads.bins.size
+        self.sum_f = np.zeros((nb, 3))
+        self.sum_w = 0.0
+        self.t_last = 0.0
+        self.best = {"moment": (-math.inf, math.nan, np.zeros((nb, 3))),
+                     "uplift": (math.inf, math.nan, np.zeros((nb, 3)))}
+
+    @property
+    def width(self) -> int:
+        """Columns per sample: the cells' forces (4n² × 3), then the moment and the base reaction."""
+        return 12 * self.loads.cells**2 + 2
+
+    def sample(self, t: float, bin_force: np.ndarray) -> np.ndarray:
+        """Record the bin forces (B, 3) N at time t (s); returns the sample's columns."""
+        m = self.loads.moment(bin_force)
+        bz = self.loads.base_z_water(bin_force)
+        t0, t1 = self.window
+        w = max(0.0, min(t, t1) - max(self.t_last, t0))
+        if w > 0:
+            self.sum_f += w * bin_force
+            self.sum_w += w
+        if t0 <= t <= t1:
+            if m > self.best["moment"][0]:
+                self.best["moment"] = (m, t, np.array(bin_force, float))
+            if bz < self.best["uplift"][0]:
+                self.best["uplift"] = (bz, t, np.array(bin_force, float))
+        self.t_last = t
+        cells = self.loads.bins.to_cells(bin_force, self.loads.cells)
+        return np.concatenate([cells.ravel(), [m, bz]])
+
+    def state(self) -> dict[str, np.ndarray]:
+        """The accumulators as arrays (for a checkpoint)."""
+        return {"rec_sum_f": self.sum_f, "rec_sum_w": np.array(self.sum_w), "rec_t_last": np.array(self.t_last),
+                **{f"rec_{k}_v": np.array(v[0]) for k, v in self.best.items()},
+                **{f"rec_{k}_t": np.array(v[1]) for k, v in self.best.items()},
+                **{f"rec_{k}_f": v[2] for k, v in self.best.items()}}
+
+    def load(self, a: dict) -> None:
+        """Restore :meth:`state`."""
+        self.sum_f, self.sum_w = np.array(a["rec_sum_f"], float), float(a["rec_sum_w"])
+        self.t_last = float(a["rec_t_last"])
+        for k in self.best:
+            self.best[k] = (float(a[f"rec_{k}_v"]), float(a[f"rec_{k}_t"]), np.array(a[f"rec_{k}_f"], float))
+
+    def load_cases(self, settings: dict) -> dict[str, CellForces]:
+        """The FEM's load cases: "mean" (the window's time average) and the instants "max_moment" and
+        "max_uplift", each a CellForces; those the window has not reached are left out."""
+        out: dict[str, CellForces] = {}
+        if self.sum_w > 0:
+            out["mean"] = self.loads.to_cells(self.sum_f / self.sum_w, {**settings, "load_case": "mean",
+                                                                         "window": list(self.window)})
+        for key, name in (("moment", "max_moment"), ("uplift", "max_uplift")):
+            v, t, f = self.best[key]
+            if math.isfinite(t):
+                out[name] = self.loads.to_cells(f, {**settings, "load_case": name, "t": t, "value": v})
+        return out
