@@ -176,3 +176,23 @@ def test_panel_flume_records_the_cells_the_moment_and_the_load_cases(tmp_path):
     i = int(np.argmax(r.moment))
     assert r.load_cases["max_moment"].settings["t"] == pytest.approx(r.t[i])
     np.testing.assert_allclose(r.load_cases["max_moment"].total(), r.wall_rows[i].sum(axis=0), rtol=1e-9)
+
+
+def test_flume_command_with_the_panel_writes_its_load_cases(tmp_path):
+    from typer.testing import CliRunner
+
+    from hyparshield.cli import app
+
+    case = tmp_path / "flume.toml"
+    case.write_text("[panel]\nb1 = 0.2\nb2 = 0.2\nc = 0.2\nr = 0.096\nh = 0.15\ntpv = 0.00445\ntpe = 0.00445\n"
+                    "[water]\nhw_ratio = 0.75\n[sph]\ndp = 0.04\ncells = 2\narch = \"cpu\"\n"
+                    "[waves]\nH = 0.1\nT = 2.236\nend = \"panel\"\nlength = 3.8\nramp = 4.5\n")
+    out = tmp_path / "run"
+    res = CliRunner().invoke(app, ["flume", str(case), "--out", str(out), "--t-end", "0.05", "--quiet"])
+    assert res.exit_code == 0, res.output
+    # 0.05 s is far short of the steady window (the ramp's end reaches the panel after ~8 s): no load case yet,
+    # and the command says so instead of writing one from the start-up
+    assert "no load case for the FEM: the steady window at the panel runs from" in res.stdout
+    for name in ("summary.json", "gauges.csv", "wall_force.csv", "panel_timeseries.csv"):
+        assert (out / name).is_file(), name
+    assert not (out / "cell_forces_mean.csv").exists()

@@ -39,18 +39,27 @@ def flume(case: Annotated[Path, typer.Argument(help="case file (TOML) with a [wa
         s = s.with_(**{k: v for k, v in (("dp", dp), ("threads", threads), ("arch", arch)) if v is not None})
         if t_end is not None:
             waves = replace(waves, t_end=t_end)
-        rw = waves.resolve(c.hw, s, c.water.g)
+        rw = waves.resolve(c.hw, s, c.water.g, panel_width=2.0 * c.panel.c)
         from hyparshield.fluid.sph import _ti
-        from hyparshield.fluid.sph.flume import build_flume
 
         _ti.check_arch(s.arch)
-        fl = build_flume(rw.wave, rw.length, rw.width, s, c.water.rho, rw.end, rw.damping)
+        recorder = None
+        if rw.end == "panel":
+            from hyparshield.fluid.sph.panel_flume import PanelRecorder, build_panel_flume
+            from hyparshield.fluid.sph.wave_settings import panel_window
+
+            fl, loads = build_panel_flume(c.panel, rw.wave, s, rw.length, c.water.rho)
+            recorder = PanelRecorder(loads, panel_window(rw))
+        else:
+            from hyparshield.fluid.sph.flume import build_flume
+
+            fl = build_flume(rw.wave, rw.length, rw.width, s, c.water.rho, rw.end, rw.damping)
     from hyparshield.fluid.sph.flume_run import FlumeInterrupted, run_flume
 
     try:
         with guard():
             r = run_flume(fl, s, rw.t_end, rw.gauges, rw.ramp, rw.sample_every, rw.damping_rate, out=out,
-                          quiet=quiet, resume=resume)
+                          quiet=quiet, resume=resume, recorder=recorder)
     except FlumeInterrupted as exc:
         typer.echo(f"interrupted: {exc}", err=True)
         raise typer.Exit(code=130) from None
@@ -64,6 +73,15 @@ def flume(case: Annotated[Path, typer.Argument(help="case file (TOML) with a [wa
             continue
         typer.echo(f"gauge x = {g['x']:g} m: H = {g['H']:.4g} m ({100 * g['H_rel']:+.1f} %), T = {g['T']:.4g} s "
                    f"({100 * g['T_rel']:+.2f} %) over {g['waves']} waves in {g['t_from']:.2f}–{g['t_to']:.2f} s")
+    if "steady_window" in sm and not sm.get("load_cases"):
+        t0, t1 = sm["steady_window"]
+        typer.echo(f"no load case for the FEM: the steady window at the panel runs from {t0:.2f} to {t1:.2f} s and "
+                   f"this run ended at {sm['physical_time']:.3f} s (run longer, or --resume with a later --t-end)")
+    for name, lc in sm.get("load_cases", {}).items():
+        when = f"at t = {lc['t']:.3f} s" if lc.get("t") is not None else "time average of the steady window"
+        fx, _, fz = lc["total_force"]
+        typer.echo(f"load case {name} ({when}): shield force ({fx / 1e3:,.2f}, {fz / 1e3:,.2f}) kN; "
+                   f"cell_forces_{name}.csv for fem --loads and design")
 
 
 def register(app: typer.Typer, plot_app: typer.Typer) -> None:

@@ -27,7 +27,7 @@ from hyparshield.fluid.sph.solver import ParticleSet, Physics
 from hyparshield.fluid.sph.tank import WALL_LAYERS, hydrostatic_density, lattice, physics_from, width_lattice
 from hyparshield.fluid.wavemaker import RegularWave
 
-ENDS = ("wall", "sponge")
+ENDS = ("wall", "sponge", "panel")  # what stands at the far end: a vertical wall, a sponge, the umbrella
 
 
 @dataclass(frozen=True)

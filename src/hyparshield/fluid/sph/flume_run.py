@@ -169,6 +169,7 @@ def run_flume(flume: Flume, s: SphSettings, t_end: float, gauges: tuple[float, .
         extra = {"moment": body[:, -2], "base_z": body[:, -1],
                  "load_cases": recorder.load_cases({**s.to_dict(), "wave": summary["wave"], "flume": "panel"})}
         body = body[:, :-2]
+        summary["steady_window"] = list(recorder.window)
         summary["load_cases"] = {k: {"t": v.settings.get("t"), "value": v.settings.get("value"),
                                      "total_force": v.total().tolist()} for k, v in extra["load_cases"].items()}
     result = FlumeResult(data[:, 0], data[:, 1], tuple(gx.tolist()), data[:, 2:2 + gx.size],

@@ -1,12 +1,19 @@
 """The ``[waves]`` section of a case file: the SPH wave flume's wave, layout and records (SI units).
 
-Keys (m, s, 1/s): ``H`` and ``T`` (required), ``depth`` (default: the case's water height hw), ``length`` (paddle
-to the far end; default three wavelengths), ``width`` (default 6 hs, a narrow flume), ``end`` ("wall": a
-vertical wall whose force is recorded, or "sponge": a damping zone of ``damping`` metres in front of it, by
-default one wavelength, at ``damping_rate``), ``ramp`` (default 2 T), ``t_end`` (default ramp + 10 T),
-``sample_every`` (default T/50) and ``gauges`` (x of the wave gauges from the paddle's face at rest; default
-one and one and a half wavelengths, where they fit). The numerics (dp, hs, c0, the scheme) are ``[sph]``'s.
-Everything is checked here, before any particle is made.
+Keys (m, s, 1/s):
+
+- ``H`` and ``T`` (required); ``depth`` (default: the case's water height hw);
+- ``end``: what stands at the far end — "wall" (a vertical wall whose force is recorded), "sponge" (a
+  damping zone of ``damping`` metres in front of it, by default one wavelength, at ``damping_rate``) or
+  "panel" (the case's umbrella; the flume is then as wide as the panel);
+- ``length`` (paddle to the far end; default three wavelengths, two with the panel), ``width`` (default 6 hs,
+  a narrow flume);
+- ``ramp`` (default 2 T), ``t_end`` (default ramp + 10 T; with the panel, when the wave it reflected comes
+  back from the paddle), ``sample_every`` (default T/50);
+- ``gauges``: x of the wave gauges from the paddle's face at rest (default one and one and a half
+  wavelengths, where they fit; half a wavelength with the panel).
+
+The numerics (dp, hs, c0, the scheme) are ``[sph]``'s. Everything is checked here, before any particle is made.
 """
 
 from __future__ import annotations
@@ -52,19 +59,38 @@ class WaveSettings:
         break."""
         return RegularWave(self.H, self.T, hw if self.depth is None else self.depth, g)
 
-    def resolve(self, hw: float, sph: SphSettings, g: float = 9.81) -> ResolvedWaves:
-        """Every value filled in and checked against the flume it describes (one line naming the field)."""
+    def resolve(self, hw: float, sph: SphSettings, g: float = 9.81, panel_width: float | None = None
+                ) -> ResolvedWaves:
+        """Every value filled in and checked against the flume it describes (one line naming the field).
+
+        With ``end = "panel"`` the umbrella (of width ``panel_width`` = 2c, m) stands at the far end: the flume
+        is as wide as the panel, its length (default two wavelengths) runs to the shield's foot, and the run
+        (default) ends when the wave that the panel reflected, re-reflected by the paddle, comes back."""
         w = self.wave(hw, g)
         lw = w.wavelength
-        length = 3.0 * lw if self.length is None else self.length
-        width = 6.0 * sph.hs if self.width is None else self.width
+        panel = self.end == "panel"
+        length = (2.0 if panel else 3.0) * lw if self.length is None else self.length
+        if panel:
+            if panel_width is None:
+                raise InputError("[waves] end = \"panel\" needs the case's panel")
+            if self.width is not None and abs(self.width - panel_width) > 1e-9 * panel_width:
+                raise InputError(f"[waves] width = {self.width:g} m: with end = \"panel\" the flume is the panel's "
+                                 f"width 2c = {panel_width:g} m (leave width out)")
+            width = panel_width
+        else:
+            width = 6.0 * sph.hs if self.width is None else self.width
         damping = (lw if self.damping is None else self.damping) if self.end == "sponge" else 0.0
         check_flume(w, length, width, sph, self.end, damping)
         ramp = 2.0 * w.T if self.ramp is None else self.ramp
-        t_end = ramp + 10.0 * w.T if self.t_end is None else self.t_end
+        if self.t_end is not None:
+            t_end = self.t_end
+        elif panel:
+            t_end = 3.0 * length / w.group_velocity
+        else:
+            t_end = ramp + 10.0 * w.T
         if self.gauges is None:
             reach = length - damping - 2.0 * sph.hs
-            gauges = tuple(x for x in (lw, 1.5 * lw) if x < reach)
+            gauges = (0.5 * lw,) if panel else tuple(x for x in (lw, 1.5 * lw) if x < reach)
         else:
             gauges = self.gauges
         for x in gauges:
@@ -76,6 +102,14 @@ class WaveSettings:
             raise InputError(f"[waves] sample_every = {every:g} s is too coarse for T = {w.T:g} s (at most T/4 = "
                              f"{0.25 * w.T:g} s)")
         return ResolvedWaves(w, length, width, self.end, damping, self.damping_rate, ramp, t_end, every, gauges)
+
+
+def panel_window(rw: ResolvedWaves) -> tuple[float, float]:
+    """The steady window at the umbrella (s): from one period after the end of the paddle's ramp has reached
+    the shield (at the group velocity) to the return of the wave it reflected, re-reflected by the paddle
+    (three flume lengths at the group velocity), or the end of the run."""
+    cg = rw.wave.group_velocity
+    return rw.ramp + rw.length / cg + rw.wave.T, min(3.0 * rw.length / cg, rw.t_end)
 
 
 @dataclass(frozen=True)
