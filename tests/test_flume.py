@@ -196,3 +196,35 @@ def test_flume_command_with_the_panel_writes_its_load_cases(tmp_path):
     for name in ("summary.json", "gauges.csv", "wall_force.csv", "panel_timeseries.csv"):
         assert (out / name).is_file(), name
     assert not (out / "cell_forces_mean.csv").exists()
+
+
+def test_design_checks_the_load_cases_of_a_panel_flume_run(tmp_path):
+    """From a panel flume's folder to the member design (``design --waves-from``): the validation panel at the
+    end of a coarse flume (dp = 0.4 m), its recorder's window set over the first steps so that the three load
+    cases exist (the plumbing, not the waves: a real run records them in its steady window)."""
+    from hyparshield.app.report import write_report
+    from hyparshield.checks.design import run_design
+    from hyparshield.config import load_case
+    from hyparshield.fluid.sph.flume_run import run_flume
+    from hyparshield.fluid.sph.panel_flume import PanelRecorder, build_panel_flume, flume_load_cases
+
+    case = load_case("examples/validation.toml")
+    s = SphSettings(dp=0.4, cells=6, arch="cpu")
+    w = RegularWave(1.0, 4.0, case.hw)
+    fl, loads = build_panel_flume(case.panel, w, s, 1.05 * w.wavelength)
+    rec = PanelRecorder(loads, (0.0, 0.05))
+    run_flume(fl, s, 0.05, gauges=(5.0,), ramp=8.0, sample_every=0.01, quiet=True, recorder=rec, out=tmp_path)
+    cases = flume_load_cases(tmp_path, case.panel, 6, case.hw)
+    assert set(cases) == {"mean", "max_moment", "max_uplift"}
+    res = run_design(case, quiet=True, variants=False, waves_from=tmp_path)
+    assert [lc.name for lc in res.sph_waves] == ["SPH waves, mean", "SPH waves, max moment", "SPH waves, max uplift"]
+    for lc, cf in zip(res.sph_waves, cases.values(), strict=True):
+        # the FEM carries the flume's loads: the base and the column's shear balance their horizontal total
+        assert abs(lc.fem.forces.base_x) + abs(lc.fem.vc) == pytest.approx(cf.total()[0], rel=0.005)
+    assert res.passes == (res.hydrostatic.passes and all(lc.passes for lc in res.sph_waves))
+    html = (write_report(res, tmp_path / "report")["report"]).read_text()
+    assert "SPH wave loads (flume)" in html and "SPH waves, max uplift" in html
+    with pytest.raises(InputError, match="hw = 5"):
+        flume_load_cases(tmp_path, case.panel, 6, 5.0)
+    with pytest.raises(InputError, match="not a finished panel flume run"):
+        flume_load_cases(tmp_path / "report", case.panel, 6)

@@ -93,6 +93,8 @@ def expected_figures(result: DesignResult) -> list[str]:
         names += ["goda_profile"]
         if result.waves is not None:
             names += ["moments_mv_waves"]
+    if result.sph_waves:
+        names += ["moments_mv_sph_waves"]
     return names
 
 
@@ -299,6 +301,29 @@ def _waves(result: DesignResult) -> str:
     return body
 
 
+def _sph_waves(result: DesignResult) -> str:
+    if not result.sph_waves:
+        return ('<p class="note">No SPH wave loads given (run <code>hyparshield flume</code> with end = "panel", '
+                "then <code>design --waves-from</code> its folder).</p>")
+    from hyparshield.structure.fem import plot_moments
+
+    rows = []
+    for lc in result.sph_waves:
+        dm = lc.demands
+        worst = max(lc.checks, key=lambda c: c.ratio)
+        rows.append((html.escape(lc.name), _kn(lc.fem.forces.base_x), _kn(lc.fem.forces.base_z),
+                     f"{dm['Nc'] / 1e3:,.1f} / {dm['Vc'] / 1e3:,.1f}", f"{dm['max_panel_moment'] / 1e3:,.2f}",
+                     f"{html.escape(worst.name)} {worst.ratio:.2f}", "PASS" if lc.passes else "FAIL"))
+    gov = max(result.sph_waves, key=lambda lc: max(c.ratio for c in lc.checks))
+    return ('<p>Load cases from the SPH wave flume with the umbrella at its end (hydrostatic and waves together, '
+            "as the particles feel them): the time average over the steady window and the instants of the largest "
+            "tipping moment about the base and of the largest uplift.</p>"
+            + _table(rows, ("load case", "FEM Base-X (kN)", "FEM Base-Z (kN)", "Nc / Vc (kN)",
+                            "largest panel moment (kN·m/m)", "largest demand/capacity", "verdict"))
+            + _figure("moments_mv_sph_waves", f"Mv under the governing SPH load case, {html.escape(gov.name)} "
+                      "(kN·m/m)", lambda: plot_moments(gov.fem, "mv")))
+
+
 def _case(result: DesignResult) -> str:
     """The inputs the design ran on (SI units shown as engineers read them)."""
     p, s = result.panel, result.settings
@@ -340,6 +365,7 @@ _PARTS = (("summary", "Summary", _summary), ("case", "The case", _case), ("panel
           ("uplift", "Uplift check", _uplift), ("demands", "FEM demands", _demands),
           ("capacities", "Section capacities (moment–curvature)", _capacities),
           ("surge", "Design water height from storm surges", _surge), ("waves", "Goda wave loads", _waves),
+          ("sph_waves", "SPH wave loads (flume)", _sph_waves),
           ("method", "Method and provenance", _method))
 #: the section ids, in order (what a rendered report must hold)
 SECTIONS = tuple(sid for sid, _, _ in _PARTS)

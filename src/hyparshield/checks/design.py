@@ -288,11 +288,13 @@ class DesignResult:
     notes: tuple[str, ...] = ()
     variants: tuple[LoadCase, ...] = ()  # the hydrostatic case under the other support models
     shell: ShellResult | None = None  # the shell model's check of the hydrostatic demands
+    sph_waves: tuple[LoadCase, ...] = ()  # the SPH flume's load cases (design --waves-from)
 
     @property
     def passes(self) -> bool:
         """All checks pass under every load case (under the default support models)."""
-        return self.hydrostatic.passes and (self.waves is None or self.waves.passes)
+        return (self.hydrostatic.passes and (self.waves is None or self.waves.passes)
+                and all(lc.passes for lc in self.sph_waves))
 
     @property
     def verdict(self) -> str:
@@ -388,6 +390,8 @@ class DesignResult:
             d["waves"] = {"goda": self.goda.to_dict(), "reactions": self.goda_reactions.to_dict(),
                           "wave_force_total_x": 2 * self.panel.c * self.goda.force,
                           "load_case": self.waves.to_dict() if self.waves is not None else None}
+        if self.sph_waves:
+            d["sph_waves"] = [lc.to_dict() for lc in self.sph_waves]
         return d
 
 
@@ -441,7 +445,8 @@ def check_design(case: Case) -> DesignSettings:
 
 
 def run_design(case: Case, surge: str | Path | None = None, waves: tuple[float, float] | None = None,
-               quiet: bool = False, variants: bool = True, workers: int = 1) -> DesignResult:
+               quiet: bool = False, variants: bool = True, workers: int = 1,
+               waves_from: str | Path | None = None) -> DesignResult:
     """Run the member design of ``case`` (see the module docstring); ``surge`` a CSV path, ``waves`` (H m, T s).
 
     Every input (case, surge file, wave values, sections, the column's axial
@@ -449,6 +454,7 @@ def run_design(case: Case, surge: str | Path | None = None, waves: tuple[float, 
     ``variants`` the hydrostatic case is also run under every other support
     model (:attr:`DesignResult.variants`); the optimiser leaves them out. ``workers`` processes run those
     independent models side by side (:func:`hyparshield._parallel.map_processes`; the same results).
+    ``waves_from``: a panel flume run's folder, whose load cases (hydrostatic and waves) are checked too.
     """
     from rich.console import Console
 
@@ -470,6 +476,9 @@ def run_design(case: Case, surge: str | Path | None = None, waves: tuple[float, 
     p, hw, w = case.panel, case.hw, case.water
     column_section, strip_section = s.column_section(), s.strip_section(p)
     record = read_surge_csv(surge) if surge is not None else None
+    from hyparshield.fluid.sph.panel_flume import flume_load_cases
+
+    sph_loads = flume_load_cases(waves_from, p, s.cells, hw) if waves_from is not None else {}
     goda_res = goda_for_panel(p, hw, *waves, w.rho, w.g) if waves is not None else None
     column = ColumnSpring(E=case.material.E, width=s.column_size, depth=s.column_size, height=s.column_height)
     stages: dict[str, float] = {}
@@ -521,8 +530,13 @@ def run_design(case: Case, surge: str | Path | None = None, waves: tuple[float, 
         wave_case = _load_case(f"hydrostatic + Goda waves (H = {waves[0]:g} m, T = {waves[1]:g} s)", case, s,
                                loads, strip_mc, column, column_section)
         stage("Goda wave loads + FEM", t)
+    t = time.perf_counter()
+    sph = tuple(map_processes(_load_case, [(f"SPH waves, {k.replace('_', ' ')}", case, s, cf, strip_mc, column,
+                                            column_section) for k, cf in sph_loads.items()], workers))
+    if sph:
+        stage(f"SPH wave load cases + FEM ({len(sph)})", t)
     return DesignResult(case.name, p, hw, s, hydro, strip_mc, ana, poly, query, record, fit, goda_res, goda_r,
-                        wave_case, stages, tuple(notes), others, shell)
+                        wave_case, stages, tuple(notes), others, shell, sph)
 
 
 def _surge_fit(record: SurgeRecord, s: DesignSettings, notes: list[str]) -> SurgeFit | None:
@@ -557,7 +571,7 @@ def summary_rows(result: DesignResult) -> list[tuple[str, str, str]]:
         ("closed-form Base-Z (kN)", f"{result.closed_form.base_z / 1e3:,.1f}",
          "uplift (hold-down needed)" if result.closed_form.base_z < 0 else "no uplift"),
     ]
-    for lc in (result.hydrostatic, result.waves):
+    for lc in (result.hydrostatic, result.waves, *result.sph_waves):
         if lc is None:
             continue
         dm = lc.demands

@@ -22,6 +22,9 @@ def design(case: Annotated[Path, typer.Argument(help="case file (TOML); its [des
            quiet: Annotated[bool, typer.Option("--quiet", help="no progress output")] = False,
            optimise: Annotated[bool, typer.Option("--optimise", help="search r/A, b1/b2, thickness and strip bars "
                                                   "for the lightest panel without uplift that passes")] = False,
+           waves_from: Annotated[Path | None, typer.Option("--waves-from", help="a panel flume run's folder "
+                                                           "(hyparshield flume, end = \"panel\"): its SPH wave "
+                                                           "load cases are checked too")] = None,
            threads: Annotated[int | None, typer.Option("--threads", help="processes for the independent FEM "
                                                        "models: the support study, or --optimise's candidates "
                                                        "(default: every core)")]
@@ -51,7 +54,9 @@ def design(case: Annotated[Path, typer.Argument(help="case file (TOML); its [des
         wv = parse_waves(waves) if waves is not None else None
         if surge is not None and not surge.is_file():
             raise InputError(f"--surge {str(surge)!r} does not exist")
-        result = run_design(c, surge, wv, quiet=quiet or json_out, workers=workers)
+        if waves_from is not None and not waves_from.is_dir():
+            raise InputError(f"--waves-from {str(waves_from)!r} is not a folder (give a flume run's --out)")
+        result = run_design(c, surge, wv, quiet=quiet or json_out, workers=workers, waves_from=waves_from)
         paths = write_report(result, out)
     if json_out:
         print_json(result.to_dict())

@@ -31,7 +31,7 @@ from hyparshield.fluid.sph.loop import progress, signals
 from hyparshield.fluid.sph.settings import SphSettings
 from hyparshield.fluid.wavemaker import PistonMotion
 
-FLUME_OUTPUTS = ("summary.json", "gauges.csv", "wall_force.csv", "panel_timeseries.csv",
+FLUME_OUTPUTS = ("summary.json", "gauges.csv", "wall_force.csv", "panel_timeseries.csv", "panel_bins.npz",
                  *(f"cell_forces_{k}{e}" for k in ("mean", "max_moment", "max_uplift") for e in (".csv", ".meta.json")))
 
 
@@ -170,11 +170,15 @@ def run_flume(flume: Flume, s: SphSettings, t_end: float, gauges: tuple[float, .
                  "load_cases": recorder.load_cases({**s.to_dict(), "wave": summary["wave"], "flume": "panel"})}
         body = body[:, :-2]
         summary["steady_window"] = list(recorder.window)
+        summary["panel"] = recorder.loads.panel.to_dict()
+        summary["hw"] = recorder.loads.hw
         summary["load_cases"] = {k: {"t": v.settings.get("t"), "value": v.settings.get("value"),
                                      "total_force": v.total().tolist()} for k, v in extra["load_cases"].items()}
     result = FlumeResult(data[:, 0], data[:, 1], tuple(gx.tolist()), data[:, 2:2 + gx.size],
                          body.reshape(len(data), -1, 3), summary, **extra)
     if out is not None:
+        if recorder is not None:
+            recorder.save(out / "panel_bins.npz")
         write_flume_outputs(out, result, flume)
         checkpoint(wall_before + wall)
     return result

@@ -18,9 +18,11 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, replace
+from pathlib import Path
 
 import numpy as np
 
+from hyparshield._io import atomic_path
 from hyparshield.cells import QUADRANTS, CellForces
 from hyparshield.errors import InputError
 from hyparshield.fluid.sph.flume import Flume, check_flume
@@ -44,6 +46,7 @@ class PanelLoads:
     cells: int
     lever_x: np.ndarray
     lever_z: np.ndarray
+    hw: float = math.nan  # the still water above the shield base (m)
 
     def moment(self, bin_force: np.ndarray) -> float:
         """The water's tipping moment about the base hinge line (N·m, positive toward +x)."""
@@ -60,7 +63,8 @@ class PanelLoads:
         return cell_forces(self.bins, bin_force, self.panel, self.cells, self.x0, settings)
 
 
-def panel_loads(bins: BinMap, panel: Panel, x0: tuple[float, float, float], cells: int) -> PanelLoads:
+def panel_loads(bins: BinMap, panel: Panel, x0: tuple[float, float, float], cells: int,
+                hw: float = math.nan) -> PanelLoads:
     """The :class:`PanelLoads` of a tank's bins: each bin's foot on the shield and its lever about the hinge."""
     foot = np.empty((bins.size, 3))
     for q, (side, beta) in enumerate(QUADRANTS):
@@ -69,7 +73,7 @@ def panel_loads(bins: BinMap, panel: Panel, x0: tuple[float, float, float], cell
             foot[m] = shield_points(panel, bins.lam1[m], bins.lam2[m], beta=beta, side=side, x0=x0)
     hinge = np.array([panel.base_hinge_x(x0), 0.0, x0[2]])
     r = foot - hinge
-    return PanelLoads(bins, panel, tuple(float(v) for v in x0), cells, r[:, 0], r[:, 2])
+    return PanelLoads(bins, panel, tuple(float(v) for v in x0), cells, r[:, 0], r[:, 2], float(hw))
 
 
 def build_panel_flume(panel: Panel, wave: RegularWave, s: SphSettings, length: float, rho0: float = 1000.0
@@ -116,7 +120,7 @@ def build_panel_flume(panel: Panel, wave: RegularWave, s: SphSettings, length: f
     x0 = (length, 0.0, ts.x0[2] + tank.panel_shift)
     fl = Flume(parts, tank.phys, wave, depth, length, w, ny * dp, "panel", 0.0, tank.n_fluid,
                int(paddle.sum()), tank.bins.size, np.zeros(0))
-    return fl, panel_loads(tank.bins, panel, x0, s.cells)
+    return fl, panel_loads(tank.bins, panel, x0, s.cells, hw)
 
 
 class PanelRecorder:
@@ -183,3 +187,62 @@ class PanelRecorder:
             if math.isfinite(t):
                 out[name] = self.loads.to_cells(f, {**settings, "load_case": name, "t": t, "value": v})
         return out
+
+    def save(self, path: str | Path) -> Path:
+        """Write the bins and the bin forces of each load case reached (``panel_bins.npz``), so that the load
+        cases can be made again for any cell count (:func:`flume_load_cases`)."""
+        b = self.loads.bins
+        arrays: dict[str, np.ndarray] = {"quadrant": b.quadrant, "lam1": b.lam1, "lam2": b.lam2, "half1": b.half1,
+                                         "half2": b.half2, "floor": b.on_floor, "x0": np.array(self.loads.x0),
+                                         "window": np.array(self.window)}
+        if self.sum_w > 0:
+            arrays["force_mean"] = self.sum_f / self.sum_w
+        for key, name in (("moment", "max_moment"), ("uplift", "max_uplift")):
+            v, t, f = self.best[key]
+            if math.isfinite(t):
+                arrays[f"force_{name}"] = f
+                arrays[f"t_{name}"] = np.array(t)
+                arrays[f"value_{name}"] = np.array(v)
+        with atomic_path(Path(path)) as tmp, open(tmp, "wb") as fh:
+            np.savez(fh, **arrays)
+        return Path(path)
+
+
+LOAD_CASES = ("mean", "max_moment", "max_uplift")
+
+
+def flume_load_cases(folder: str | Path, panel: Panel, cells: int, hw: float | None = None
+                     ) -> dict[str, CellForces]:
+    """The load cases of a finished panel flume run in ``folder`` (its panel_bins.npz and summary.json) as
+    CellForces with ``cells`` × ``cells`` cells per quadrant, for ``panel`` (refused if the run was for another
+    panel or another still-water height ``hw`` (m), or reached none)."""
+    import json
+
+    folder = Path(folder)
+    npz, summ = folder / "panel_bins.npz", folder / "summary.json"
+    if not npz.is_file() or not summ.is_file():
+        raise InputError(f"{str(folder)!r} is not a finished panel flume run (it needs panel_bins.npz and "
+                         "summary.json: run 'hyparshield flume' with end = \"panel\")")
+    sm = json.loads(summ.read_text(encoding="utf-8"))
+    ran = sm.get("panel")
+    if ran is not None and any(abs(float(ran[k]) - float(v)) > 1e-9 * max(1.0, abs(v))
+                               for k, v in panel.to_dict().items() if k in ran):
+        raise InputError(f"the flume run in {str(folder)!r} was for the panel {ran}, not this case's "
+                         f"{panel.to_dict()}")
+    if hw is not None and sm.get("hw") is not None and abs(float(sm["hw"]) - hw) > 1e-6 * max(1.0, hw):
+        raise InputError(f"the flume run in {str(folder)!r} had its still water hw = {float(sm['hw']):g} m above the "
+                         f"shield base; this case has hw = {hw:g} m")
+    out: dict[str, CellForces] = {}
+    with np.load(npz, allow_pickle=False) as z:
+        bins = BinMap(z["quadrant"], z["lam1"], z["lam2"], z["half1"], z["half2"], z["floor"])
+        x0 = tuple(float(v) for v in z["x0"])
+        for name in LOAD_CASES:
+            if f"force_{name}" in z.files:
+                extra = {"t": float(z[f"t_{name}"]), "value": float(z[f"value_{name}"])} if name != "mean" else {
+                    "window": z["window"].tolist()}
+                out[name] = cell_forces(bins, z[f"force_{name}"], panel, cells, x0,
+                                        {"flume": str(folder), "wave": sm.get("wave"), "load_case": name, **extra})
+    if not out:
+        raise InputError(f"the flume run in {str(folder)!r} ended before its steady window: it holds no load case "
+                         "(resume it with a later --t-end)")
+    return out
