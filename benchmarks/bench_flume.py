@@ -2,6 +2,7 @@
 
     .venv/bin/python benchmarks/bench_flume.py generate [--per-h 10] [--case A,B] [--arch cpu|cuda] [--out DIR]
     .venv/bin/python benchmarks/bench_flume.py wall [--per-h 10] [--case A] [--arch cpu|cuda] [--out DIR]
+    .venv/bin/python benchmarks/bench_flume.py panel [--per-h 10] [--case A,B] [--arch cpu|cuda] [--out DIR]
 
 Both print a markdown table for RESULTS.md and save a figure (``--out``, default results/flume). The resolution
 is set as particles per wave height (dp = H / per_h; the issue asks for at least 10). On 2 CPU cores 10 per H is
@@ -18,6 +19,10 @@ hours (a 3-D flume of near-linear waves holds about a million particles); a GPU 
   has reflected, before the wave re-reflected by the paddle returns), against linear standing-wave theory
   (Dean & Dalrymple §4.10), Sainflou (1928, as in the Shore Protection Manual) and Goda (2000); hydrostatic
   force included in each.
+- ``panel``: the validation panel in 0.75 h* of water at the end of a flume two wavelengths long, waves A = 2 m,
+  10 s (the paper's own example) and B = 1 m, 6 s; the load cases (the steady window's mean, the largest tipping
+  moment, the largest uplift) through the FEM, against hydrostatics and Goda on the panel. At 10 per H the
+  2 m, 10 s case is about 800,000 particles (the flume is 144 m long): a GPU run.
 """
 
 from __future__ import annotations
@@ -129,13 +134,82 @@ def wall(args: argparse.Namespace) -> None:
                                                              "goda": gd, "window": [t_a, t_b]}, indent=1))
 
 
+PANEL_WAVES = {"A": (2.0, 10.0), "B": (1.0, 6.0)}  # H (m), T (s) on the validation panel in 0.75 h*
+
+
+def panel(args: argparse.Namespace) -> None:
+    """The validation panel (METHOD §2.5) in 0.75 h* of water with the waves of PANEL_WAVES: the panel flume's
+    load cases through the FEM (the validate model: one brick layer, base pin), against hydrostatics (the
+    closed form) and Goda on the panel (goda_reactions); figures of the moment in time and of the pressures."""
+    from hyparshield.analytic import reactions as closed_form
+    from hyparshield.config import load_case
+    from hyparshield.fluid.goda import goda_for_panel, goda_reactions
+    from hyparshield.fluid.sph.flume_plots import plot_shield_pressures
+    from hyparshield.fluid.sph.flume_run import run_flume
+    from hyparshield.fluid.sph.panel_flume import PanelRecorder, build_panel_flume
+    from hyparshield.fluid.sph.wave_settings import WaveSettings, panel_window
+    from hyparshield.plotting import save_figure, use_headless_backend
+    from hyparshield.structure.fem import run_fem
+
+    use_headless_backend()
+    import matplotlib.pyplot as plt
+
+    print(f"machine: {machine()}")
+    base = load_case("examples/validation.toml")
+    p = base.panel
+    hw = 0.75 * p.h_star
+    mat, rho, g = base.material, base.water.rho, base.water.g
+    print("| waves | dp (m) | particles | load case | t (s) | Fx (kN) | Base-X (kN) | Base-Z (kN) | Vertex-Z (kN) | "
+          "max Mv (kN·m/m) | steps | wall (s) |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+    for name in args.case.split(","):
+        H, T = PANEL_WAVES[name]
+        s = _settings(H / args.per_h, args.arch).with_(cells=6)
+        rw = WaveSettings(H=H, T=T, end="panel").resolve(hw, s, g, panel_width=2.0 * p.c)
+        fl, loads = build_panel_flume(p, rw.wave, s, rw.length, rho)
+        rec = PanelRecorder(loads, panel_window(rw))
+        folder = Path(args.out) / f"panel_{name}_perH{args.per_h:g}"
+        t = time.perf_counter()
+        r = run_flume(fl, s, rw.t_end, rw.gauges, rw.ramp, rw.sample_every, out=folder, recorder=rec)
+        wall_s = time.perf_counter() - t
+        refs = {"hydrostatic (closed form)": closed_form(p, hw, rho, mat.rho, g),
+                f"Goda on the panel (H {H:g} m, T {T:g} s)": goda_reactions(p, hw, H, T, rho, mat.rho, g)}
+        for label, ref in refs.items():
+            print(f"| {name} | — | — | {label} | — | — | {ref.base_x / 1e3:,.1f} | {ref.base_z / 1e3:,.1f} | "
+                  f"{ref.vertex_z / 1e3:,.1f} | — | — | — |")
+        for lc, cf in r.load_cases.items():
+            fem = run_fem(p, cf, mat, cells=cf.n, layers=1, base="pin", rho_g=mat.rho * g, load_point="pressure")
+            when = f"{cf.settings['t']:.2f}" if "t" in cf.settings else "mean"
+            fs = fem.forces
+            print(f"| {name} | {fl.phys.dp:.3g} | {fl.parts.n} | SPH {lc} | {when} | {cf.total()[0] / 1e3:,.1f} | "
+                  f"{fs.base_x / 1e3:,.1f} | {fs.base_z / 1e3:,.1f} | {fs.vertex_z / 1e3:,.1f} | "
+                  f"{fem.max_mv / 1e3:,.2f} | {r.summary['steps']} | {wall_s:.0f} |")
+        fig, (a1, a2) = plt.subplots(1, 2, figsize=(11.0, 4.2), gridspec_kw={"width_ratios": [1.6, 1.0]})
+        a1.plot(r.t, r.moment / 1e3, color="C0", lw=1.0, label="water's tipping moment about the base hinge")
+        for lc, cf in r.load_cases.items():
+            if "t" in cf.settings:
+                a1.axvline(cf.settings["t"], ls="--", lw=0.8, color="C3" if lc == "max_moment" else "C1",
+                           label=f"{lc.replace('_', ' ')} (t = {cf.settings['t']:.2f} s)")
+        a1.axvspan(*rec.window, color="C2", alpha=0.12, label="steady window")
+        a1.set_xlabel("time t (s)")
+        a1.set_ylabel("moment (kN·m)")
+        a1.legend(fontsize=8, loc="lower left")
+        a1.grid(alpha=0.3)
+        plot_shield_pressures({k.replace("_", " "): v for k, v in r.load_cases.items()}, hw, loads.x0[2]
+                              + p.tpe * np.cos(p.theta_star), goda_for_panel(p, hw, H, T, rho, g), rho, g, a2)
+        fig.suptitle(f"validation panel in {hw:.2f} m of water, waves H = {H:g} m, T = {T:g} s; dp = "
+                     f"{fl.phys.dp:.3g} m ({args.per_h:g} per H)", fontsize=10)
+        fig.tight_layout()
+        print(f"  figure: {save_figure(fig, folder / 'panel_waves.png')}")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser()
     sub = ap.add_subparsers(dest="cmd", required=True)
-    for name, fn in (("generate", generate), ("wall", wall)):
+    for name, fn in (("generate", generate), ("wall", wall), ("panel", panel)):
         p = sub.add_parser(name)
         p.add_argument("--per-h", type=float, default=10.0)
-        p.add_argument("--case", default="A,B" if name == "generate" else "A")
+        p.add_argument("--case", default="A" if name == "wall" else "A,B")
         p.add_argument("--arch", default="cpu")
         p.add_argument("--out", default="results/flume")
         p.set_defaults(fn=fn)

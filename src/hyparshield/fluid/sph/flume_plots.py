@@ -57,3 +57,36 @@ def plot_wall_force(result: FlumeResult, wet_width: float, theory: dict[str, flo
     ax.legend(loc="lower right", fontsize=8, frameon=False)
     ax.grid(alpha=0.3)
     return ax
+
+
+def plot_shield_pressures(cases: dict[str, Any], hw: float, z_base: float = 0.0, goda: Any = None,
+                          rho: float = 1000.0, g: float = 9.81, ax: Axes | None = None) -> Axes:
+    """The mean pressure on each shield cell (kPa: the cell force's magnitude over its area) against its
+    height above the still water (m), for each load case (name → CellForces), beside the still-water
+    hydrostatic pressure and, given a :class:`~hyparshield.fluid.goda.GodaResult`, Goda's (wave + hydrostatic).
+    ``z_base``: the shield base's z in the cells' frame (m), hw above it the still water."""
+    import matplotlib.pyplot as plt
+
+    if ax is None:
+        _, ax = plt.subplots(figsize=(5.0, 5.0))
+    z_swl = z_base + hw
+    marks = ("o", "s", "^", "D")
+    for (name, cf), mk in zip(cases.items(), marks * 4, strict=False):
+        c = cf.grid.corners
+        area = 0.5 * (np.linalg.norm(np.cross(c[:, 1] - c[:, 0], c[:, 3] - c[:, 0]), axis=1)
+                      + np.linalg.norm(np.cross(c[:, 1] - c[:, 2], c[:, 3] - c[:, 2]), axis=1))
+        p = np.linalg.norm(cf.force, axis=1) / np.maximum(area, 1e-300)
+        z = c[:, :, 2].mean(axis=1) - z_swl
+        ax.plot(p / 1e3, z, mk, ms=4, alpha=0.7, ls="none", label=name)
+    zz = np.linspace(-hw, 0.0, 50)
+    ax.plot(-rho * g * zz / 1e3, zz, "--", color="grey", label="hydrostatic (still water)")
+    if goda is not None:
+        zg = np.linspace(-hw, goda.eta_star, 200)
+        ax.plot((goda.pressure(zg) + rho * g * np.clip(-zg, 0.0, None)) / 1e3, zg, "-", color="tab:blue",
+                label="Goda + hydrostatic (vertical wall)")
+    ax.axhline(0.0, color="k", lw=0.8)
+    ax.set_xlabel("pressure on the shield (kPa)")
+    ax.set_ylabel("height above still water (m)")
+    ax.legend(fontsize=8, loc="upper right")
+    ax.grid(alpha=0.3)
+    return ax
