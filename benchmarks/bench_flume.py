@@ -3,6 +3,7 @@
     .venv/bin/python benchmarks/bench_flume.py generate [--per-h 10] [--case A,B] [--arch cpu|cuda] [--out DIR]
     .venv/bin/python benchmarks/bench_flume.py wall [--per-h 10] [--case A] [--arch cpu|cuda] [--out DIR]
     .venv/bin/python benchmarks/bench_flume.py panel [--per-h 10] [--case A,B] [--arch cpu|cuda] [--out DIR]
+    .venv/bin/python benchmarks/bench_flume.py throughput [--per-h 2] [--steps 300] [--repeat 3] [--arch cpu]
 
 Both print a markdown table for RESULTS.md and save a figure (``--out``, default results/flume). The resolution
 is set as particles per wave height (dp = H / per_h; the issue asks for at least 10). On 2 CPU cores 10 per H is
@@ -203,11 +204,46 @@ def panel(args: argparse.Namespace) -> None:
         print(f"  figure: {save_figure(fig, folder / 'panel_waves.png')}")
 
 
+def throughput(args: argparse.Namespace) -> None:
+    """Particle-steps per second of the flume (case A at ``--per-h``, with its sponge: the paddle's move and the
+    damping zone every step, a gauge sample every T/50) against still water in a box of about as many
+    particles (the tank's solver alone) in the same run, alternating ``--repeat`` times; the median ratio."""
+    import statistics
+
+    from bench_sph import run_ours, still_water
+    from hyparshield.fluid.sph.flume import build_flume
+    from hyparshield.fluid.sph.flume_run import run_flume
+    from hyparshield.fluid.sph.wave_settings import WaveSettings
+
+    print(f"machine: {machine()}")
+    H, T, h = CASES["A"]
+    s = _settings(H / args.per_h, args.arch)
+    rw = WaveSettings(H=H, T=T, depth=h, end="sponge").resolve(h, s)
+    fl = build_flume(rw.wave, rw.length, rw.width, s, 1000.0, rw.end, rw.damping)
+    n_side = max(8, round((fl.parts.n / 1.3) ** (1 / 3)))
+    parts, phys = still_water(s.dp, args.arch, n_side)
+    run_flume(fl, s, 20 * fl.phys.cfl * fl.phys.hs / fl.phys.c0, rw.gauges, quiet=True)  # compile and warm up
+    flume_rates, box_rates = [], []
+    for _ in range(args.repeat):
+        t_end = args.steps * 0.2 * fl.phys.hs / fl.phys.c0  # about ``steps`` steps (dt ≈ CFL hs / c0)
+        r = run_flume(fl, s, t_end, rw.gauges, quiet=True)
+        flume_rates.append(r.summary["particle_steps_per_s"])
+        box_rates.append(run_ours(parts, phys, r.summary["steps"])["particle_steps_per_s"])
+    f, b = statistics.median(flume_rates), statistics.median(box_rates)
+    print(f"| set-up | particles | M particle-steps/s (median of {args.repeat}) |")
+    print("|---|---|---|")
+    print(f"| flume, case A, {args.per_h:g} per H (dp = {s.dp:.3g} m) | {fl.parts.n} | {f / 1e6:.2f} |")
+    print(f"| still water in a box (the solver alone) | {parts.n} | {b / 1e6:.2f} |")
+    print(f"ratio flume / box: {f / b:.2f}")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser()
     sub = ap.add_subparsers(dest="cmd", required=True)
-    for name, fn in (("generate", generate), ("wall", wall), ("panel", panel)):
+    for name, fn in (("generate", generate), ("wall", wall), ("panel", panel), ("throughput", throughput)):
         p = sub.add_parser(name)
+        p.add_argument("--steps", type=int, default=300)
+        p.add_argument("--repeat", type=int, default=3)
         p.add_argument("--per-h", type=float, default=10.0)
         p.add_argument("--case", default="A" if name == "wall" else "A,B")
         p.add_argument("--arch", default="cpu")
