@@ -773,7 +773,7 @@ def test_kernel_parameter_slots_are_named_and_filled(ti_cfg):
     from hyparshield.fluid.sph.solver import Solver
     from hyparshield.fluid.sph.tank import physics_from, water_box
 
-    assert len(set(pm.NAMES)) == len(pm.NAMES) == 29
+    assert len(set(pm.NAMES)) == len(pm.NAMES) == 33
     for name, i in pm.INDEX.items():
         assert getattr(pm, f"I_{name.upper()}") == i
     s = _small_settings()

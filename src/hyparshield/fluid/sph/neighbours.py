@@ -43,7 +43,8 @@ SCAN_BLOCK = 1024
 @dataclass(frozen=True)
 class CellGrid3:
     """The search grid: lower corner ``lo`` (m), cell size ``cs`` (m) in y and z and ``cs / xsplit`` in x,
-    counts (nx, ny, nz), reach nd cells in y and z (nd·xsplit in x)."""
+    counts (nx, ny, nz), reach nd cells in y and z (nd·xsplit in x). With a period ``ly`` (m) in y the y cells
+    tile it exactly: ny of size ``csy`` = ly/ny ≥ cs (otherwise csy = cs)."""
 
     lo: tuple[float, float, float]
     cs: float
@@ -52,6 +53,18 @@ class CellGrid3:
     nz: int
     nd: int
     xsplit: int = 1
+    ly: float = 0.0  # period in y (m); 0: none
+    csy_: float = 0.0  # the y cell size when periodic (m)
+
+    @property
+    def csy(self) -> float:
+        """Cell size in y (m): cs, or ly/ny when periodic."""
+        return self.csy_ if self.ly > 0 else self.cs
+
+    @property
+    def periodic(self) -> bool:
+        """Whether y is periodic."""
+        return self.ly > 0
 
     @property
     def csx(self) -> float:
@@ -71,31 +84,46 @@ class CellGrid3:
     @property
     def hi(self) -> tuple[float, float, float]:
         """Upper corner of the grid (m)."""
-        return (self.lo[0] + self.nx * self.csx, self.lo[1] + self.ny * self.cs, self.lo[2] + self.nz * self.cs)
+        return (self.lo[0] + self.nx * self.csx, self.lo[1] + self.ny * self.csy, self.lo[2] + self.nz * self.cs)
 
 
-def make_grid(lo: np.ndarray, hi: np.ndarray, hs: float, cell_mode: int = 1, xsplit: int = 1) -> CellGrid3:
-    """A grid covering the box [lo, hi] (m) with cells of size 2hs/cell_mode (y, z), xsplit times finer in x."""
+def make_grid(lo: np.ndarray, hi: np.ndarray, hs: float, cell_mode: int = 1, xsplit: int = 1,
+              ly: float = 0.0) -> CellGrid3:
+    """A grid covering the box [lo, hi] (m) with cells of size 2hs/cell_mode (y, z), xsplit times finer in x.
+
+    With a period ``ly`` (m) in y, from lo[1]: ny = floor(ly/cs) cells of size ly/ny, at least 2·nd + 1 of
+    them (so that a cell's neighbours in y are distinct cells and every pair is found once).
+    """
     cs = 2.0 * hs / cell_mode
     lo = np.asarray(lo, float)
     n = [max(1, math.ceil((float(b) - float(a)) / c)) for a, b, c in zip(lo, hi, (cs / xsplit, cs, cs), strict=True)]
+    csy = 0.0
+    if ly > 0:
+        n[1] = math.floor(ly / cs * (1.0 + 1e-12))
+        if n[1] < 2 * cell_mode + 1:
+            raise InputError(f"a periodic width of {ly:g} m holds {n[1]} search cells of {cs:.4g} m; at least "
+                             f"{2 * cell_mode + 1} are needed (width ≥ {(2 * cell_mode + 1) * cs:.4g} m = "
+                             f"{2 * cell_mode + 1} × 2hs/cell_mode)")
+        csy = ly / n[1]
     if n[0] * n[1] * n[2] > 2**31 - 4:
         raise InputError(f"the search grid would need {n[0] * n[1] * n[2]} cells; the domain is too large for dp")
-    return CellGrid3((float(lo[0]), float(lo[1]), float(lo[2])), cs, n[0], n[1], n[2], cell_mode, xsplit)
+    return CellGrid3((float(lo[0]), float(lo[1]), float(lo[2])), cs, n[0], n[1], n[2], cell_mode, xsplit,
+                     float(ly), csy)
 
 
 @ti.func
-def cell_of(p, lo0, lo1, lo2, inv_csx, inv_cs, nx, ny, nz):
+def cell_of(p, lo0, lo1, lo2, inv_csx, inv_csy, inv_cs, nx, ny, nz):
     """Integer cell coordinates of a position (may fall outside the grid)."""
-    return (ti.cast(ti.floor((p[0] - lo0) * inv_csx), ti.i32), ti.cast(ti.floor((p[1] - lo1) * inv_cs), ti.i32),
+    return (ti.cast(ti.floor((p[0] - lo0) * inv_csx), ti.i32), ti.cast(ti.floor((p[1] - lo1) * inv_csy), ti.i32),
             ti.cast(ti.floor((p[2] - lo2) * inv_cs), ti.i32))
 
 
 @ti.func
-def row_range(p, cy, cz, dy: ti.template(), dz: ti.template(), ix, lo0, lo1, lo2, cs, inv_csx, four_h2, h,
+def row_range(p, cy, cz, dy: ti.template(), dz: ti.template(), ix, lo0, lo1, lo2, cs, csy, inv_csx, four_h2, h,
               ndx, nx):
     """The x cells [xl, xh] of the (y, z) row (cy, cz) that can hold a neighbour of a particle at ``p`` in
-    x cell ``ix`` of row (cy − dy, cz − dz); xl > xh when the row is out of reach.
+    x cell ``ix`` of row (cy − dy, cz − dz); xl > xh when the row is out of reach. (With a periodic y, cy is
+    the row's unwrapped index: the geometry of the image the particle sees.)
 
     The row's nearest (y, z) distance d gives the x half-width sqrt(4hs² − d²), padded by 1e-3 hs against
     round-off; the range never leaves [ix − ndx, ix + ndx] ∩ [0, nx − 1].
@@ -103,9 +131,9 @@ def row_range(p, cy, cz, dy: ti.template(), dz: ti.template(), ix, lo0, lo1, lo2
     ddy = 0.0
     ddz = 0.0
     if ti.static(dy > 0):
-        ddy = ti.max(lo1 + cy * cs - p[1], 0.0)
+        ddy = ti.max(lo1 + cy * csy - p[1], 0.0)
     if ti.static(dy < 0):
-        ddy = ti.max(p[1] - (lo1 + (cy + 1) * cs), 0.0)
+        ddy = ti.max(p[1] - (lo1 + (cy + 1) * csy), 0.0)
     if ti.static(dz > 0):
         ddz = ti.max(lo2 + cz * cs - p[2], 0.0)
     if ti.static(dz < 0):
@@ -123,7 +151,7 @@ def row_range(p, cy, cz, dy: ti.template(), dz: ti.template(), ix, lo0, lo1, lo2
 @ti.kernel
 def _hash(posp: ti.types.ndarray(ndim=1), code: ti.types.ndarray(ndim=1), hashes: ti.types.ndarray(ndim=1),
           counts: ti.types.ndarray(ndim=1), ntot: ti.i32, lo0: float, lo1: float, lo2: float, inv_csx: float,
-          inv_cs: float, nx: ti.i32, ny: ti.i32, nz: ti.i32):
+          inv_csy: float, inv_cs: float, nx: ti.i32, ny: ti.i32, nz: ti.i32):
     """Key = cell (boundary) or ncells + cell (fluid); 2·ncells for excluded particles."""
     ncells = nx * ny * nz
     for c in range(2 * ncells + 1):
@@ -132,7 +160,7 @@ def _hash(posp: ti.types.ndarray(ndim=1), code: ti.types.ndarray(ndim=1), hashes
         h = 2 * ncells
         ci = code[i]
         if ci != DEAD:
-            ix, iy, iz = cell_of(posp[i], lo0, lo1, lo2, inv_csx, inv_cs, nx, ny, nz)
+            ix, iy, iz = cell_of(posp[i], lo0, lo1, lo2, inv_csx, inv_csy, inv_cs, nx, ny, nz)
             if 0 <= ix < nx and 0 <= iy < ny and 0 <= iz < nz:
                 h = (iz * ny + iy) * nx + ix
                 if ci == FLUID:
@@ -231,8 +259,8 @@ class CellList:
         ``b_posp`` … ``b_idp``; the other names are those of :meth:`values`."""
         a = tuple(f"a_{k}" for k in PARTICLE_BUFFERS)
         b = tuple(f"b_{k}" for k in PARTICLE_BUFFERS)
-        return [(_hash, ("a_posp", "a_code", "hashes", "counts", "ntot", "lo0", "lo1", "lo2", "inv_csx", "inv_cs",
-                         "nx", "ny", "nz")),
+        return [(_hash, ("a_posp", "a_code", "hashes", "counts", "ntot", "lo0", "lo1", "lo2", "inv_csx", "inv_csy",
+                         "inv_cs", "nx", "ny", "nz")),
                 (_scan, ("counts", "starts", "blocks", "nkeys", "nblocks")),
                 (_scatter, ("hashes", "starts", "offs", "dest", *a, *b, "ntot", "nkeys", "stable"))]
 
@@ -241,5 +269,6 @@ class CellList:
         g = self.grid
         return {"hashes": self.hashes, "dest": self.dest, "counts": self.counts, "starts": self.starts,
                 "offs": self.offs, "blocks": self.blocks, "ntot": self.ntot, "lo0": g.lo[0], "lo1": g.lo[1],
-                "lo2": g.lo[2], "inv_csx": 1.0 / g.csx, "inv_cs": 1.0 / g.cs, "nx": g.nx, "ny": g.ny, "nz": g.nz,
+                "lo2": g.lo[2], "inv_csx": 1.0 / g.csx, "inv_csy": 1.0 / g.csy, "inv_cs": 1.0 / g.cs,
+                "nx": g.nx, "ny": g.ny, "nz": g.nz,
                 "nkeys": 2 * g.ncells + 1, "nblocks": self.nblocks, "stable": int(self.stable)}

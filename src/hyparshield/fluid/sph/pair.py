@@ -30,6 +30,16 @@ def offset(pi, pj):
 
 
 @ti.func
+def offset_periodic(pi, pj, ly, inv_ly):
+    """:func:`offset` with y periodic of period ly (m): the nearest image (minimum image convention)."""
+    drx = pi[0] - pj[0]
+    dry = pi[1] - pj[1]
+    dry -= ly * ti.round(dry * inv_ly)
+    drz = pi[2] - pj[2]
+    return drx, dry, drz, drx * drx + dry * dry + drz * drz
+
+
+@ti.func
 def tensile_coef(press):
     """Monaghan's (1999) tensile coefficient R/(P/ρ²): 0.01 for P > 0, −0.2 otherwise."""
     return ti.select(press > 0, 0.01, -0.2)

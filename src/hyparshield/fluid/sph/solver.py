@@ -52,7 +52,7 @@ from hyparshield.fluid.sph.neighbours import (
     make_grid,
     row_range,
 )
-from hyparshield.fluid.sph.pair import delta_term, offset, pair_terms, tensile_coef
+from hyparshield.fluid.sph.pair import delta_term, offset, offset_periodic, pair_terms, tensile_coef
 from hyparshield.fluid.sph.symmetric import PAD
 
 
@@ -119,6 +119,7 @@ class ParticleSet:
     code: np.ndarray
     lo: np.ndarray
     hi: np.ndarray
+    ly: float = 0.0  # period in y (m) from lo[1] (0: none); then hi[1] = lo[1] + ly
 
     @property
     def n(self) -> int:
@@ -135,17 +136,19 @@ class ParticleSet:
 
 
 @functools.cache
-def _interact(nd: int, use_delta: bool, use_tensile: bool) -> Callable:
-    """The gather pass's kernel (every pair visited from both sides) for reach ``nd``, with or without δ-SPH
-    and the tensile correction: ``kernel(posp, velrho, code, starts, acerho, stats, prm, nx, ny, nz, ndx)``.
-    The settings are compile-time constants from this closure, not template arguments (:mod:`launch`)."""
+def _interact(nd: int, use_delta: bool, use_tensile: bool, periodic: bool = False) -> Callable:
+    """The gather pass's kernel (every pair visited from both sides) for reach ``nd``, with or without δ-SPH,
+    the tensile correction and a periodic y: ``kernel(posp, velrho, code, starts, acerho, stats, prm, nx, ny,
+    nz, ndx)``. The settings are compile-time constants from this closure, not template arguments
+    (:mod:`launch`)."""
 
     @ti.kernel
     def gather_pass(posp: ti.types.ndarray(ndim=1), velrho: ti.types.ndarray(ndim=1),
                     code: ti.types.ndarray(ndim=1), starts: ti.types.ndarray(ndim=1),
                     acerho: ti.types.ndarray(ndim=1), stats: ti.types.ndarray(ndim=1),
                     prm: ti.types.ndarray(ndim=1), nx: ti.i32, ny: ti.i32, nz: ti.i32, ndx: ti.i32):
-        _gather_pass(posp, velrho, code, starts, acerho, stats, prm, nx, ny, nz, nd, ndx, use_delta, use_tensile)
+        _gather_pass(posp, velrho, code, starts, acerho, stats, prm, nx, ny, nz, nd, ndx, use_delta, use_tensile,
+                     periodic)
 
     return gather_pass
 
@@ -153,7 +156,7 @@ def _interact(nd: int, use_delta: bool, use_tensile: bool) -> Callable:
 @ti.func
 def _gather_pass(posp: ti.template(), velrho: ti.template(), code: ti.template(), starts: ti.template(),
                  acerho: ti.template(), stats: ti.template(), prm: ti.template(), nx, ny, nz, nd: ti.template(),
-                 ndx, use_delta: ti.template(), use_tensile: ti.template()):
+                 ndx, use_delta: ti.template(), use_tensile: ti.template(), periodic: ti.template()):
     """dv/dt and dρ/dt of every live particle from all its neighbours (its loops are the kernel's)."""
     for _ in range(1):
         stats[0] = 0.0
@@ -164,6 +167,7 @@ def _gather_pass(posp: ti.template(), velrho: ti.template(), code: ti.template()
     awen, bwen, ovwdp = prm[pm.I_AWEN], prm[pm.I_BWEN], prm[pm.I_OVWDP]
     lo0, lo1, lo2, inv_cs = prm[pm.I_LO0], prm[pm.I_LO1], prm[pm.I_LO2], prm[pm.I_INV_CS]
     four_h2, inv_rho0, inv_csx, cs = prm[pm.I_FOUR_H2], prm[pm.I_INV_RHO0], prm[pm.I_INV_CSX], prm[pm.I_CS]
+    ly, inv_ly, csy, inv_csy = prm[pm.I_LY], prm[pm.I_INV_LY], prm[pm.I_CSY], prm[pm.I_INV_CSY]
     inv_h = 1.0 / h
     ncells = nx * ny * nz
     n = starts[2 * ncells]
@@ -176,7 +180,7 @@ def _gather_pass(posp: ti.template(), velrho: ti.template(), code: ti.template()
         tensi = prsi * tensile_coef(pi[3])
         ri = rhoi * inv_rho0
         csi = c0 * ri * ri * ri
-        ix, iy, iz = cell_of(pi, lo0, lo1, lo2, inv_csx, inv_cs, nx, ny, nz)
+        ix, iy, iz = cell_of(pi, lo0, lo1, lo2, inv_csx, inv_csy, inv_cs, nx, ny, nz)
         ax = 0.0
         ay = 0.0
         az = 0.0
@@ -188,9 +192,13 @@ def _gather_pass(posp: ti.template(), velrho: ti.template(), code: ti.template()
             cz = iz + dz
             for dy in ti.static(range(-nd, nd + 1)):
                 cy = iy + dy
-                if 0 <= cz < nz and 0 <= cy < ny:
-                    row = (cz * ny + cy) * nx
-                    xl, xh = row_range(pi, cy, cz, dy, dz, ix, lo0, lo1, lo2, cs, inv_csx, four_h2, h, ndx, nx)
+                cym = cy
+                if ti.static(periodic):
+                    cym = (cy + ny) % ny  # the row's cell; cy (unwrapped) is the image's geometry
+                if 0 <= cz < nz and 0 <= cym < ny:
+                    row = (cz * ny + cym) * nx
+                    xl, xh = row_range(pi, cy, cz, dy, dz, ix, lo0, lo1, lo2, cs, csy, inv_csx, four_h2, h, ndx,
+                                       nx)
                     c_lo = row + xl
                     c_hi = row + ti.max(xh + 1, xl)
                     for kset in ti.static(range(2)):  # 0: boundary keys, 1: fluid keys
@@ -201,6 +209,8 @@ def _gather_pass(posp: ti.template(), velrho: ti.template(), code: ti.template()
                             for j in range(j0, j1):
                                 pj = posp[j]
                                 drx, dry, drz, r2 = offset(pi, pj)
+                                if ti.static(periodic):
+                                    drx, dry, drz, r2 = offset_periodic(pi, pj, ly, inv_ly)
                                 if r2 < four_h2 and r2 > 1e-18:
                                     vj = velrho[j]
                                     rhoj = vj[3]
@@ -274,9 +284,11 @@ class Solver:
         # costs more than the kernel's work (measured); on CUDA Taichi reduces per warp itself
         self.reduce_block = 64 if self.stable else 1
         self.symmetric = self.stable if symmetric is None else bool(symmetric)
-        self.grid: CellGrid3 = make_grid(parts.lo, parts.hi, phys.hs, phys.cell_mode, phys.xsplit)
+        self.grid: CellGrid3 = make_grid(parts.lo, parts.hi, phys.hs, phys.cell_mode, phys.xsplit, parts.ly)
         self.lo = np.asarray(parts.lo, float)
-        self.hi = np.asarray(parts.hi, float)
+        self.hi = np.asarray(parts.hi, float).copy()
+        if parts.ly > 0:  # periodic in y: the domain is the period, which the update wraps positions into
+            self.hi[1] = self.lo[1] + parts.ly
         n = self.ntot
 
         def particle_arrays() -> tuple:
@@ -334,7 +346,8 @@ class Solver:
                 "lo2": self.lo[2], "inv_cs": 1.0 / g.cs, "gx": p.gravity[0], "gy": p.gravity[1],
                 "gz": p.gravity[2], "four_h2": 4.0 * p.hs**2, "bpress": p.b_press, "gamma": p.gamma,
                 "rho_min": p.rho_min, "rho_max": p.rho_max, "hi0": self.hi[0], "hi1": self.hi[1],
-                "hi2": self.hi[2], "inv_rho0": 1.0 / p.rho0, "inv_csx": 1.0 / g.csx, "cs": g.cs}
+                "hi2": self.hi[2], "inv_rho0": 1.0 / p.rho0, "inv_csx": 1.0 / g.csx, "cs": g.cs, "ly": g.ly,
+                "inv_ly": 1.0 / g.ly if g.periodic else 0.0, "csy": g.csy, "inv_csy": 1.0 / g.csy}
         out = np.zeros(len(pm.NAMES), dtype=self.cfg.np_dtype)
         for i, k in enumerate(pm.NAMES):
             out[i] = vals[k]
@@ -389,9 +402,9 @@ class Solver:
         """The interaction's launches on the sorted buffers (``b_*``), by argument name (:meth:`_launch_values`)."""
         g, p = self.grid, self.phys
         if not self.symmetric:
-            return [(_interact(g.nd, p.delta > 0, p.tensile),
+            return [(_interact(g.nd, p.delta > 0, p.tensile, g.periodic),
                      ("b_posp", "b_velrho", "b_code", "starts", "acerho", "stats", "prm", "nx", "ny", "nz", "ndx"))]
-        colour_pass = symmetric.colour_pass(g.nd, self.cfg.precision, p.delta > 0, p.tensile)
+        colour_pass = symmetric.colour_pass(g.nd, self.cfg.precision, p.delta > 0, p.tensile, g.periodic)
         return [(symmetric.zero, ("acerho", "aux", "stats", "starts", "ncells", "use_delta")),
                 (symmetric.positions, ("b_posp", "xs", "ys", "zs", "starts", "ncells")),
                 *((colour_pass, ("xs", "ys", "zs", "b_posp", "b_velrho", "starts", "acerho", "aux", "stats", "prm",

@@ -38,6 +38,8 @@ def _set_fluid_state(i, vx, vy, vz, rho_new, px, py, pz, velrho: ti.template(), 
                      prm: ti.template(), counters: ti.template(), code: ti.template()):
     """Store fluid particle i's new velocity, density, position and pressure, then exclude it if the new
     state is NaN (counters[1]) or a runaway (counters[0])."""
+    if prm[pm.I_LY] > 0.0:  # a periodic y: back into the period [lo1, lo1 + ly)
+        py -= prm[pm.I_LY] * ti.floor((py - prm[pm.I_LO1]) * prm[pm.I_INV_LY])
     velrho[i] = ti.Vector([vx, vy, vz, rho_new])
     posp[i] = ti.Vector([px, py, pz, press(rho_new, prm)])
     if rho_new != rho_new or px != px or py != py or pz != pz:

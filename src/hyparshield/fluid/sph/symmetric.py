@@ -46,7 +46,7 @@ import taichi as ti
 
 from hyparshield.fluid.sph import params as pm
 from hyparshield.fluid.sph.neighbours import FLUID, row_range
-from hyparshield.fluid.sph.pair import delta_term, offset, pair_terms, tensile_coef
+from hyparshield.fluid.sph.pair import delta_term, offset, offset_periodic, pair_terms, tensile_coef
 
 
 def colours(nd: int) -> list[tuple[int, int]]:
@@ -105,8 +105,9 @@ def positions(posp: ti.types.ndarray(ndim=1), xs: ti.types.ndarray(ndim=1), ys: 
 @ti.func
 def _batch(jb: ti.template(), cnt, ox: ti.template(), oy: ti.template(), oz: ti.template(), oa: ti.template(),
            od: ti.template(), posp: ti.template(), velrho: ti.template(), prm: ti.template(), pi, vi,
-           ity: ti.template(), use_tensile: ti.template(), use_delta: ti.template()):
-    """The physics of the first ``cnt`` gathered pairs of particle i (position·pressure pi, velocity·density vi).
+           ity: ti.template(), use_tensile: ti.template(), use_delta: ti.template(), periodic: ti.template()):
+    """The physics of the first ``cnt`` gathered pairs of particle i (position·pressure pi, velocity·density vi)
+    (the nearest periodic image in y when ``periodic``).
 
     Returns i's sums (ax, ay, az, ar, δ-SPH sum, boundary partners, max |v·r/(r² + η²)| as integer bits)
     and leaves j's share of each pair in ox, oy, oz, oa (and od, j's δ-SPH term). Its only stores go to
@@ -136,6 +137,8 @@ def _batch(jb: ti.template(), cnt, ox: ti.template(), oy: ti.template(), oz: ti.
         pj = posp[j]
         vj = velrho[j]
         drx, dry, drz, r2 = offset(pi, pj)
+        if ti.static(periodic):
+            drx, dry, drz, r2 = offset_periodic(pi, pj, prm[pm.I_LY], prm[pm.I_INV_LY])
         rhoj = vj[3]
         a_ij = ti.select(withb, alpha * fvb, alpha)
         mp, arc, frx, fry, frz, dot_rr2 = pair_terms(
@@ -164,9 +167,10 @@ def _batch(jb: ti.template(), cnt, ox: ti.template(), oy: ti.template(), oz: ti.
 @ti.func
 def _flush(jb: ti.template(), cnt, ox: ti.template(), oy: ti.template(), oz: ti.template(), oa: ti.template(),
            od: ti.template(), posp: ti.template(), velrho: ti.template(), acerho: ti.template(), aux: ti.template(),
-           prm: ti.template(), pi, vi, ity: ti.template(), use_tensile: ti.template(), use_delta: ti.template()):
+           prm: ti.template(), pi, vi, ity: ti.template(), use_tensile: ti.template(), use_delta: ti.template(),
+           periodic: ti.template()):
     """:func:`_batch`, then each pair's share added to its j particle, in the order the pairs were found."""
-    sums = _batch(jb, cnt, ox, oy, oz, oa, od, posp, velrho, prm, pi, vi, ity, use_tensile, use_delta)
+    sums = _batch(jb, cnt, ox, oy, oz, oa, od, posp, velrho, prm, pi, vi, ity, use_tensile, use_delta, periodic)
     for k in range(cnt):
         j = jb[k] & 2147483647
         acerho[j] = acerho[j] + ti.Vector([ox[k], oy[k], oz[k], oa[k]])
@@ -178,34 +182,38 @@ def _flush(jb: ti.template(), cnt, ox: ti.template(), oy: ti.template(), oz: ti.
 @ti.func
 def _stencil_ranges(rl: ti.template(), rh: ti.template(), rb: ti.template(), starts: ti.template(),
                     prm: ti.template(), pi, i, own, ix, iy, iz, nx, ny, nz, ndx, nd: ti.template(),
-                    boundi: ti.template()):
+                    boundi: ti.template(), periodic: ti.template()):
     """The half stencil's candidate ranges of particle i (position·pressure pi) in cell ``own`` = (ix, iy, iz)
     of an nx × ny × nz grid with reach nd, a boundary particle when ``boundi``.
 
     Slot 2 · :func:`_row_slot` (dy, dz) + key set (0 boundary, 1 fluid) gets the keys rl…rh − 1 and in rb
     BOUND_BIT where the pair involves a boundary particle (else 0). The rows are dz = 1…nd (every dy) and
     dz = 0, dy = 1…nd, and in i's own row the x cells ahead of it; a boundary i sees fluid keys only, and
-    a skipped or out-of-grid row is an empty range.
+    a skipped or out-of-grid row is an empty range. With ``periodic`` y the rows wrap (the unwrapped index
+    gives row_range the image's geometry).
     """
     h = prm[pm.I_H]
     lo0, lo1, lo2 = prm[pm.I_LO0], prm[pm.I_LO1], prm[pm.I_LO2]
-    four_h2, inv_csx, cs = prm[pm.I_FOUR_H2], prm[pm.I_INV_CSX], prm[pm.I_CS]
+    four_h2, inv_csx, cs, csy = prm[pm.I_FOUR_H2], prm[pm.I_INV_CSX], prm[pm.I_CS], prm[pm.I_CSY]
     ncells = nx * ny * nz
     for dz in ti.static(range(0, nd + 1)):
         for dy in ti.static(range(-nd, nd + 1)):
             if ti.static(dz > 0 or dy >= 0):
                 czz = iz + dz
                 cyy = iy + dy
+                cym = cyy
+                if ti.static(periodic):
+                    cym = (cyy + ny) % ny
                 for ksetj in ti.static(range(2)):
                     boundj = ti.static(ksetj == 0)
                     sl = ti.static(2 * _row_slot(nd, dy, dz) + ksetj)
                     rl[sl] = 0
                     rh[sl] = 0
                     if ti.static(not (boundi and boundj)):  # noqa: SIM102 (static branch)
-                        if czz < nz and 0 <= cyy < ny:
-                            row = (czz * ny + cyy) * nx
-                            xl, xh = row_range(pi, cyy, czz, dy, dz, ix, lo0, lo1, lo2, cs, inv_csx, four_h2, h,
-                                               ndx, nx)
+                        if czz < nz and 0 <= cym < ny:
+                            row = (czz * ny + cym) * nx
+                            xl, xh = row_range(pi, cyy, czz, dy, dz, ix, lo0, lo1, lo2, cs, csy, inv_csx, four_h2,
+                                               h, ndx, nx)
                             if ti.static(dz == 0 and dy == 0):
                                 xl = ix + 1  # own row: only the x cells ahead
                             c_lo = row + xl
@@ -226,7 +234,7 @@ def _scan(rl: ti.template(), rh: ti.template(), rb: ti.template(), fl: ti.templa
           ox: ti.template(), oy: ti.template(), oz: ti.template(), oa: ti.template(), od: ti.template(),
           xs: ti.template(), ys: ti.template(), zs: ti.template(), posp: ti.template(), velrho: ti.template(),
           acerho: ti.template(), aux: ti.template(), prm: ti.template(), pi, vi, nd: ti.template(),
-          ity: ti.template(), use_tensile: ti.template(), use_delta: ti.template()):
+          ity: ti.template(), use_tensile: ti.template(), use_delta: ti.template(), periodic: ti.template()):
     """The candidates of particle i's ranges (:func:`_stencil_ranges`) tested a chunk at a time, the pairs
     found appended to the batch jb, which :func:`_flush` evaluates whenever the next chunk may overflow it.
 
@@ -235,7 +243,7 @@ def _scan(rl: ti.template(), rh: ti.template(), rb: ti.template(), fl: ti.templa
     writes 0/1 flags to fl (it vectorises), and the append is branch-free (a branch taken about a third
     of the time mispredicts).
     """
-    four_h2 = prm[pm.I_FOUR_H2]
+    four_h2, ly, inv_ly = prm[pm.I_FOUR_H2], prm[pm.I_LY], prm[pm.I_INV_LY]
     sx = 0.0
     sy = 0.0
     sz = 0.0
@@ -252,7 +260,7 @@ def _scan(rl: ti.template(), rh: ti.template(), rb: ti.template(), fl: ti.templa
             m = ti.min(CHUNK, je - c)
             if cnt > BATCH - CHUNK:
                 bx, by, bz, br, bd, bn, bv = _flush(jb, cnt, ox, oy, oz, oa, od, posp, velrho, acerho, aux, prm,
-                                                    pi, vi, ity, use_tensile, use_delta)
+                                                    pi, vi, ity, use_tensile, use_delta, periodic)
                 sx += bx
                 sy += by
                 sz += bz
@@ -264,6 +272,8 @@ def _scan(rl: ti.template(), rh: ti.template(), rb: ti.template(), fl: ti.templa
             for q in range((m + PAD - 1) // PAD * PAD):
                 drx = pi[0] - xs[c + q]
                 dry = pi[1] - ys[c + q]
+                if ti.static(periodic):
+                    dry -= ly * ti.round(dry * inv_ly)
                 drz = pi[2] - zs[c + q]
                 r2 = drx * drx + dry * dry + drz * drz
                 fl[q] = ti.select((r2 < four_h2) & (r2 > 1e-18) & (q < m), 1, 0)
@@ -278,13 +288,13 @@ def _scan(rl: ti.template(), rh: ti.template(), rb: ti.template(), fl: ti.templa
 def _store(jb: ti.template(), cnt, ox: ti.template(), oy: ti.template(), oz: ti.template(), oa: ti.template(),
            od: ti.template(), posp: ti.template(), velrho: ti.template(), acerho: ti.template(), aux: ti.template(),
            prm: ti.template(), i, pi, vi, sums: ti.template(), ity: ti.template(), use_tensile: ti.template(),
-           use_delta: ti.template(), boundi: ti.template()):
+           use_delta: ti.template(), boundi: ti.template(), periodic: ti.template()):
     """The last batch of particle i flushed and i's sums (``sums``, from :func:`_scan`, plus that batch's)
     added to acerho[i] and, with δ-SPH and a fluid i, aux[i]; returns i's max |v·r/(r² + η²)| as integer bits.
     """
     sx, sy, sz, sr, dsum, nearb, vdt = sums
     bx, by, bz, br, bd, bn, bv = _flush(jb, cnt, ox, oy, oz, oa, od, posp, velrho, acerho, aux, prm, pi, vi, ity,
-                                        use_tensile, use_delta)
+                                        use_tensile, use_delta, periodic)
     acerho[i] = acerho[i] + ti.Vector([sx + bx, sy + by, sz + bz, sr + br])
     if ti.static(use_delta and not boundi):
         aux[i] = aux[i] + ti.Vector([dsum + bd, nearb + bn])
@@ -292,10 +302,10 @@ def _store(jb: ti.template(), cnt, ox: ti.template(), oy: ti.template(), oz: ti.
 
 
 @functools.cache
-def colour_pass(nd: int, precision: str, use_delta: bool, use_tensile: bool) -> Callable:
-    """The pair-once kernel for reach ``nd``, precision "f32" | "f64", with or without δ-SPH and the
-    tensile correction; called as ``kernel(xs, ys, zs, posp, velrho, starts, acerho, aux, stats, prm, work,
-    nx, ny, nz, ndx, cx, cz, workers, spacing)`` for each colour (cx, cz) of :func:`colours`, in order
+def colour_pass(nd: int, precision: str, use_delta: bool, use_tensile: bool, periodic: bool = False) -> Callable:
+    """The pair-once kernel for reach ``nd``, precision "f32" | "f64", with or without δ-SPH, the
+    tensile correction and a periodic y; called as ``kernel(xs, ys, zs, posp, velrho, starts, acerho, aux,
+    stats, prm, work, nx, ny, nz, ndx, cx, cz, workers, spacing)`` for each colour (cx, cz) of :func:`colours`, in order
     (``work``: one i32, the units' counter; ``workers`` × ``spacing`` iterations, see the kernel).
 
     The four settings are compile-time constants of the kernel (taken from this closure rather than
@@ -363,12 +373,12 @@ def colour_pass(nd: int, precision: str, use_delta: bool, use_tensile: bool) -> 
                                     pi = posp[i]
                                     vi = velrho[i]
                                     _stencil_ranges(rl, rh, rb, starts, prm, pi, i, own, ix, iy, iz, nx, ny, nz, ndx,
-                                                    nd, boundi)
+                                                    nd, boundi, periodic)
                                     cnt, sums = _scan(rl, rh, rb, fl, jb, ox, oy, oz, oa, od, xs, ys, zs, posp,
                                                       velrho, acerho, aux, prm, pi, vi, nd, ity, use_tensile,
-                                                      use_delta)
+                                                      use_delta, periodic)
                                     vdt = _store(jb, cnt, ox, oy, oz, oa, od, posp, velrho, acerho, aux, prm, i, pi,
-                                                 vi, sums, ity, use_tensile, use_delta, boundi)
+                                                 vi, sums, ity, use_tensile, use_delta, boundi, periodic)
                                     vdt_unit = ti.max(vdt_unit, vdt)
                     # once per unit: one shared cache line
                     ti.atomic_max(stats[1], ti.cast(ti.bit_cast(vdt_unit, fty), ti.f64))

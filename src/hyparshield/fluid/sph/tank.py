@@ -326,16 +326,23 @@ def build_tank(panel: Panel, hw: float, s: SphSettings, rho0: float = 1000.0, g:
 # ---- small set-ups for tests and benchmarks ---------------------------------------
 def water_box(size: tuple[float, float, float], fluid: tuple[float, float, float], s: SphSettings,
               rho0: float = 1000.0, g: float = 9.81, lid: bool = False, noise: float = 0.0,
-              seed: int = 1) -> ParticleSet:
+              seed: int = 1, periodic_y: bool = False) -> ParticleSet:
     """A box [0, size] (m) with walls and a block of water [0, fluid] (m) at rest, hydrostatic.
 
     With g = 0 the density is uniform ρ0. ``noise`` (m/s): the fluid starts with random velocities of this
-    standard deviation (seeded by ``seed``) instead of at rest. Returns the particles; see :func:`physics_from`.
+    standard deviation (seeded by ``seed``) instead of at rest. ``periodic_y``: no side walls, y periodic
+    with the box's width as period (the water then fills the width). Returns the particles; see
+    :func:`physics_from`.
     """
     dp = s.dp
     nf = [max(1, round(f / dp)) for f in fluid]
+    if periodic_y:
+        nf[1] = max(1, round(size[1] / dp))
+        size = (size[0], nf[1] * dp, size[2])
     fl = lattice((0.0, 0.0, 0.0), tuple(nf), dp)
     walls = box_walls(size, dp, WALL_LAYERS, lid=lid)
+    if periodic_y:
+        walls = walls[(walls[:, 1] > 0.0) & (walls[:, 1] < size[1])]
     pos = np.concatenate([fl, walls])
     code = np.concatenate([np.full(len(fl), FLUID), np.full(len(walls), WALL)]).astype(np.int32)
     phys = physics_from(s, rho0, max(g, 1e-12), nf[2] * dp)
@@ -346,4 +353,7 @@ def water_box(size: tuple[float, float, float], fluid: tuple[float, float, float
     vel = np.zeros_like(pos)
     if noise > 0.0:
         vel[: len(fl)] = np.random.default_rng(seed).normal(0.0, float(noise), (len(fl), 3))
+    if periodic_y:
+        lo[1], hi[1] = 0.0, size[1]
+        return ParticleSet(pos, vel, rho, code, lo, hi, size[1])
     return ParticleSet(pos, vel, rho, code, lo, hi)
