@@ -59,7 +59,7 @@ def _run(name: str, per_h: float, arch: str, end: str, out: Path, lengths: float
                       gauges=(w.wavelength, 1.5 * w.wavelength) if end == "sponge" else (0.5 * w.wavelength,),
                       t_end=None if end == "sponge" else 2 * T + 3.0 * lengths * w.wavelength / w.group_velocity)
     rw = ws.resolve(h, s)
-    fl = build_flume(rw.wave, rw.length, rw.width, s, 1000.0, rw.end, rw.damping)
+    fl = build_flume(rw.wave, rw.length, rw.width, s, 1000.0, rw.end, rw.damping, rw.periodic)
     folder = out / f"{end}_{name}_perH{per_h:g}"
     t = time.perf_counter()
     r = run_flume(fl, s, rw.t_end, rw.gauges, rw.ramp, rw.sample_every, rw.damping_rate, out=folder)
@@ -219,7 +219,7 @@ def throughput(args: argparse.Namespace) -> None:
     H, T, h = CASES["A"]
     s = _settings(H / args.per_h, args.arch)
     rw = WaveSettings(H=H, T=T, depth=h, end="sponge").resolve(h, s)
-    fl = build_flume(rw.wave, rw.length, rw.width, s, 1000.0, rw.end, rw.damping)
+    fl = build_flume(rw.wave, rw.length, rw.width, s, 1000.0, rw.end, rw.damping, rw.periodic)
     n_side = max(8, round((fl.parts.n / 1.3) ** (1 / 3)))
     parts, phys = still_water(s.dp, args.arch, n_side)
     run_flume(fl, s, 20 * fl.phys.cfl * fl.phys.hs / fl.phys.c0, rw.gauges, quiet=True)  # compile and warm up

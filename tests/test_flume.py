@@ -70,6 +70,10 @@ def test_waves_section_defaults_and_checks():
         parse_waves({"H": 0.02, "T": 0.7, "gauges": [9.0]}).resolve(0.12, SPH)
     with pytest.raises(InputError, match="narrower"):
         parse_waves({"H": 0.02, "T": 0.7, "width": 0.05}).resolve(0.12, SPH)
+    assert r.periodic and r.width == pytest.approx(6.5 * SPH.hs)  # no side walls by default
+    assert not parse_waves({"H": 0.02, "T": 0.7, "periodic": False}).resolve(0.12, SPH).periodic
+    with pytest.raises(InputError, match="periodic = true with end"):
+        parse_waves({"H": 0.02, "T": 0.7, "end": "panel", "periodic": True}).resolve(0.12, SPH, panel_width=0.4)
 
 
 def test_paddle_particles_follow_the_prescribed_motion():
@@ -109,7 +113,7 @@ def short_run(tmp_path_factory):
     rw = parse_waves({"H": 0.02, "T": 0.7, "end": "sponge", "length": 2.0 * WAVE.wavelength,
                       "damping": 0.6 * WAVE.wavelength, "ramp": 0.7, "gauges": [0.5 * WAVE.wavelength]}
                      ).resolve(0.12, SPH)
-    fl = build_flume(rw.wave, rw.length, rw.width, SPH, end=rw.end, damping=rw.damping)
+    fl = build_flume(rw.wave, rw.length, rw.width, SPH, end=rw.end, damping=rw.damping, periodic=rw.periodic)
     out = tmp_path_factory.mktemp("flume")
     r = run_flume(fl, SPH, 4.2, rw.gauges, rw.ramp, rw.sample_every, rw.damping_rate, out=out, quiet=True)
     return rw, fl, r, out

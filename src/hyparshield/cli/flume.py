@@ -53,7 +53,7 @@ def flume(case: Annotated[Path, typer.Argument(help="case file (TOML) with a [wa
         else:
             from hyparshield.fluid.sph.flume import build_flume
 
-            fl = build_flume(rw.wave, rw.length, rw.width, s, c.water.rho, rw.end, rw.damping)
+            fl = build_flume(rw.wave, rw.length, rw.width, s, c.water.rho, rw.end, rw.damping, rw.periodic)
     from hyparshield.fluid.sph.flume_run import FlumeInterrupted, run_flume
 
     try:

@@ -9,7 +9,8 @@ code :data:`~hyparshield.fluid.sph.neighbours.MOVING`, as tall as the walls; the
 reach back under and beside its whole travel. The far end is a wall of three layers at x = length whose
 particles are force bins, one per lattice row in z (so the bins give the wall's force and its pressure
 profile); with ``end = "sponge"`` the wall stays, and a damping zone of ``damping`` metres in front of it
-absorbs the waves (:func:`hyparshield.fluid.sph.steps.damp_zone`).
+absorbs the waves (:func:`hyparshield.fluid.sph.steps.damp_zone`). With ``periodic`` there are no side walls:
+y is periodic over the width (:attr:`~hyparshield.fluid.sph.solver.ParticleSet.ly`).
 """
 
 from __future__ import annotations
@@ -50,7 +51,7 @@ class Flume:
 
 
 def check_flume(wave: RegularWave, length: float, width: float, s: SphSettings, end: str = "wall",
-                damping: float = 0.0) -> None:
+                damping: float = 0.0, periodic: bool = False) -> None:
     """Refuse a flume that cannot make or hold ``wave`` (one line naming the value), before any particle."""
     check_range("waves length", length, lo=0.0, lo_inclusive=False, hi=5000.0, unit="m")
     check_range("waves width", width, lo=0.0, lo_inclusive=False, hi=1000.0, unit="m")
@@ -69,9 +70,11 @@ def check_flume(wave: RegularWave, length: float, width: float, s: SphSettings, 
     if half > wave.h:
         raise InputError(f"the paddle's stroke S = {wave.stroke:.4g} m exceeds twice the depth ({2 * wave.h:g} m): "
                          "a piston cannot make this wave (lower H, or shorten T)")
-    if width < 4.0 * s.hs:
-        raise InputError(f"waves width = {width:g} m is narrower than 4 hs = {4 * s.hs:.4g} m: the kernel needs "
-                         "room across the flume (widen it or lower dp)")
+    need = (6.0 if periodic else 4.0) * s.hs
+    if width < need:
+        raise InputError(f"waves width = {width:g} m is narrower than {need / s.hs:g} hs = {need:.4g} m: the kernel "
+                         "needs room across the flume" + (" and a periodic one three search cells"
+                                                          if periodic else "") + " (widen it or lower dp)")
     nz = round(wave.h / s.dp)
     if nz < 4:
         raise InputError(f"[sph] dp = {s.dp:g} m gives {nz} particle layers in the depth {wave.h:g} m; at least 4 "
@@ -83,10 +86,12 @@ def check_flume(wave: RegularWave, length: float, width: float, s: SphSettings, 
 
 
 def build_flume(wave: RegularWave, length: float, width: float, s: SphSettings, rho0: float = 1000.0,
-                end: str = "wall", damping: float = 0.0) -> Flume:
+                end: str = "wall", damping: float = 0.0, periodic: bool = False) -> Flume:
     """The flume for ``wave`` (its depth sets the water): ``length`` from the paddle's face at rest to the
-    end wall's face, ``width`` between the side walls (m); numerics from ``s`` (dp, hs, c0, …)."""
-    check_flume(wave, length, width, s, end, damping)
+    end wall's face, ``width`` between the side walls (m); numerics from ``s`` (dp, hs, c0, …). ``periodic``:
+    no side walls, y periodic over the width (rounded to whole spacings): an endless row of flumes, without
+    the side walls' drag and with half the particles of a narrow flume."""
+    check_flume(wave, length, width, s, end, damping, periodic)
     dp, g = s.dp, wave.g
     nz = round(wave.h / dp)
     depth = nz * dp
@@ -94,7 +99,12 @@ def build_flume(wave: RegularWave, length: float, width: float, s: SphSettings, 
         wave = RegularWave(wave.H, wave.T, depth, g)  # the wave in the water the particles hold
     nx = max(1, round(length / dp))
     length = nx * dp
-    ylo, ny = width_lattice(width, dp, -0.5 * width)
+    if periodic:
+        ny = max(1, round(width / dp))
+        width = ny * dp
+        ylo = -0.5 * width
+    else:
+        ylo, ny = width_lattice(width, dp, -0.5 * width)
     top = depth + max(3.0 * wave.H, 0.25 * depth)  # walls well above the crests
     nzw = math.ceil(top / dp)
     wl = (np.arange(WALL_LAYERS) + 0.5) * dp
@@ -102,7 +112,7 @@ def build_flume(wave: RegularWave, length: float, width: float, s: SphSettings, 
     back = math.ceil((0.5 * wave.stroke) / dp) + WALL_LAYERS + 1
     xs = (np.arange(-back, nx + WALL_LAYERS) + 0.5) * dp
     ys_in = ylo + (np.arange(ny) + 0.5) * dp
-    ys = np.concatenate([-0.5 * width - wl[::-1], ys_in, 0.5 * width + wl])
+    ys = ys_in if periodic else np.concatenate([-0.5 * width - wl[::-1], ys_in, 0.5 * width + wl])
     zs = np.concatenate([-wl[::-1], (np.arange(nzw) + 0.5) * dp])
     gx, gy, gz = np.meshgrid(xs, ys, zs, indexing="ij")
     pts = np.stack([gx.ravel(), gy.ravel(), gz.ravel()], axis=1)
@@ -125,6 +135,8 @@ def build_flume(wave: RegularWave, length: float, width: float, s: SphSettings, 
     lo = pos.min(axis=0) - margin
     hi = pos.max(axis=0) + margin
     hi[2] += wave.H + margin  # room for splashes above the walls before a particle counts as lost
-    parts = ParticleSet(pos, np.zeros_like(pos), rho, code, lo, hi)
+    if periodic:
+        lo[1], hi[1] = -0.5 * width, 0.5 * width
+    parts = ParticleSet(pos, np.zeros_like(pos), rho, code, lo, hi, width if periodic else 0.0)
     return Flume(parts, phys, wave, depth, length, width, ny * dp, end, damping if end == "sponge" else 0.0,
                  len(fl), len(pad), nzw, (np.arange(nzw) + 0.5) * dp)

@@ -10,6 +10,8 @@ Keys (m, s, 1/s):
   a narrow flume);
 - ``ramp`` (default 2 T), ``t_end`` (default ramp + 10 T; with the panel, when the wave it reflected comes
   back from the paddle), ``sample_every`` (default T/50);
+- ``periodic`` (default true, false with the panel): no side walls, y periodic over the width (default
+  6.5 hs, the narrowest that holds three search cells);
 - ``gauges``: x of the wave gauges from the paddle's face at rest (default one and one and a half
   wavelengths, where they fit; half a wavelength with the panel).
 
@@ -44,6 +46,7 @@ class WaveSettings:
     t_end: float | None = None
     sample_every: float | None = None
     gauges: tuple[float, ...] | None = None
+    periodic: bool | None = None
 
     def __post_init__(self) -> None:
         if self.end not in ENDS:
@@ -80,7 +83,13 @@ class WaveSettings:
         else:
             width = 6.0 * sph.hs if self.width is None else self.width
         damping = (lw if self.damping is None else self.damping) if self.end == "sponge" else 0.0
-        check_flume(w, length, width, sph, self.end, damping)
+        periodic = (not panel) if self.periodic is None else self.periodic
+        if panel and periodic:
+            raise InputError("[waves] periodic = true with end = \"panel\": the panel flume has side walls (a "
+                             "periodic panel is not built yet); leave periodic out")
+        if periodic and self.width is None:
+            width = 6.5 * sph.hs
+        check_flume(w, length, width, sph, self.end, damping, periodic)
         ramp = 2.0 * w.T if self.ramp is None else self.ramp
         if self.t_end is not None:
             t_end = self.t_end
@@ -101,7 +110,8 @@ class WaveSettings:
         if every > 0.25 * w.T:
             raise InputError(f"[waves] sample_every = {every:g} s is too coarse for T = {w.T:g} s (at most T/4 = "
                              f"{0.25 * w.T:g} s)")
-        return ResolvedWaves(w, length, width, self.end, damping, self.damping_rate, ramp, t_end, every, gauges)
+        return ResolvedWaves(w, length, width, self.end, damping, self.damping_rate, ramp, t_end, every, gauges,
+                             periodic)
 
 
 def panel_window(rw: ResolvedWaves) -> tuple[float, float]:
@@ -126,6 +136,7 @@ class ResolvedWaves:
     t_end: float
     sample_every: float
     gauges: tuple[float, ...]
+    periodic: bool = False
 
     def to_dict(self) -> dict[str, Any]:
         """JSON-ready values (the wave as H, T, depth)."""
