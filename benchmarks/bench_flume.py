@@ -37,7 +37,9 @@ import numpy as np
 
 from bench_sph import machine
 
-CASES = {"A": (0.04, 1.2, 0.4), "B": (0.05, 1.6, 0.4)}  # H (m), T (s), depth (m)
+#: H (m), T (s), depth (m). A and B are near-linear (H/h 0.10 and 0.125); C is the compact one for a short GPU
+#: run (H/h 0.25, kh 1.0, Ursell number 10: about 300,000 particles at 10 per H in a periodic flume)
+CASES = {"A": (0.04, 1.2, 0.4), "B": (0.05, 1.6, 0.4), "C": (0.05, 1.0, 0.2)}
 
 
 def _settings(dp: float, arch: str):

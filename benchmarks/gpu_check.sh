@@ -25,3 +25,7 @@ for n in 48 96 192; do
     >> "$OUT/throughput_cuda.jsonl" 2>&1 || echo "throughput n_side=$n exit $?" >> "$OUT/throughput_cuda.jsonl"
 done
 cat "$OUT/throughput_cuda.jsonl"
+# the wave flume (issue 18): generated waves at 10 particles per wave height, the compact case C
+timeout 420 "$PY" benchmarks/bench_flume.py generate --case C --per-h 10 --arch cuda --out "$OUT/flume" \
+  > "$OUT/flume_generate_cuda.txt" 2>&1 || echo "flume generate exit $?" >> "$OUT/flume_generate_cuda.txt"
+cat "$OUT/flume_generate_cuda.txt"
