@@ -232,3 +232,21 @@ def test_design_checks_the_load_cases_of_a_panel_flume_run(tmp_path):
         flume_load_cases(tmp_path, case.panel, 6, 5.0)
     with pytest.raises(InputError, match="not a finished panel flume run"):
         flume_load_cases(tmp_path / "report", case.panel, 6)
+
+
+def test_the_device_gauge_sums_what_the_host_gauge_sums():
+    from hyparshield.fluid.sph import _ti
+    from hyparshield.fluid.sph.solver import Solver
+
+    fl = build_flume(WAVE, 2.0 * WAVE.wavelength, 0.18, SPH, end="wall", periodic=True)
+    _ti.ensure_init("cpu", "f32")
+    solver = Solver(fl.parts, fl.phys, fl.n_bins)
+    for _ in range(5):
+        solver.step()
+    p = solver.particles()
+    f = p["code"] == FLUID
+    xs = [0.2, 0.5, 1.0]
+    host = water_depth(p["pos"][f], fl.phys.mass / p["rho"][f], xs, fl.phys.hs, fl.wet_width)
+    device = np.array([solver.column_volume(x) for x in xs]) / fl.wet_width
+    np.testing.assert_allclose(device, host, rtol=1e-5)
+    np.testing.assert_allclose(device, fl.depth, rtol=2e-2)  # a kernel sum on a lattice: -1.2 % (η is relative)

@@ -4,7 +4,8 @@ end wall's force, sampled in time.
 :func:`run_flume` steps the solver with the paddle at X(t) (:class:`~hyparshield.fluid.wavemaker.PistonMotion`)
 and velocity dX/dt at the start of every step, damps the sponge after every step, and every ``sample_every``
 seconds records the paddle's displacement, the free-surface elevation at each gauge
-(:func:`~hyparshield.fluid.sph.gauges.water_depth`, relative to the still water's own reading) and the end
+(the width-averaged depth of :func:`~hyparshield.fluid.sph.gauges.water_depth`, summed on the device by
+:meth:`~hyparshield.fluid.sph.solver.Solver.column_volume`, relative to the still water's own reading) and the end
 wall's force per lattice row. It shows a progress bar, writes a checkpoint every ``checkpoint_every`` s of
 wall time and on Ctrl-C/SIGTERM (and resumes from one), and writes ``gauges.csv``, ``wall_force.csv`` and
 ``summary.json`` (last) to ``out``.
@@ -26,7 +27,7 @@ from hyparshield import __version__
 from hyparshield._io import write_text_atomic
 from hyparshield.fluid.sph.checkpoint import CHECKPOINT_NAME, load_checkpoint, save_checkpoint
 from hyparshield.fluid.sph.flume import Flume
-from hyparshield.fluid.sph.gauges import steady_window, water_depth, zero_up_crossing
+from hyparshield.fluid.sph.gauges import steady_window, zero_up_crossing
 from hyparshield.fluid.sph.loop import progress, signals
 from hyparshield.fluid.sph.settings import SphSettings
 from hyparshield.fluid.wavemaker import PistonMotion
@@ -63,10 +64,6 @@ class FlumeResult:
         return self.wall_rows[:, :, 0].sum(axis=1)
 
 
-def _volumes(posp: np.ndarray, phys: Any) -> np.ndarray:
-    return phys.mass / phys.density(posp[:, 3])
-
-
 def run_flume(flume: Flume, s: SphSettings, t_end: float, gauges: tuple[float, ...] = (), ramp: float | None = None,
               sample_every: float | None = None, damping_rate: float = 10.0, out: str | Path | None = None,
               quiet: bool = False, resume: str | Path | None = None,
@@ -77,7 +74,7 @@ def run_flume(flume: Flume, s: SphSettings, t_end: float, gauges: tuple[float, .
     (:class:`~hyparshield.fluid.sph.panel_flume.PanelRecorder`) records a panel's cells, moment and load
     cases instead of the raw bins."""
     from hyparshield.fluid.sph import _ti
-    from hyparshield.fluid.sph.neighbours import FLUID, MOVING
+    from hyparshield.fluid.sph.neighbours import MOVING
     from hyparshield.fluid.sph.solver import Solver
 
     wave = flume.wave
@@ -89,9 +86,8 @@ def run_flume(flume: Flume, s: SphSettings, t_end: float, gauges: tuple[float, .
     solver = Solver(flume.parts, flume.phys, flume.n_bins)
 
     def reading() -> np.ndarray:
-        posp, code = solver.live()
-        f = code == FLUID
-        return water_depth(posp[f, :3], _volumes(posp[f], flume.phys), gx, flume.phys.hs, flume.wet_width)
+        """The water depth at each gauge (m), summed on the device (no copy of the particles)."""
+        return np.array([solver.column_volume(x) for x in gx.tolist()]) / flume.wet_width
 
     still = reading()
     rows: list[np.ndarray] = []

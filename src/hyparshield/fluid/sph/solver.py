@@ -514,6 +514,12 @@ class Solver:
         steps.damp_zone(self.a[0], self.a[1], self.a[2], self.a[3], self.ntot, float(x0), float(x1),
                         float(rate * dt))
 
+    def column_volume(self, x: float) -> float:
+        """The fluid's volume per metre along x at x (m³/m = m²; :func:`steps.column_volume`), on the device."""
+        steps.column_volume(self.a[0], self.a[1], self.a[3], self.ntot, float(x), self.phys.hs, self.phys.mass,
+                            self.flow_buf)
+        return float(self.flow_buf.to_numpy()[0])
+
     def live(self) -> tuple[np.ndarray, np.ndarray]:
         """Positions and pressures (N, 4: x, y, z m, p Pa) and codes of the live particles, for gauges and probes
         (float64; one copy from the device, cheaper than :meth:`particles`)."""

@@ -223,3 +223,21 @@ def damp_zone(posp: ti.types.ndarray(ndim=1), velrho: ti.types.ndarray(ndim=1),
                 velrho[i] = ti.Vector([v[0] * d, v[1] * d, v[2] * d, v[3]])
                 vm = velrhom1[i]
                 velrhom1[i] = ti.Vector([vm[0] * d, vm[1] * d, vm[2] * d, vm[3]])
+
+
+@ti.kernel
+def column_volume(posp: ti.types.ndarray(ndim=1), velrho: ti.types.ndarray(ndim=1),
+                  code: ti.types.ndarray(ndim=1), n: ti.i32, x: float, hs: float, mass: float,
+                  out: ti.types.ndarray(ndim=1)):
+    """out[0] = Σj (m/ρj) W1(xj − x) over the fluid particles (m³/m: the water's volume per metre along x at x,
+    with the 1-D Wendland kernel α (1 − q/2)⁴ (2q + 1), α = 3/(4 hs)); divided by the wetted width it is the
+    depth there (the device-side twin of :func:`hyparshield.fluid.sph.gauges.water_depth`)."""
+    for _ in range(1):
+        out[0] = 0.0
+    a = 3.0 / (4.0 * hs)
+    for i in range(n):
+        if code[i] == FLUID:
+            q = ti.abs(posp[i][0] - x) / hs
+            if q < 2.0:
+                u = 1.0 - 0.5 * q
+                ti.atomic_add(out[0], ti.cast(mass / velrho[i][3] * a * u * u * u * u * (2.0 * q + 1.0), ti.f64))
