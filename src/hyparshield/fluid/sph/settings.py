@@ -23,7 +23,11 @@ tank's 33 J at 3.5 s); with coefh 0.8 the tank at dp = 0.25 m ends its 15 s at
 0.0015 m/s (0.035 m/s with 0.866025) with reactions as close to the closed form, and
 a step costs less (fewer neighbours). More viscosity only delays the growth (α = 0.05
 by about 1 s) or slows it (α = 0.1 in the tank at dp = 0.25 m: still doubling every
-1.3 s from 6 s), and would damp waves.
+1.3 s from 6 s), and would damp waves. **Not a cure at dp = 0.1 m** (session 10): the
+validation tank by the paper's 15 s recipe stays calm to 4 s with coefh 0.8, then grows
+the same disturbance later and larger (159 J at 6.8 s against 33 J at 3.5 s with 0.866025)
+and ends at 0.111 m/s (0.086 m/s with 0.866025), its reactions within 0.8 % of the closed
+form all the same; the converging recipe (``until_converged``, 2.5 s) ends before it.
 
 No tensile correction (``tensile = false``): METHOD §4.1 lists Monaghan's (1999)
 correction, but DualSPHysics, which ran the paper's cases, applies it only with
