@@ -20,6 +20,7 @@ from hyparshield.cli import app
 ROOT = Path(__file__).resolve().parents[1]
 VAL = (ROOT / "examples" / "validation.toml").read_text()
 POC = str(ROOT / "examples" / "proof_of_concept.toml")
+VAL_PATH = str(ROOT / "examples" / "validation.toml")
 
 #: case files: the validation case with lines replaced or added (TOML text)
 CASES = {
@@ -85,6 +86,9 @@ HOSTILE = [
     ("fem vtk under a file", ["fem", POC, "--cells", "2", "--vtk", "{file}/m.vtu"], "file"),
     ("fem loads: a JSON list", ["fem", POC, "--loads", "{json_list}"], "loads"),
     ("fem loads: missing file", ["fem", POC, "--loads", "{tmp}/none.csv"], "none.csv"),
+    ("fem loads: a force of 1e300 N", ["fem", VAL_PATH, "--loads", "{loads:fx=1e300}"], "above 1e+11 N"),
+    ("fem loads: NaN corners", ["fem", VAL_PATH, "--loads", "{loads:x0=nan}"], "corners that are not finite"),
+    ("fem loads: λ outside the cell", ["fem", VAL_PATH, "--loads", "{loads:lam1_hi=1.5}"], "lam1 = [0.0, 1.5]"),
     ("plot format", ["plot", "deformed", POC, "--out", "{out}/x.bmp"], "bmp"),
     ("plot into a folder", ["plot", "panel", POC, "--out", "{tmp}"], "folder"),
     ("design: steep waves", ["design", POC, "--out", "{out}", "--waves", "2,0.2"], "steepness"),
@@ -119,7 +123,29 @@ HOSTILE = [
 ]
 
 
+def _loads(tmp: Path, change: str) -> str:
+    """The validation case's exact 2 × 2 cell loads as a CSV with one value of cell 0 changed ("key=value")."""
+    import csv
+
+    from hyparshield.config import load_case
+    from hyparshield.fluid.exact import exact_cell_forces
+
+    c = load_case(VAL_PATH)
+    path = tmp / "loads.csv"
+    exact_cell_forces(c.panel, c.hw, 2).save(path)
+    rows = list(csv.DictReader(path.open()))
+    key, value = change.split("=")
+    rows[0][key] = value
+    with path.open("w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+    return str(path)
+
+
 def _fill(arg: str, tmp: Path) -> str:
+    if arg.startswith("{loads:"):
+        return _loads(tmp, arg[len("{loads:"):-1])
     if arg.startswith("{case:"):
         name = arg[len("{case:"):-1]
         p = tmp / f"{name}.toml"

@@ -241,6 +241,33 @@ def _grid_from_corners(cf: CellForces, m: int) -> CellGrid:
                     np.stack([i2 / m, (i2 + 1) / m], 1), c)
 
 
+#: the largest cell force a loads file may hold (N per component): water 200 m deep (2 MPa) on a cell of the largest
+#: panel hyparshield builds (spans ≤ 200 m) is 8e10 N; anything beyond is a unit or a typing error
+MAX_CELL_FORCE = 1e11
+
+
+def _check_records(grid: CellGrid, force: np.ndarray, source: str) -> None:
+    """Refuse a loads file's cells whose corners are not finite, whose λ bounds are not the cell's own (ids,
+    n) within [0, 1], or whose force exceeds :data:`MAX_CELL_FORCE`; one line naming the cell."""
+    bad = np.flatnonzero(~np.isfinite(grid.corners).all(axis=(1, 2)))
+    if bad.size:
+        raise InputError(f"{source}: cell {int(bad[0])} has corners that are not finite numbers (NaN or inf)")
+    n = grid.n
+    for name, lam, idx in (("lam1", grid.lam1, grid.i1), ("lam2", grid.lam2, grid.i2)):
+        want = np.stack([idx / n, (idx + 1) / n], axis=1)
+        off = np.flatnonzero(~(np.isfinite(lam).all(axis=1) & (np.abs(lam - want) <= 1e-9).all(axis=1)))
+        if off.size:
+            c = int(off[0])
+            raise InputError(f"{source}: cell {c} has {name} = {lam[c].tolist()}, but as cell ({int(grid.i1[c])}, "
+                             f"{int(grid.i2[c])}) of {n} × {n} it spans {want[c].tolist()} (λ within [0, 1])")
+    big = np.flatnonzero(np.abs(force).max(axis=1) > MAX_CELL_FORCE)
+    if big.size:
+        c = int(big[0])
+        raise InputError(f"{source}: cell {c} has a force of {np.abs(force[c]).max():.3g} N, above "
+                         f"{MAX_CELL_FORCE:g} N (water 200 m deep on the largest panel's cell is 8e10 N): a unit or "
+                         "typing error?")
+
+
 def _from_records(meta: dict[str, Any], rows: list[dict[str, Any]], source: str) -> CellForces:
     try:
         n = int(meta["n"])
@@ -257,6 +284,7 @@ def _from_records(meta: dict[str, Any], rows: list[dict[str, Any]], source: str)
     grid = CellGrid(n, arr("quadrant").astype(int), arr("side").astype(int), arr("beta").astype(int),
                     arr("i1").astype(int), arr("i2").astype(int), arr("lam1").astype(float),
                     arr("lam2").astype(float), arr("corners").astype(float).reshape(-1, 4, 3))
+    _check_records(grid, arr("force").astype(float), source)
     lp = arr("lam_point").astype(float) if all("lam_point" in r for r in rows) else None
     return CellForces(grid, arr("force").astype(float), str(meta.get("model", "unknown")), panel,
                       tuple(float(v) for v in meta.get("x0", (0.0, 0.0, 0.0))), dict(meta.get("settings", {})),
