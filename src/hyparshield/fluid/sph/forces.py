@@ -80,6 +80,18 @@ class BinMap:
         out[m, 1:] = 0.0
         return out
 
+    def arrays(self) -> dict[str, np.ndarray]:
+        """The bins as named arrays, as a run folder's ``panel_bins.npz`` holds them (:meth:`from_arrays`)."""
+        return {"quadrant": self.quadrant, "lam1": self.lam1, "lam2": self.lam2, "half1": self.half1,
+                "half2": self.half2, "floor": self.on_floor}
+
+    @classmethod
+    def from_arrays(cls, z: Any) -> BinMap:
+        """The bins from :meth:`arrays`' names (an open ``.npz`` or a dict; ``floor`` may be absent)."""
+        names = z.files if hasattr(z, "files") else list(z)
+        return cls(z["quadrant"], z["lam1"], z["lam2"], z["half1"], z["half2"],
+                   z["floor"] if "floor" in names else None)
+
     def weights(self, n: int) -> tuple[np.ndarray, np.ndarray]:
         """(cell ids (B, 4), weights (B, 4)) of each bin for n × n cells per quadrant; rows sum to 1."""
         i1, w1 = _split(self.lam1, self.half1, n)

@@ -1,12 +1,10 @@
-"""Wave gauges and pressure probes on SPH particles (numpy; the solver hands over positions and pressures).
+"""Wave gauges on SPH particles and the analysis of their records (numpy).
 
 - Free-surface elevation at x (a gauge across the flume's width): the water depth there is the particles'
   volume per unit plan area, d(x) = Σj Vj W1(xj − x) / B over the fluid particles, with Vj = m/ρj, B the
   wetted width and W1 the one-dimensional Wendland kernel α (1 − q/2)⁴ (2q + 1), q = |r|/hs ≤ 2,
   α = 3/(4 hs) (so that ∫ W1 dx = 1). The elevation is the change of d from the still water's own reading,
   η(t) = d(t) − d(0), which cancels the small error of a kernel sum on a lattice.
-- Pressure at a point: the Shepard average Σj pj Wj / Σj Wj over the fluid particles within 2 hs (the
-  3-D Wendland kernel), NaN where no fluid is within reach (a dry probe).
 - Zero up-crossing analysis of an elevation record: the mean height and period of the individual waves
   (each from one up-crossing to the next: crest − trough, and the time between the crossings).
 """
@@ -25,12 +23,6 @@ def _wendland_1d(r: np.ndarray, hs: float) -> np.ndarray:
     return np.where(q < 2.0, w, 0.0)
 
 
-def _wendland_3d(r: np.ndarray, hs: float) -> np.ndarray:
-    q = r / hs
-    w = (21.0 / (16.0 * math.pi * hs**3)) * np.clip(1.0 - 0.5 * q, 0.0, None) ** 4 * (2.0 * q + 1.0)
-    return np.where(q < 2.0, w, 0.0)
-
-
 def water_depth(pos: np.ndarray, volume: np.ndarray, x: np.ndarray, hs: float, wet_width: float) -> np.ndarray:
     """Water depth (m) at each x (m) of fluid particles at ``pos`` (N, 3) m with volumes ``volume`` (N,) m³,
     spread over the wetted width ``wet_width`` (m)."""
@@ -40,21 +32,6 @@ def water_depth(pos: np.ndarray, volume: np.ndarray, x: np.ndarray, hs: float, w
     for i, xg in enumerate(x):
         near = np.abs(px - xg) < 2.0 * hs
         out[i] = float(np.sum(volume[near] * _wendland_1d(px[near] - xg, hs))) / wet_width
-    return out
-
-
-def probe_pressure(pos: np.ndarray, press: np.ndarray, points: np.ndarray, hs: float) -> np.ndarray:
-    """Shepard-averaged pressure (Pa) of fluid particles at ``pos`` (N, 3) m with pressures ``press`` (N,) Pa at
-    each point (P, 3) m; NaN where no particle is within 2 hs."""
-    points = np.atleast_2d(np.asarray(points, float))
-    out = np.full(len(points), math.nan)
-    for i, p in enumerate(points):
-        d = pos - p
-        near = np.einsum("ij,ij->i", d, d) < 4.0 * hs * hs
-        if np.any(near):
-            w = _wendland_3d(np.linalg.norm(d[near], axis=1), hs)
-            if w.sum() > 0:
-                out[i] = float(np.sum(w * press[near]) / w.sum())
     return out
 
 

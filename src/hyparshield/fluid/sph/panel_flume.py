@@ -191,9 +191,7 @@ class PanelRecorder:
     def save(self, path: str | Path) -> Path:
         """Write the bins and the bin forces of each load case reached (``panel_bins.npz``), so that the load
         cases can be made again for any cell count (:func:`flume_load_cases`)."""
-        b = self.loads.bins
-        arrays: dict[str, np.ndarray] = {"quadrant": b.quadrant, "lam1": b.lam1, "lam2": b.lam2, "half1": b.half1,
-                                         "half2": b.half2, "floor": b.on_floor, "x0": np.array(self.loads.x0),
+        arrays: dict[str, np.ndarray] = {**self.loads.bins.arrays(), "x0": np.array(self.loads.x0),
                                          "window": np.array(self.window)}
         if self.sum_w > 0:
             arrays["force_mean"] = self.sum_f / self.sum_w
@@ -234,7 +232,7 @@ def flume_load_cases(folder: str | Path, panel: Panel, cells: int, hw: float | N
                          f"shield base; this case has hw = {hw:g} m")
     out: dict[str, CellForces] = {}
     with np.load(npz, allow_pickle=False) as z:
-        bins = BinMap(z["quadrant"], z["lam1"], z["lam2"], z["half1"], z["half2"], z["floor"])
+        bins = BinMap.from_arrays(z)
         x0 = tuple(float(v) for v in z["x0"])
         for name in LOAD_CASES:
             if f"force_{name}" in z.files:

@@ -395,8 +395,7 @@ def write_outputs(out: str | Path, r: SphResult) -> None:
     lines = ["t,kinetic_energy,max_speed"] + [",".join(repr(float(v)) for v in row) for row in r.flow]
     write_text_atomic(out / "fluid_timeseries.csv", "\n".join(lines) + "\n")
     with atomic_path(out / "panel_bins.npz") as tmp, open(tmp, "wb") as fh:
-        np.savez(fh, quadrant=r.bins.quadrant, lam1=r.bins.lam1, lam2=r.bins.lam2, half1=r.bins.half1,
-                 half2=r.bins.half2, floor=r.bins.on_floor, force=r.bin_force)
+        np.savez(fh, **r.bins.arrays(), force=r.bin_force)
     write_text_atomic(out / "summary.json", json.dumps(r.summary.to_dict(), indent=1))
 
 
@@ -408,8 +407,7 @@ def cell_forces_from_run(out: str | Path, panel: Panel, n: int) -> CellForces:
     base = load_cell_forces(out / "cell_forces.csv")
     base.check_panel(panel)
     with np.load(out / "panel_bins.npz") as z:
-        bins = BinMap(z["quadrant"], z["lam1"], z["lam2"], z["half1"], z["half2"],
-                      z["floor"] if "floor" in z.files else None)
+        bins = BinMap.from_arrays(z)
         force = z["force"]
     return cell_forces(bins, force, panel, n, base.x0, {k: v for k, v in base.settings.items() if k != "cells"})
 

@@ -520,14 +520,6 @@ class Solver:
                             self.flow_buf)
         return float(self.flow_buf.to_numpy()[0])
 
-    def live(self) -> tuple[np.ndarray, np.ndarray]:
-        """Positions and pressures (N, 4: x, y, z m, p Pa) and codes of the live particles, for gauges and probes
-        (float64; one copy from the device, cheaper than :meth:`particles`)."""
-        posp = self.a[0].to_numpy()
-        code = self.a[3].to_numpy()
-        live = code != DEAD
-        return posp[live].astype(float), code[live]
-
     def panel_forces(self) -> np.ndarray:
         """Force (N) of the fluid on each panel bin at the last interaction, (nbins, 3) float64."""
         steps.panel_forces(self.acerho, self.a[3], self.cells.starts, self.bins, self.phys.mass, self.grid.ncells,
