@@ -476,9 +476,11 @@ def run_design(case: Case, surge: str | Path | None = None, waves: tuple[float, 
     p, hw, w = case.panel, case.hw, case.water
     column_section, strip_section = s.column_section(), s.strip_section(p)
     record = read_surge_csv(surge) if surge is not None else None
-    from hyparshield.fluid.sph.panel_flume import flume_load_cases
+    sph_loads = {}
+    if waves_from is not None:  # (the flume's module brings Taichi in: only when asked for)
+        from hyparshield.fluid.sph.panel_flume import flume_load_cases
 
-    sph_loads = flume_load_cases(waves_from, p, s.cells, hw) if waves_from is not None else {}
+        sph_loads = flume_load_cases(waves_from, p, s.cells, hw)
     goda_res = goda_for_panel(p, hw, *waves, w.rho, w.g) if waves is not None else None
     column = ColumnSpring(E=case.material.E, width=s.column_size, depth=s.column_size, height=s.column_height)
     stages: dict[str, float] = {}
