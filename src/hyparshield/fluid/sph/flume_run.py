@@ -186,7 +186,7 @@ def _analyse(data: np.ndarray, gx: np.ndarray, flume: Flume, ramp: float, t_end:
     wave = flume.wave
     out = []
     for j, x in enumerate(gx.tolist()):
-        ta, tb = steady_window(x, ramp, wave.T, wave.group_velocity, flume.length, t_end, flume.end == "wall")
+        ta, tb = steady_window(x, ramp, wave.T, wave.group_velocity, flume.length, t_end, flume.end != "sponge")
         m = (data[:, 0] >= ta) & (data[:, 0] <= tb) if len(data) else np.zeros(0, bool)
         h, t, n = zero_up_crossing(data[m, 0], data[m, 2 + j]) if m.sum() > 3 else (math.nan, math.nan, 0)
         ok = n > 0
