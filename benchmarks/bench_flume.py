@@ -100,6 +100,7 @@ def generate(args: argparse.Namespace) -> None:
 def wall(args: argparse.Namespace) -> None:
     from hyparshield.fluid.goda import goda
     from hyparshield.fluid.sph.flume_plots import plot_wall_force
+    from hyparshield.fluid.sph.wave_settings import structure_window
     from hyparshield.plotting import save_figure, use_headless_backend
 
     use_headless_backend()
@@ -112,9 +113,7 @@ def wall(args: argparse.Namespace) -> None:
     for name in args.case.split(","):
         fl, rw, r, wt, folder = _run(name, args.per_h, args.arch, "wall", Path(args.out), 2.5)
         w = fl.wave
-        cg = w.group_velocity
-        t_a = rw.ramp + 2.0 * fl.length / cg + w.T  # the steady incident wave has reflected off the wall
-        t_b = 3.0 * fl.length / cg  # the wave reflected by the paddle arrives back
+        t_a, t_b = structure_window(rw)  # the steady standing wave, before the paddle's re-reflection
         per_m = r.wall_force / fl.wet_width
         m = (r.t >= t_a) & (r.t <= t_b)
         peak = float(per_m[m].max()) if m.any() else float("nan")
@@ -150,7 +149,7 @@ def panel(args: argparse.Namespace) -> None:
     from hyparshield.fluid.sph.flume_plots import plot_shield_pressures
     from hyparshield.fluid.sph.flume_run import run_flume
     from hyparshield.fluid.sph.panel_flume import PanelRecorder, build_panel_flume
-    from hyparshield.fluid.sph.wave_settings import WaveSettings, panel_window
+    from hyparshield.fluid.sph.wave_settings import WaveSettings, structure_window
     from hyparshield.plotting import save_figure, use_headless_backend
     from hyparshield.structure.fem import run_fem
 
@@ -170,7 +169,7 @@ def panel(args: argparse.Namespace) -> None:
         s = _settings(H / args.per_h, args.arch).with_(cells=6)
         rw = WaveSettings(H=H, T=T, end="panel").resolve(hw, s, g, panel_width=2.0 * p.c)
         fl, loads = build_panel_flume(p, rw.wave, s, rw.length, rho)
-        rec = PanelRecorder(loads, panel_window(rw))
+        rec = PanelRecorder(loads, structure_window(rw))
         folder = Path(args.out) / f"panel_{name}_perH{args.per_h:g}"
         t = time.perf_counter()
         r = run_flume(fl, s, rw.t_end, rw.gauges, rw.ramp, rw.sample_every, out=folder, recorder=rec)

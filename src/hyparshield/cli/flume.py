@@ -46,10 +46,10 @@ def flume(case: Annotated[Path, typer.Argument(help="case file (TOML) with a [wa
         recorder = None
         if rw.end == "panel":
             from hyparshield.fluid.sph.panel_flume import PanelRecorder, build_panel_flume
-            from hyparshield.fluid.sph.wave_settings import panel_window
+            from hyparshield.fluid.sph.wave_settings import structure_window
 
             fl, loads = build_panel_flume(c.panel, rw.wave, s, rw.length, c.water.rho)
-            recorder = PanelRecorder(loads, panel_window(rw))
+            recorder = PanelRecorder(loads, structure_window(rw))
         else:
             from hyparshield.fluid.sph.flume import build_flume
 

@@ -114,10 +114,10 @@ class WaveSettings:
                              periodic)
 
 
-def panel_window(rw: ResolvedWaves) -> tuple[float, float]:
-    """The steady window at the umbrella (s): from one period after the end of the paddle's ramp has reached
-    the shield (at the group velocity) to the return of the wave it reflected, re-reflected by the paddle
-    (three flume lengths at the group velocity), or the end of the run."""
+def structure_window(rw: ResolvedWaves) -> tuple[float, float]:
+    """The steady window at the structure at the far end, the umbrella or a wall (s): from one period after the
+    end of the paddle's ramp has reached it (at the group velocity) to the return of the wave it reflected,
+    re-reflected by the paddle (three flume lengths at the group velocity), or the end of the run."""
     cg = rw.wave.group_velocity
     return rw.ramp + rw.length / cg + rw.wave.T, min(3.0 * rw.length / cg, rw.t_end)
 
