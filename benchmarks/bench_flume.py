@@ -39,30 +39,33 @@ from bench_sph import machine
 
 #: H (m), T (s), depth (m). A and B are near-linear (H/h 0.10 and 0.125); C is the compact one for a short GPU
 #: run (H/h 0.25, kh 1.0, Ursell number 10: about 300,000 particles at 10 per H in a periodic flume)
-CASES = {"A": (0.04, 1.2, 0.4), "B": (0.05, 1.6, 0.4), "C": (0.05, 1.0, 0.2)}
+CASES = {"A": (0.04, 1.2, 0.4), "B": (0.05, 1.6, 0.4), "C": (0.05, 1.0, 0.2), "D": (0.06, 0.9, 0.25)}
 
 
-def _settings(dp: float, arch: str):
+def _settings(dp: float, arch: str, coefsound: float = 20.0):
     from hyparshield.fluid.sph.settings import SphSettings
 
-    return SphSettings(dp=dp, arch=arch)
+    return SphSettings(dp=dp, arch=arch, coefsound=coefsound)
 
 
-def _run(name: str, per_h: float, arch: str, end: str, out: Path, lengths: float):
+def _run(name: str, per_h: float, arch: str, end: str, out: Path, lengths: float, dim: int = 3,
+         coefsound: float = 20.0):
     from hyparshield.fluid.sph.flume import build_flume
     from hyparshield.fluid.sph.flume_run import run_flume
     from hyparshield.fluid.sph.wave_settings import WaveSettings
 
     H, T, h = CASES[name]
-    s = _settings(H / per_h, arch)
-    ws = WaveSettings(H=H, T=T, depth=h, end=end)
+    s = _settings(H / per_h, arch, coefsound)
+    ws = WaveSettings(H=H, T=T, depth=h, end=end, dim=dim)
     w = ws.wave(h)
-    ws = WaveSettings(H=H, T=T, depth=h, end=end, length=lengths * w.wavelength,
-                      gauges=(w.wavelength, 1.5 * w.wavelength) if end == "sponge" else (0.5 * w.wavelength,),
+    # sponge: gauges at 1 and 1.5 L for the wave, and 1.2 L beside the first for the reflection (Δx = 0.2 L)
+    ws = WaveSettings(H=H, T=T, depth=h, end=end, dim=dim, length=lengths * w.wavelength,
+                      gauges=(w.wavelength, 1.2 * w.wavelength, 1.5 * w.wavelength) if end == "sponge"
+                      else (0.5 * w.wavelength,),
                       t_end=None if end == "sponge" else 2 * T + 3.0 * lengths * w.wavelength / w.group_velocity)
     rw = ws.resolve(h, s)
-    fl = build_flume(rw.wave, rw.length, rw.width, s, 1000.0, rw.end, rw.damping, rw.periodic)
-    folder = out / f"{end}_{name}_perH{per_h:g}"
+    fl = build_flume(rw.wave, rw.length, rw.width, s, 1000.0, rw.end, rw.damping, rw.periodic, rw.dim)
+    folder = out / (f"{end}_{name}_perH{per_h:g}" + ("_2d" if dim == 2 else ""))
     t = time.perf_counter()
     r = run_flume(fl, s, rw.t_end, rw.gauges, rw.ramp, rw.sample_every, rw.damping_rate, out=folder)
     return fl, rw, r, time.perf_counter() - t, folder
@@ -80,7 +83,8 @@ def generate(args: argparse.Namespace) -> None:
           "| T measured | error | steps | wall (s) | M particle-steps/s |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for name in args.case.split(","):
-        fl, rw, r, wall, folder = _run(name, args.per_h, args.arch, "sponge", Path(args.out), 3.0)
+        fl, rw, r, wall, folder = _run(name, args.per_h, args.arch, "sponge", Path(args.out), 3.0, args.dim,
+                                       args.coefsound)
         fig, axes = plt.subplots(len(r.gauge_x), 1, figsize=(8.0, 3.0 * len(r.gauge_x)), squeeze=False)
         for j, g in enumerate(r.summary["gauge_analysis"]):
             plot_gauge(r, j, axes[j, 0])
@@ -111,7 +115,8 @@ def wall(args: argparse.Namespace) -> None:
           "SPH / Sainflou − 1 | steps | wall (s) |")
     print("|---|---|---|---|---|---|---|---|---|---|---|")
     for name in args.case.split(","):
-        fl, rw, r, wt, folder = _run(name, args.per_h, args.arch, "wall", Path(args.out), 2.5)
+        fl, rw, r, wt, folder = _run(name, args.per_h, args.arch, "wall", Path(args.out), 2.5, args.dim,
+                                     args.coefsound)
         w = fl.wave
         t_a, t_b = structure_window(rw)  # the steady standing wave, before the paddle's re-reflection
         per_m = r.wall_force / fl.wet_width
@@ -249,6 +254,8 @@ def main() -> None:
         p.add_argument("--case", default="A" if name == "wall" else "A,B")
         p.add_argument("--arch", default="cpu")
         p.add_argument("--out", default="results/flume")
+        p.add_argument("--dim", type=int, choices=(2, 3), default=3)
+        p.add_argument("--coefsound", type=float, default=20.0)
         p.set_defaults(fn=fn)
     a = ap.parse_args()
     np.set_printoptions(precision=4)

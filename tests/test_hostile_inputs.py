@@ -44,6 +44,9 @@ CASES = {
     "waves_period": VAL + "\n[waves]\nH = 0.5\nT = 0.0\ndepth = 2.0\n",
     "waves_steep": VAL + "\n[waves]\nH = 1.0\nT = 1.0\ndepth = 2.0\n",
     "waves_none": VAL,
+    "waves_dim": VAL + "\n[waves]\nH = 0.5\nT = 10.0\ndepth = 2.0\ndim = 1\n",
+    "waves_2d_panel": VAL + "\n[waves]\nH = 0.5\nT = 10.0\ndepth = 2.0\ndim = 2\nend = \"panel\"\n",
+    "waves_probe": VAL + "\n[waves]\nH = 0.5\nT = 10.0\ndepth = 2.0\nprobes = [[5.0, 0.0, 40.0]]\n",
 }
 
 
@@ -118,6 +121,9 @@ HOSTILE = [
     ("flume: T = 0", ["flume", "{case:waves_period}", "--out", "{out}"], "waves T"),
     ("flume: a wave steeper than Miche's limit", ["flume", "{case:waves_steep}", "--out", "{out}"], "steepness"),
     ("flume: no [waves] section", ["flume", "{case:waves_none}", "--out", "{out}"], "[waves]"),
+    ("flume: dim = 1", ["flume", "{case:waves_dim}", "--out", "{out}"], "dim = 1"),
+    ("flume: a 2-D panel", ["flume", "{case:waves_2d_panel}", "--out", "{out}"], "three-dimensional"),
+    ("flume: a probe above the walls", ["flume", "{case:waves_probe}", "--out", "{out}"], "probes: (5, 0, 40)"),
     ("validate: unknown base", ["validate", POC, "--base", "hinge", "--out", "{out}"], "base"),
     ("validate: cells out of range", ["validate", POC, "--cells", "0-99", "--out", "{out}"], "cells"),
 ]

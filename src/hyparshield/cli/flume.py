@@ -53,13 +53,13 @@ def flume(case: Annotated[Path, typer.Argument(help="case file (TOML) with a [wa
         else:
             from hyparshield.fluid.sph.flume import build_flume
 
-            fl = build_flume(rw.wave, rw.length, rw.width, s, c.water.rho, rw.end, rw.damping, rw.periodic)
+            fl = build_flume(rw.wave, rw.length, rw.width, s, c.water.rho, rw.end, rw.damping, rw.periodic, rw.dim)
     from hyparshield.fluid.sph.flume_run import FlumeInterrupted, run_flume
 
     try:
         with guard():
             r = run_flume(fl, s, rw.t_end, rw.gauges, rw.ramp, rw.sample_every, rw.damping_rate, out=out,
-                          quiet=quiet, resume=resume, recorder=recorder)
+                          quiet=quiet, resume=resume, recorder=recorder, probes=rw.probes)
     except FlumeInterrupted as exc:
         typer.echo(f"interrupted: {exc}", err=True)
         raise typer.Exit(code=130) from None

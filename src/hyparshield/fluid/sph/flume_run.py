@@ -27,12 +27,13 @@ from hyparshield import __version__
 from hyparshield._io import write_text_atomic
 from hyparshield.fluid.sph.checkpoint import CHECKPOINT_NAME, load_checkpoint, save_checkpoint
 from hyparshield.fluid.sph.flume import Flume
-from hyparshield.fluid.sph.gauges import steady_window, zero_up_crossing
+from hyparshield.fluid.sph.gauges import incident_reflected, steady_window, zero_up_crossing
 from hyparshield.fluid.sph.loop import progress, signals
 from hyparshield.fluid.sph.settings import SphSettings
 from hyparshield.fluid.wavemaker import PistonMotion
 
-FLUME_OUTPUTS = ("summary.json", "gauges.csv", "wall_force.csv", "panel_timeseries.csv", "panel_bins.npz",
+FLUME_OUTPUTS = ("summary.json", "gauges.csv", "probes.csv", "wall_force.csv", "panel_timeseries.csv",
+                 "panel_bins.npz",
                  *(f"cell_forces_{k}{e}" for k in ("mean", "max_moment", "max_uplift") for e in (".csv", ".meta.json")))
 
 
@@ -56,6 +57,8 @@ class FlumeResult:
     moment: np.ndarray | None = None
     base_z: np.ndarray | None = None
     load_cases: dict[str, Any] = field(default_factory=dict)
+    probe_xyz: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))  # (P, 3) m
+    probe_p: np.ndarray = field(default_factory=lambda: np.zeros((0, 0)))  # (S, P) Pa
 
     @property
     def wall_force(self) -> np.ndarray:
@@ -67,12 +70,14 @@ class FlumeResult:
 def run_flume(flume: Flume, s: SphSettings, t_end: float, gauges: tuple[float, ...] = (), ramp: float | None = None,
               sample_every: float | None = None, damping_rate: float = 10.0, out: str | Path | None = None,
               quiet: bool = False, resume: str | Path | None = None,
-              stop_after_steps: int | None = None, recorder: Any = None) -> FlumeResult:
+              stop_after_steps: int | None = None, recorder: Any = None,
+              probes: tuple[tuple[float, float, float], ...] = ()) -> FlumeResult:
     """Run ``flume`` to ``t_end`` (s) with its wave's paddle (ramped over ``ramp`` s, default 2 T); ``gauges``:
     x of the wave gauges (m from the paddle's face at rest); ``sample_every`` (s, default T/50);
     ``damping_rate`` (1/s) of the sponge, if the flume has one. ``recorder``
     (:class:`~hyparshield.fluid.sph.panel_flume.PanelRecorder`) records a panel's cells, moment and load
-    cases instead of the raw bins."""
+    cases instead of the raw bins. ``probes``: points (x, y, z) m where the pressure is recorded
+    (:meth:`~hyparshield.fluid.sph.solver.Solver.probe_pressures`), in probes.csv."""
     from hyparshield.fluid.sph import _ti
     from hyparshield.fluid.sph.neighbours import MOVING
     from hyparshield.fluid.sph.solver import Solver
@@ -82,6 +87,7 @@ def run_flume(flume: Flume, s: SphSettings, t_end: float, gauges: tuple[float, .
     motion = PistonMotion(wave, ramp)
     dt_s = wave.T / 50.0 if sample_every is None else float(sample_every)
     gx = np.asarray(gauges, float)
+    px = np.asarray(probes, float).reshape(-1, 3)
     cfg = _ti.ensure_init(s.arch, s.precision, s.threads)
     solver = Solver(flume.parts, flume.phys, flume.n_bins)
 
@@ -91,17 +97,20 @@ def run_flume(flume: Flume, s: SphSettings, t_end: float, gauges: tuple[float, .
 
     still = reading()
     rows: list[np.ndarray] = []
+    prows: list[np.ndarray] = []
     x_now = 0.0
     wall_before = 0.0
     steps_before = 0
     meta = {"settings": {k: v for k, v in s.to_dict().items() if k not in ("t_end", "checkpoint_every", "threads",
                                                                              "arch")},
             "wave": [wave.H, wave.T, wave.h], "length": flume.length, "width": flume.width, "end": flume.end,
-            "damping": flume.damping, "particles": flume.parts.n, "gauges": gx.tolist(), "ramp": ramp}
+            "dim": flume.dim, "damping": flume.damping, "particles": flume.parts.n, "gauges": gx.tolist(),
+            "ramp": ramp, "probes": px.tolist()}
     if resume is not None:
         state, acc, old = load_checkpoint(resume, meta)
         solver.set_state(state)
         rows = [r for r in np.asarray(acc["rows"])]
+        prows = [r for r in np.asarray(acc["probe_rows"])] if "probe_rows" in acc else []
         still = np.asarray(acc["still"], float)
         if recorder is not None:
             recorder.load(acc)
@@ -118,6 +127,7 @@ def run_flume(flume: Flume, s: SphSettings, t_end: float, gauges: tuple[float, .
     def checkpoint(wall: float) -> None:
         if ckpt is not None:
             acc = {"rows": np.array(rows) if rows else np.zeros((0, ncol)), "still": still, "x_now": x_now,
+                   "probe_rows": np.array(prows) if prows else np.zeros((0, len(px))),
                    **(recorder.state() if recorder is not None else {})}
             save_checkpoint(ckpt, solver.get_state(), acc, {**meta, "wall": wall})
 
@@ -137,6 +147,8 @@ def run_flume(flume: Flume, s: SphSettings, t_end: float, gauges: tuple[float, .
                 eta = reading() - still
                 rec = recorder.sample(solver.t, fb) if recorder is not None else fb.ravel()
                 rows.append(np.concatenate([[solver.t, x_now], eta, rec]))
+                if len(px):
+                    prows.append(solver.probe_pressures(px))
                 next_sample += dt_s
             now = time.perf_counter()
             bar(solver.t, (solver.nstep - steps_before) / max(now - t0, 1e-9))
@@ -156,9 +168,10 @@ def run_flume(flume: Flume, s: SphSettings, t_end: float, gauges: tuple[float, .
                "runaway": solver.runaway, "arch": cfg.arch, "precision": cfg.precision,
                "wave": {**asdict(wave), "wavelength": wave.wavelength, "stroke": wave.stroke, "kh": wave.kh},
                "depth": flume.depth, "length": flume.length, "width": flume.width, "end": flume.end,
-               "damping": flume.damping, "ramp": ramp, "gauges": gx.tolist(), "c0": flume.phys.c0,
+               "dim": flume.dim, "damping": flume.damping, "ramp": ramp, "gauges": gx.tolist(), "c0": flume.phys.c0,
                "hs": flume.phys.hs, "settings": s.to_dict(),
-               "gauge_analysis": _analyse(data, gx, flume, ramp, solver.t)}
+               "gauge_analysis": _analyse(data, gx, flume, ramp, solver.t),
+               "reflection": _reflection(data, gx, flume, ramp, solver.t)}
     body = data[:, 2 + gx.size:]
     extra: dict[str, Any] = {}
     if recorder is not None:
@@ -170,8 +183,10 @@ def run_flume(flume: Flume, s: SphSettings, t_end: float, gauges: tuple[float, .
         summary["hw"] = recorder.loads.hw
         summary["load_cases"] = {k: {"t": v.settings.get("t"), "value": v.settings.get("value"),
                                      "total_force": v.total().tolist()} for k, v in extra["load_cases"].items()}
+    summary["probes"] = px.tolist()
     result = FlumeResult(data[:, 0], data[:, 1], tuple(gx.tolist()), data[:, 2:2 + gx.size],
-                         body.reshape(len(data), -1, 3), summary, **extra)
+                         body.reshape(len(data), -1, 3), summary, **extra, probe_xyz=px,
+                         probe_p=np.array(prows) if prows else np.zeros((len(data), len(px))))
     if out is not None:
         if recorder is not None:
             recorder.save(out / "panel_bins.npz")
@@ -195,6 +210,23 @@ def _analyse(data: np.ndarray, gx: np.ndarray, flume: Flume, ramp: float, t_end:
     return out
 
 
+def _reflection(data: np.ndarray, gx: np.ndarray, flume: Flume, ramp: float, t_end: float) -> dict[str, Any] | None:
+    """The sponge's reflection, from the gauges (two or more) once the wave it reflects has come back to all of
+    them: from one period after the end of the ramp, reflected at the sponge's front, has reached the
+    nearest gauge, to the end of the run (:func:`~hyparshield.fluid.sph.gauges.incident_reflected`); None
+    without a sponge, two gauges or a whole period in that window."""
+    if flume.end != "sponge" or gx.size < 2 or not len(data):
+        return None
+    wave = flume.wave
+    front = flume.length - flume.damping
+    ta = ramp + (2.0 * front - float(gx.min())) / wave.group_velocity + wave.T
+    hi, hr, kr = incident_reflected(data[:, 0], data[:, 2:2 + gx.size], gx, wave.T, wave.k, ta, t_end)
+    if not math.isfinite(kr):
+        return None
+    return {"t_from": ta, "t_to": t_end, "H_incident": hi, "H_reflected": hr, "Kr": kr,
+            "method": "Goda & Suzuki (1976), least squares over the gauges"}
+
+
 def write_flume_outputs(out: str | Path, r: FlumeResult, flume: Flume) -> None:
     """gauges.csv (t s, paddle m, η at each gauge m), wall_force.csv (t s, the structure's horizontal force per
     metre N/m and per row or cell N), for a panel panel_timeseries.csv (t s, moment N·m, base reaction N) and
@@ -216,4 +248,9 @@ def write_flume_outputs(out: str | Path, r: FlumeResult, flume: Flume) -> None:
         lines = ["t,moment,base_z_water"] + [f"{t!r},{m!r},{b!r}" for t, m, b in
                                              zip(r.t.tolist(), r.moment.tolist(), r.base_z.tolist(), strict=True)]
         write_text_atomic(out / "panel_timeseries.csv", "\n".join(lines) + "\n")
+    if len(r.probe_xyz):
+        head = ["t"] + [f"p_x{x:g}_y{y:g}_z{z:g}" for x, y, z in r.probe_xyz.tolist()]
+        lines = [",".join(head)] + [",".join(repr(float(v)) for v in row)
+                                    for row in np.column_stack([r.t, r.probe_p])]
+        write_text_atomic(out / "probes.csv", "\n".join(lines) + "\n")
     write_text_atomic(out / "summary.json", json.dumps(r.summary, indent=1))

@@ -7,6 +7,11 @@
   η(t) = d(t) − d(0), which cancels the small error of a kernel sum on a lattice.
 - Zero up-crossing analysis of an elevation record: the mean height and period of the individual waves
   (each from one up-crossing to the next: crest − trough, and the time between the crossings).
+- Incident and reflected waves from two or more gauges (Goda & Suzuki 1976, "Estimation of incident and
+  reflected waves in random wave experiments", Proc. 15th ICCE; here for one frequency, by least squares as
+  Mansard & Funke 1980 extend it to more gauges): each gauge's complex amplitude at the wave's frequency
+  over whole periods, C_j = I e^{+i k x_j} + R e^{−i k x_j} (η_j = Re C_j e^{−iωt}), solved for the
+  incident I and reflected R amplitudes; the reflection coefficient is |R| / |I|.
 """
 
 from __future__ import annotations
@@ -56,3 +61,33 @@ def steady_window(x: float, ramp: float, period: float, group_velocity: float, l
     t_a = ramp + x / group_velocity + period
     t_b = (2.0 * length - x) / group_velocity if reflecting else t_end
     return t_a, min(t_b, t_end)
+
+
+def incident_reflected(t: np.ndarray, etas: np.ndarray, xs: np.ndarray, period: float, k: float, t_from: float,
+                       t_to: float) -> tuple[float, float, float]:
+    """Incident and reflected wave heights (m) and the reflection coefficient Kr = H_R / H_I of records η_j(t)
+    (``etas`` (S, G) m, at gauges ``xs`` (G,) m, times ``t`` (S,) s) at the wave of ``period`` (s) and
+    wavenumber ``k`` (1/m), over the whole periods between ``t_from`` and ``t_to`` (s).
+
+    The gauges must not all lie a multiple of half a wavelength apart (the two waves are then
+    indistinguishable): Goda & Suzuki keep 0.05 < Δx / L < 0.45. Returns (nan, nan, nan) when fewer than
+    two gauges or one period of record are given."""
+    t = np.asarray(t, float)
+    e = np.atleast_2d(np.asarray(etas, float).T).T
+    xs = np.atleast_1d(np.asarray(xs, float))
+    nper = math.floor((t_to - t_from) / period + 1e-9)
+    if xs.size < 2 or nper < 1:
+        return math.nan, math.nan, math.nan
+    m = (t >= t_from) & (t < t_from + nper * period)
+    if m.sum() < 8:
+        return math.nan, math.nan, math.nan
+    omega = 2.0 * math.pi / period
+    tt = t[m]
+    w = np.gradient(tt)  # trapezoid-like weights for an uneven sampling
+    phase = np.exp(1j * omega * tt)
+    ee = e[m] - e[m].mean(axis=0)
+    c = 2.0 * (w[:, None] * ee * phase[:, None]).sum(axis=0) / w.sum()  # η_j ≈ Re(C_j e^{−iωt})
+    a = np.stack([np.exp(1j * k * xs), np.exp(-1j * k * xs)], axis=1)  # towards +x: cos(kx − ωt + φ)
+    sol, *_ = np.linalg.lstsq(a, c, rcond=None)
+    hi, hr = 2.0 * abs(sol[0]), 2.0 * abs(sol[1])
+    return float(hi), float(hr), float(hr / hi) if hi > 0 else math.nan

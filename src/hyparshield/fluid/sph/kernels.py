@@ -1,6 +1,7 @@
 """The Wendland quintic kernel in 3-D (METHOD §4.1), as Taichi functions and a numpy twin.
 
-W(q) = αD (1 − q/2)⁴ (2q + 1) for 0 ≤ q ≤ 2, q = r/hs, αD = 21 / (16 π hs³) (1/m³).
+W(q) = αD (1 − q/2)⁴ (2q + 1) for 0 ≤ q ≤ 2, q = r/hs, αD = 21 / (16 π hs³) (1/m³); in 2-D (the flume's
+vertical slice, ``dim = 2``) αD = 7 / (4 π hs²) (1/m², Wendland 1995, DualSPHysics' 2-D constant).
 dW/dr = −5 αD q (1 − q/2)³ / hs, so the gradient is ∇W = F(q) (ri − rj) with
 F = −5 αD (1 − q/2)³ / hs² (1/m⁵): :func:`grad_factor` returns F, as
 DualSPHysics' Wendland "fac" does.
@@ -16,8 +17,11 @@ import taichi as ti
 from hyparshield.fluid.sph import _ti
 
 
-def alpha_d(hs: float) -> float:
-    """Normalisation αD = 21 / (16 π hs³) (1/m³) of the 3-D Wendland quintic kernel."""
+def alpha_d(hs: float, dim: int = 3) -> float:
+    """Normalisation αD of the Wendland quintic kernel: 21 / (16 π hs³) (1/m³) in 3-D, 7 / (4 π hs²) (1/m²) in
+    2-D."""
+    if dim == 2:
+        return 7.0 / (4.0 * math.pi * hs**2)
     return 21.0 / (16.0 * math.pi * hs**3)
 
 

@@ -41,6 +41,7 @@ import taichi as ti
 from hyparshield.errors import AnalysisError
 from hyparshield.fluid.sph import _ti, steps, symmetric
 from hyparshield.fluid.sph import params as pm
+from hyparshield.fluid.sph.kernels import alpha_d
 from hyparshield.fluid.sph.launch import LaunchPlan
 from hyparshield.fluid.sph.neighbours import (
     DEAD,
@@ -87,6 +88,7 @@ class Physics:
     rho_max: float
     cell_mode: int
     xsplit: int = 4
+    dim: int = 3  # 2: a vertical slice in x–z, one particle layer at y = 0, masses and forces per metre of width
 
     @property
     def eta2(self) -> float:
@@ -328,6 +330,7 @@ class Solver:
         self.verlet_count = 0
         self.dt_pre = 0.0
         self.runaway = 0
+        self._probe_buf: tuple | None = None
         self._load_particles(parts)
         use_graph = self.stable if graph is None else bool(graph)
         sample = self._launch_values()
@@ -337,7 +340,7 @@ class Solver:
     # ---- set-up --------------------------------------------------------------
     def _params(self) -> np.ndarray:
         p, g = self.phys, self.grid
-        awen = 21.0 / (16.0 * math.pi * p.hs**3)
+        awen = alpha_d(p.hs, p.dim)
         q = p.dp / p.hs
         wdp = awen * (1 - 0.5 * q) ** 4 * (2 * q + 1)
         vals = {"h": p.hs, "mass": p.mass, "rho0": p.rho0, "c0": p.c0, "alpha": p.alpha, "fvb": p.fvb,
@@ -519,6 +522,26 @@ class Solver:
         steps.column_volume(self.a[0], self.a[1], self.a[3], self.ntot, float(x), self.phys.hs, self.phys.mass,
                             self.flow_buf)
         return float(self.flow_buf.to_numpy()[0])
+
+    def probe_pressures(self, points: np.ndarray, dry: float = 0.2) -> np.ndarray:
+        """Pressure (Pa) at each point of ``points`` (P, 3) m: the Shepard-corrected kernel interpolation of the
+        particles' pressures (:func:`steps.probe_pressure`), 0 where the fluid's kernel sum is below ``dry`` (a
+        point out of the water)."""
+        pts = np.ascontiguousarray(np.atleast_2d(points), dtype=self.cfg.np_dtype)
+        if not len(pts):
+            return np.zeros(0)
+        if self._probe_buf is None or self._probe_buf[0].shape[0] != len(pts):
+            fp = ti.f32 if self.cfg.precision == "f32" else ti.f64
+            self._probe_buf = (ti.ndarray(fp, shape=(len(pts), 3)),
+                               ti.ndarray(ti.f64, shape=(len(pts), 3)))
+        where, sums = self._probe_buf
+        where.from_numpy(pts)
+        steps.probe_pressure(self.a[0], self.a[1], self.a[3], self.ntot, where, len(pts), self.phys.hs,
+                             alpha_d(self.phys.hs, self.phys.dim), self.phys.mass, self.grid.ly, sums)
+        s = sums.to_numpy()
+        with np.errstate(invalid="ignore", divide="ignore"):
+            p = np.where(s[:, 1] > 0, s[:, 0] / np.where(s[:, 1] > 0, s[:, 1], 1.0), 0.0)
+        return np.where(s[:, 2] >= dry, p, 0.0)
 
     def panel_forces(self) -> np.ndarray:
         """Force (N) of the fluid on each panel bin at the last interaction, (nbins, 3) float64."""

@@ -241,3 +241,36 @@ def column_volume(posp: ti.types.ndarray(ndim=1), velrho: ti.types.ndarray(ndim=
             if q < 2.0:
                 u = 1.0 - 0.5 * q
                 ti.atomic_add(out[0], ti.cast(mass / velrho[i][3] * a * u * u * u * u * (2.0 * q + 1.0), ti.f64))
+
+
+@ti.kernel
+def probe_pressure(posp: ti.types.ndarray(ndim=1), velrho: ti.types.ndarray(ndim=1),
+                   code: ti.types.ndarray(ndim=1), n: ti.i32, probes: ti.types.ndarray(ndim=2), nprobe: ti.i32,
+                   hs: float, awen: float, mass: float, ly: float, out: ti.types.ndarray(ndim=2)):
+    """Kernel sums at each probe point j (``probes`` (P, 3) m) over the live particles within 2 hs (fluid and
+    boundary: the boundary particles' DBC pressure stands for the wall's): out[j] = (Σ Pj Vj W, Σ Vj W, the
+    fluid's Σ Vj W), Vj = m/ρj, W the Wendland kernel of normalisation ``awen``; y taken to the nearest image
+    over a period ``ly`` (m, 0: none). The Shepard-corrected pressure is out[j, 0] / out[j, 1]
+    (DualSPHysics' MeasureTool does the same)."""
+    for j in range(nprobe):
+        out[j, 0] = 0.0
+        out[j, 1] = 0.0
+        out[j, 2] = 0.0
+    for i in range(n):
+        if code[i] != DEAD:
+            p = posp[i]
+            vol = mass / velrho[i][3]
+            for j in range(nprobe):
+                dx = p[0] - probes[j, 0]
+                dy = p[1] - probes[j, 1]
+                dz = p[2] - probes[j, 2]
+                if ly > 0.0:
+                    dy -= ly * ti.round(dy / ly)
+                q = ti.sqrt(dx * dx + dy * dy + dz * dz) / hs
+                if q < 2.0:
+                    u = 1.0 - 0.5 * q
+                    w = ti.cast(vol * awen * u * u * u * u * (2.0 * q + 1.0), ti.f64)
+                    ti.atomic_add(out[j, 0], w * ti.cast(p[3], ti.f64))
+                    ti.atomic_add(out[j, 1], w)
+                    if code[i] == FLUID:
+                        ti.atomic_add(out[j, 2], w)

@@ -111,14 +111,15 @@ def hydrostatic_density(phys: Physics, z: np.ndarray, z_surface: float, g: float
     return phys.density(phys.rho0 * g * np.clip(z_surface - np.asarray(z, float), 0.0, None))
 
 
-def physics_from(settings: SphSettings, rho0: float, g: float, hswl: float) -> Physics:
-    """Physics constants of a run: c0 = coefsound·sqrt(g·hswl), mass ρ0 dp³ (DualSPHysics)."""
-    return Physics(dp=settings.dp, hs=settings.hs, mass=rho0 * settings.dp**3, rho0=rho0,
+def physics_from(settings: SphSettings, rho0: float, g: float, hswl: float, dim: int = 3) -> Physics:
+    """Physics constants of a run: c0 = coefsound·sqrt(g·hswl), mass ρ0 dp³ (DualSPHysics; ρ0 dp² per metre of
+    width in 2-D, ``dim = 2``)."""
+    return Physics(dp=settings.dp, hs=settings.hs, mass=rho0 * settings.dp**dim, rho0=rho0,
                    c0=settings.coefsound * math.sqrt(g * hswl), gravity=(0.0, 0.0, -g), gamma=settings.gamma,
                    alpha=settings.alpha, fvb=settings.fvb, delta=settings.delta, tensile=settings.tensile,
                    cfl=settings.cfl, verlet_steps=settings.verlet_steps, scheme=settings.scheme,
                    rho_min=settings.rho_min,
-                   rho_max=settings.rho_max, cell_mode=settings.cell_mode)
+                   rho_max=settings.rho_max, cell_mode=settings.cell_mode, dim=dim)
 
 
 # ---- the validation tank ---------------------------------------------------------

@@ -13,7 +13,12 @@ Keys (m, s, 1/s):
 - ``periodic`` (default true, false with the panel): no side walls, y periodic over the width (default
   6.5 hs, the narrowest that holds three search cells);
 - ``gauges``: x of the wave gauges from the paddle's face at rest (default one and one and a half
-  wavelengths, where they fit; half a wavelength with the panel).
+  wavelengths, where they fit; half a wavelength with the panel);
+- ``probes``: points ``[x, y, z]`` (m: from the paddle's face at rest, across from the centre line, up from the
+  floor) where the pressure is recorded in probes.csv (y = 0 in 2-D);
+- ``dim`` (default 3): 2 makes the flume its vertical x–z slice, one particle layer, per metre of width
+  (DualSPHysics' 2-D mode: a tenth of the particles, for long-crested waves on a wall or a sponge; not with
+  the panel, and ``width`` and ``periodic`` are then left out).
 
 The numerics (dp, hs, c0, the scheme) are ``[sph]``'s. Everything is checked here, before any particle is made.
 """
@@ -47,10 +52,23 @@ class WaveSettings:
     sample_every: float | None = None
     gauges: tuple[float, ...] | None = None
     periodic: bool | None = None
+    probes: tuple[tuple[float, float, float], ...] = ()
+    dim: int = 3
 
     def __post_init__(self) -> None:
         if self.end not in ENDS:
             raise InputError(f"[waves] end = {self.end!r} is unknown; allowed: {', '.join(ENDS)}")
+        if self.dim not in (2, 3):
+            raise InputError(f"[waves] dim = {self.dim!r} is not allowed; allowed: 2 (a vertical slice, per metre "
+                             "of width) or 3")
+        if self.dim == 2:
+            if self.end == "panel":
+                raise InputError("[waves] dim = 2 with end = \"panel\": the umbrella is three-dimensional (a 2-D "
+                                 "flume ends in a wall or a sponge)")
+            for name in ("width", "periodic"):
+                if getattr(self, name) is not None:
+                    raise InputError(f"[waves] {name} with dim = 2: a 2-D flume is per metre of width; leave "
+                                     f"{name} out")
         check_range("[waves] damping_rate", self.damping_rate, lo=0.0, lo_inclusive=False, hi=1e4, unit="1/s")
         for name in ("ramp", "t_end", "sample_every"):
             v = getattr(self, name)
@@ -89,7 +107,9 @@ class WaveSettings:
                              "periodic panel is not built yet); leave periodic out")
         if periodic and self.width is None:
             width = 6.5 * sph.hs
-        check_flume(w, length, width, sph, self.end, damping, periodic)
+        if self.dim == 2:
+            width, periodic = 1.0, False
+        check_flume(w, length, width, sph, self.end, damping, periodic, self.dim)
         ramp = 2.0 * w.T if self.ramp is None else self.ramp
         if self.t_end is not None:
             t_end = self.t_end
@@ -106,12 +126,19 @@ class WaveSettings:
             if not 2.0 * sph.hs <= x <= length - 2.0 * sph.hs:
                 raise InputError(f"[waves] gauges: x = {x:g} m is outside the flume's water (from {2 * sph.hs:.3g} "
                                  f"to {length - 2 * sph.hs:.4g} m, 2 hs clear of the paddle and the end wall)")
+        top = w.h + max(3.0 * w.H, 0.25 * w.h)
+        for x, y, z in self.probes:
+            if not (0.0 <= x <= length and abs(y) <= 0.5 * width and 0.0 <= z <= top) or (self.dim == 2 and y != 0):
+                raise InputError(f"[waves] probes: ({x:g}, {y:g}, {z:g}) m is outside the flume (x from 0 to "
+                                 f"{length:.4g} m, |y| ≤ {0.5 * width:.4g} m" + (", y = 0 in 2-D" if self.dim == 2
+                                                                                else "")
+                                 + f", z from 0 to {top:.4g} m)")
         every = w.T / 50.0 if self.sample_every is None else self.sample_every
         if every > 0.25 * w.T:
             raise InputError(f"[waves] sample_every = {every:g} s is too coarse for T = {w.T:g} s (at most T/4 = "
                              f"{0.25 * w.T:g} s)")
         return ResolvedWaves(w, length, width, self.end, damping, self.damping_rate, ramp, t_end, every, gauges,
-                             periodic)
+                             periodic, self.dim, self.probes)
 
 
 def structure_window(rw: ResolvedWaves) -> tuple[float, float]:
@@ -137,12 +164,15 @@ class ResolvedWaves:
     sample_every: float
     gauges: tuple[float, ...]
     periodic: bool = False
+    dim: int = 3
+    probes: tuple[tuple[float, float, float], ...] = ()
 
     def to_dict(self) -> dict[str, Any]:
         """JSON-ready values (the wave as H, T, depth)."""
         d = asdict(self)
         d["wave"] = {"H": self.wave.H, "T": self.wave.T, "depth": self.wave.h}
         d["gauges"] = list(self.gauges)
+        d["probes"] = [list(p) for p in self.probes]
         return d
 
 
@@ -156,4 +186,13 @@ def parse_waves(raw: dict[str, Any], section: str = "waves") -> WaveSettings:
         if not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in vals):
             raise InputError(f"[{section}] gauges = {vals!r} must be a list of x positions (m)")
         d["gauges"] = tuple(float(v) for v in vals)
+    if d["probes"] is not None:
+        pts = d["probes"]
+        if not (isinstance(pts, (list, tuple)) and all(
+                isinstance(q, (list, tuple)) and len(q) == 3
+                and all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in q) for q in pts)):
+            raise InputError(f"[{section}] probes = {pts!r} must be a list of points [x, y, z] (m)")
+        d["probes"] = tuple(tuple(float(v) for v in q) for q in pts)
+    else:
+        d["probes"] = ()
     return WaveSettings(**d)
