@@ -4,6 +4,7 @@
     .venv/bin/python benchmarks/bench_flume.py wall [--per-h 10] [--case A] [--arch cpu|cuda] [--out DIR]
     .venv/bin/python benchmarks/bench_flume.py panel [--per-h 10] [--case A,B] [--arch cpu|cuda] [--out DIR]
     .venv/bin/python benchmarks/bench_flume.py throughput [--per-h 2] [--steps 300] [--repeat 3] [--arch cpu]
+    .venv/bin/python benchmarks/bench_flume.py endtoend [--per-h 2] [--case A] [--arch cpu]   # the user's commands
 
 Both print a markdown table for RESULTS.md and save a figure (``--out``, default results/flume). The resolution
 is set as particles per wave height (dp = H / per_h; the issue asks for at least 10). On 2 CPU cores 10 per H is
@@ -20,6 +21,9 @@ hours (a 3-D flume of near-linear waves holds about a million particles); a GPU 
   has reflected, before the wave re-reflected by the paddle returns), against linear standing-wave theory
   (Dean & Dalrymple §4.10), Sainflou (1928, as in the Shore Protection Manual) and Goda (2000); hydrostatic
   force included in each.
+- ``endtoend``: one wave case as a user runs it, timed: the proof of concept (examples/proof_of_concept.toml)
+  with a ``[waves]`` section of the panel wave (end = "panel"), ``hyparshield flume`` and then
+  ``hyparshield design --waves-from``, each as its own process; prints each stage's wall time and the verdict.
 - ``panel``: the validation panel in 0.75 h* of water at the end of a flume two wavelengths long, waves A = 2 m,
   10 s (the paper's own example) and B = 1 m, 6 s; the load cases (the steady window's mean, the largest tipping
   moment, the largest uplift) through the FEM, against hydrostatics and Goda on the panel. At 10 per H the
@@ -42,6 +46,9 @@ from bench_sph import machine
 CASES = {"A": (0.04, 1.2, 0.4), "B": (0.05, 1.6, 0.4), "C": (0.05, 1.0, 0.2), "D": (0.06, 0.9, 0.25)}
 
 
+WALL_PROBES = (0.1, 0.3, 0.5, 0.7, 0.9)  # heights on the wall's face, as fractions of the depth
+
+
 def _settings(dp: float, arch: str, coefsound: float = 20.0):
     from hyparshield.fluid.sph.settings import SphSettings
 
@@ -59,15 +66,18 @@ def _run(name: str, per_h: float, arch: str, end: str, out: Path, lengths: float
     ws = WaveSettings(H=H, T=T, depth=h, end=end, dim=dim)
     w = ws.wave(h)
     # sponge: gauges at 1 and 1.5 L for the wave, and 1.2 L beside the first for the reflection (Δx = 0.2 L)
+    # wall: pressure probes on its face at five heights (the standing wave's pressure profile)
+    probes = () if end == "sponge" else tuple((lengths * w.wavelength, 0.0, f * h) for f in WALL_PROBES)
     ws = WaveSettings(H=H, T=T, depth=h, end=end, dim=dim, length=lengths * w.wavelength,
                       gauges=(w.wavelength, 1.2 * w.wavelength, 1.5 * w.wavelength) if end == "sponge"
-                      else (0.5 * w.wavelength,),
+                      else (0.5 * w.wavelength,), probes=probes,
                       t_end=None if end == "sponge" else 2 * T + 3.0 * lengths * w.wavelength / w.group_velocity)
     rw = ws.resolve(h, s)
     fl = build_flume(rw.wave, rw.length, rw.width, s, 1000.0, rw.end, rw.damping, rw.periodic, rw.dim)
     folder = out / (f"{end}_{name}_perH{per_h:g}" + ("_2d" if dim == 2 else ""))
     t = time.perf_counter()
-    r = run_flume(fl, s, rw.t_end, rw.gauges, rw.ramp, rw.sample_every, rw.damping_rate, out=folder)
+    r = run_flume(fl, s, rw.t_end, rw.gauges, rw.ramp, rw.sample_every, rw.damping_rate, out=folder,
+                  probes=rw.probes)
     return fl, rw, r, time.perf_counter() - t, folder
 
 
@@ -95,6 +105,10 @@ def generate(args: argparse.Namespace) -> None:
             print(f"| {name} | {rw.wave.H:g} | {rw.wave.T:g} | {fl.depth:g} | {fl.phys.dp:.4g} | {fl.parts.n} | "
                   f"{g['x']:.3f} | {g['waves']} | {hm} | {he} | {tm} | {te} | {r.summary['steps']} | {wall:.0f} | "
                   f"{r.summary['particle_steps_per_s'] / 1e6:.2f} |")
+        refl = r.summary.get("reflection")
+        if refl:
+            print(f"  reflection ({refl['method']}, {refl['t_from']:.2f}–{refl['t_to']:.2f} s): H_I = "
+                  f"{refl['H_incident']:.4g} m, H_R = {refl['H_reflected']:.4g} m, Kr = {refl['Kr']:.3f}")
         axes[0, 0].set_title(f"case {name}: H = {rw.wave.H:g} m, T = {rw.wave.T:g} s, depth {fl.depth:g} m, "
                              f"dp = {fl.phys.dp:.3g} m ({args.per_h:g} per H)", fontsize=9)
         fig.tight_layout()
@@ -137,8 +151,17 @@ def wall(args: argparse.Namespace) -> None:
                      "the steady standing wave", fontsize=9)
         fig.tight_layout()
         print(f"  figure: {save_figure(fig, folder / 'wall_force.png')}")
+        # the probes' largest pressure against linear standing-wave theory: ρg(h − z) + ρgH cosh(kz)/cosh(kh)
+        pz = np.array([q[2] for q in rw.probes])
+        p_max = r.probe_p[m].max(axis=0) if m.any() else np.full(len(pz), np.nan)
+        p_lin = rho * g * (w.h - pz) + rho * g * w.H * np.cosh(w.k * pz) / np.cosh(w.kh)
+        print("  wall face pressure, largest in the window (kPa): " + ", ".join(
+            f"z = {z:.3f} m: SPH {a / 1e3:.3f} / linear {b / 1e3:.3f} ({100 * (a / b - 1):+.1f} %)"
+            for z, a, b in zip(pz, p_max, p_lin, strict=True)))
         (folder / "wall_check.json").write_text(json.dumps({"peak": peak, "linear": lin, "sainflou": sain,
-                                                             "goda": gd, "window": [t_a, t_b]}, indent=1))
+                                                             "goda": gd, "window": [t_a, t_b],
+                                                             "probe_z": pz.tolist(), "probe_max": p_max.tolist(),
+                                                             "probe_linear": p_lin.tolist()}, indent=1))
 
 
 PANEL_WAVES = {"A": (2.0, 10.0), "B": (1.0, 6.0)}  # H (m), T (s) on the validation panel in 0.75 h*
@@ -171,7 +194,7 @@ def panel(args: argparse.Namespace) -> None:
     print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     for name in args.case.split(","):
         H, T = PANEL_WAVES[name]
-        s = _settings(H / args.per_h, args.arch).with_(cells=6)
+        s = _settings(H / args.per_h, args.arch, args.coefsound).with_(cells=6)
         rw = WaveSettings(H=H, T=T, end="panel").resolve(hw, s, g, panel_width=2.0 * p.c)
         fl, loads = build_panel_flume(p, rw.wave, s, rw.length, rho)
         rec = PanelRecorder(loads, structure_window(rw))
@@ -243,15 +266,47 @@ def throughput(args: argparse.Namespace) -> None:
     print(f"ratio flume / box: {f / b:.2f}")
 
 
+def endtoend(args: argparse.Namespace) -> None:
+    """``hyparshield flume`` then ``hyparshield design --waves-from`` on the proof of concept with waves, timed."""
+    import subprocess
+    import sys
+
+    exe = str(Path(sys.executable).parent / "hyparshield")
+    H, T = PANEL_WAVES[args.case.split(",")[0]]
+    folder = Path(args.out) / f"endtoend_{args.case}_perH{args.per_h:g}"
+    folder.mkdir(parents=True, exist_ok=True)
+    case = folder / "case.toml"
+    case.write_text(Path("examples/proof_of_concept.toml").read_text(encoding="utf-8")
+                    + f"\n[waves]\nH = {H}\nT = {T}\nend = \"panel\"\n", encoding="utf-8")
+    print(f"machine: {machine()}")
+    stages = []
+    for name, cmd in (("flume", [exe, "flume", str(case), "--out", str(folder / "flume"), "--dp",
+                                 f"{H / args.per_h:.6g}", "--arch", args.arch, "--quiet"]),
+                      ("design", [exe, "design", str(case), "--waves-from", str(folder / "flume"), "--out",
+                                  str(folder / "report"), "--quiet"])):
+        t = time.perf_counter()
+        res = subprocess.run(cmd, capture_output=True, text=True)
+        stages.append((name, time.perf_counter() - t, res.returncode))
+        print(f"$ {' '.join(cmd)}\n  exit {res.returncode} in {stages[-1][1]:.0f} s")
+        print("  " + "\n  ".join((res.stdout.strip() or res.stderr.strip()).splitlines()[-6:]))
+    summ = json.loads((folder / "flume" / "summary.json").read_text())
+    print("| waves | dp (m) | particles | steps | flume (s) | M particle-steps/s | design (s) | total (s) |")
+    print("|---|---|---|---|---|---|---|---|")
+    print(f"| H {H:g} m, T {T:g} s | {H / args.per_h:.3g} | {summ['particles']} | {summ['steps']} | "
+          f"{stages[0][1]:.0f} | {summ['particle_steps_per_s'] / 1e6:.2f} | {stages[1][1]:.0f} | "
+          f"{stages[0][1] + stages[1][1]:.0f} |")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser()
     sub = ap.add_subparsers(dest="cmd", required=True)
-    for name, fn in (("generate", generate), ("wall", wall), ("panel", panel), ("throughput", throughput)):
+    for name, fn in (("generate", generate), ("wall", wall), ("panel", panel), ("throughput", throughput),
+                     ("endtoend", endtoend)):
         p = sub.add_parser(name)
         p.add_argument("--steps", type=int, default=300)
         p.add_argument("--repeat", type=int, default=3)
         p.add_argument("--per-h", type=float, default=10.0)
-        p.add_argument("--case", default="A" if name == "wall" else "A,B")
+        p.add_argument("--case", default="A" if name in ("wall", "endtoend") else "A,B")
         p.add_argument("--arch", default="cpu")
         p.add_argument("--out", default="results/flume")
         p.add_argument("--dim", type=int, choices=(2, 3), default=3)

@@ -6,7 +6,10 @@ the issue asks of it: the largest fluid speed at 15 s and in the window, the spu
 reactions at 36 cells per quadrant against the closed form, computed as ``hyparshield validate`` does (one brick
 layer, base pin, each cell's force at its centre of pressure, self-weight included; value/reference − 1).
 
-    .venv/bin/python benchmarks/bench_recipe15.py [DP] [OUT]      # default 0.25, results/recipe15_dp<DP>
+    .venv/bin/python benchmarks/bench_recipe15.py [DP] [OUT] [CASE]  # default 0.25, results/recipe15_dp<DP>
+
+CASE (default examples/validation.toml) lets another ``[sph]`` run the same recipe, e.g. the validation case with
+``coefh = 1.1547`` added to its ``[sph]`` section.
 """
 
 from __future__ import annotations
@@ -23,12 +26,12 @@ EXE = ROOT / ".venv" / "bin" / "hyparshield"
 CASE = ROOT / "examples" / "validation.toml"
 
 
-def run(dp: float, out: Path) -> float:
+def run(dp: float, out: Path, case: Path = CASE) -> float:
     """Run (or resume, or reuse) the recipe; the wall time of this sitting (s)."""
     done = out / "summary.json"
     if done.is_file() and json.loads(done.read_text(encoding="utf-8"))["physical_time"] >= 15.0 - 1e-9:
         return 0.0  # finished before
-    cmd = [str(EXE), "sph", str(CASE), "--dp", f"{dp:g}", "--t-end", "15", "--window", "7.5", "--cells", "6",
+    cmd = [str(EXE), "sph", str(case), "--dp", f"{dp:g}", "--t-end", "15", "--window", "7.5", "--cells", "6",
            "--out", str(out), "--quiet"]
     if (out / "checkpoint.npz").is_file():
         cmd += ["--resume", str(out)]
@@ -37,14 +40,14 @@ def run(dp: float, out: Path) -> float:
     return time.perf_counter() - t
 
 
-def reactions(out: Path) -> dict[str, float]:
+def reactions(out: Path, case: Path = CASE) -> dict[str, float]:
     """Relative errors of the FEM reactions on the run's 6 × 6 cell forces against the closed form."""
     from hyparshield.analytic import reactions as closed_form
     from hyparshield.cells import load_cell_forces
     from hyparshield.config import load_case
     from hyparshield.structure.fem import run_fem
 
-    c = load_case(CASE)
+    c = load_case(case)
     loads = load_cell_forces(out / "cell_forces.csv")
     r = run_fem(c.panel, loads, c.material, cells=loads.n, layers=1, base="pin", rho_g=c.material.rho * c.water.g,
                 load_point="pressure")
@@ -54,8 +57,9 @@ def reactions(out: Path) -> dict[str, float]:
 def main() -> None:
     dp = float(sys.argv[1]) if len(sys.argv) > 1 else 0.25
     out = Path(sys.argv[2]) if len(sys.argv) > 2 else ROOT / "results" / f"recipe15_dp{dp:g}"
+    case = Path(sys.argv[3]) if len(sys.argv) > 3 else CASE
     print(f"machine: {os.cpu_count()} cores; {os.uname().machine}")
-    wall = run(dp, out)
+    wall = run(dp, out, case)
     sm = json.loads((out / "summary.json").read_text(encoding="utf-8"))
     print(f"dp = {dp:g} m: {sm['particles']} particles, {sm['steps']} steps, t = {sm['physical_time']:.2f} s "
           f"({sm['status']}); wall {sm['wall_time']:.0f} s in all ({wall:.0f} s this sitting), "
@@ -63,7 +67,7 @@ def main() -> None:
     print(f"  fluid at 15 s: kinetic energy {sm['fluid_kinetic_energy']:.3g} J, largest speed "
           f"{sm['fluid_max_speed']:.3f} m/s; largest in the window {sm['fluid_max_speed_in_window']:.3f} m/s; "
           f"spurious flow: {sm['spurious_flow']} (limit {sm['spurious_flow_limit']:.2f} m/s)")
-    rel = reactions(out)
+    rel = reactions(out, case)
     print("  FEM reactions at 36 cells per quadrant against the closed form: "
           + ", ".join(f"{k} {100 * v:+.2f} %" for k, v in rel.items()))
 

@@ -21,9 +21,9 @@ def flume(case: Annotated[Path, typer.Argument(help="case file (TOML) with a [wa
           arch: Annotated[str | None, typer.Option(help="cpu, cuda or auto")] = None,
           quiet: Annotated[bool, typer.Option("--quiet", help="no progress output")] = False,
           ) -> None:
-    """Run the wave flume (a piston paddle, the case's wave, a wall or a sponge at the far end) and write
-    gauges.csv, wall_force.csv and summary.json to OUT, with the wave measured at each gauge against the
-    target."""
+    """Run the wave flume (a piston paddle, the case's wave, a wall, a sponge or the panel at the far end; 3-D,
+    or 2-D with [waves] dim = 2) and write gauges.csv, wall_force.csv, probes.csv and summary.json to OUT,
+    with the wave measured at each gauge against the target (and the sponge's reflection)."""
     from dataclasses import replace
 
     from hyparshield.config import load_case

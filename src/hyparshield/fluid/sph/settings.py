@@ -27,7 +27,9 @@ by about 1 s) or slows it (α = 0.1 in the tank at dp = 0.25 m: still doubling e
 validation tank by the paper's 15 s recipe stays calm to 4 s with coefh 0.8, then grows
 the same disturbance later and larger (159 J at 6.8 s against 33 J at 3.5 s with 0.866025)
 and ends at 0.111 m/s (0.086 m/s with 0.866025), its reactions within 0.8 % of the closed
-form all the same; the converging recipe (``until_converged``, 2.5 s) ends before it.
+form all the same; the converging recipe (``until_converged``, 2.5 s) ends before it. Nor is
+hs = 2 dp (coefh 1.1547; session 11, the 7.4 m column to 12 s): it stays calm to 8 s and then grows the same
+disturbance in the column's lower half (0.35 J at 11 s against coefh 0.8's 0.21 J at 9 s), at twice the cost.
 
 No tensile correction (``tensile = false``): METHOD §4.1 lists Monaghan's (1999)
 correction, but DualSPHysics, which ran the paper's cases, applies it only with
