@@ -6,10 +6,12 @@
     .venv/bin/python benchmarks/bench_flume.py throughput [--per-h 2] [--steps 300] [--repeat 3] [--arch cpu]
     .venv/bin/python benchmarks/bench_flume.py endtoend [--per-h 2] [--case A] [--arch cpu]   # the user's commands
 
-Both print a markdown table for RESULTS.md and save a figure (``--out``, default results/flume). The resolution
+Each prints a markdown table for RESULTS.md and saves a figure (``--out``, default results/flume). The resolution
 is set as particles per wave height (dp = H / per_h; the issue asks for at least 10). On 2 CPU cores 10 per H is
 hours (a 3-D flume of near-linear waves holds about a million particles); a GPU machine runs it as is
-(``--arch cuda``). ``--per-h 2`` gives a coarse run in minutes that shows the set-up working, not the accuracy.
+(``--arch cuda``); the 2-D flume (``--dim 2``, with ``--coefsound 10``) runs it in minutes. A run killed part way
+resumes from its folder's checkpoint when the same command is given again. ``--per-h 2`` gives a coarse run in
+minutes that shows the set-up working, not the accuracy.
 
 - ``generate``: a flume three wavelengths long ending in a damping zone one wavelength long; gauges at one and
   one and a half wavelengths from the paddle; each gauge's mean wave height and period by zero up-crossing in
@@ -76,8 +78,9 @@ def _run(name: str, per_h: float, arch: str, end: str, out: Path, lengths: float
     fl = build_flume(rw.wave, rw.length, rw.width, s, 1000.0, rw.end, rw.damping, rw.periodic, rw.dim)
     folder = out / (f"{end}_{name}_perH{per_h:g}" + ("_2d" if dim == 2 else ""))
     t = time.perf_counter()
+    resume = folder if (folder / "checkpoint.npz").is_file() else None  # a long run continues where it stopped
     r = run_flume(fl, s, rw.t_end, rw.gauges, rw.ramp, rw.sample_every, rw.damping_rate, out=folder,
-                  probes=rw.probes)
+                  probes=rw.probes, resume=resume)
     return fl, rw, r, time.perf_counter() - t, folder
 
 
@@ -117,7 +120,7 @@ def generate(args: argparse.Namespace) -> None:
 
 def wall(args: argparse.Namespace) -> None:
     from hyparshield.fluid.goda import goda
-    from hyparshield.fluid.sph.flume_plots import plot_wall_force
+    from hyparshield.fluid.sph.flume_plots import plot_wall_force, plot_wall_pressures
     from hyparshield.fluid.sph.wave_settings import structure_window
     from hyparshield.plotting import save_figure, use_headless_backend
 
@@ -143,18 +146,20 @@ def wall(args: argparse.Namespace) -> None:
         print(f"| {name} | {fl.phys.dp:.4g} | {fl.parts.n} | {t_a:.2f}–{t_b:.2f} | {peak / 1e3:.4g} | "
               f"{lin / 1e3:.4g} | {sain / 1e3:.4g} | {gd / 1e3:.4g} | {100 * (peak / sain - 1):+.1f} % | "
               f"{r.summary['steps']} | {wt:.0f} |")
-        fig, ax = plt.subplots(figsize=(8.0, 3.4))
+        # the probes' largest pressure against linear standing-wave theory: ρg(h − z) + ρgH cosh(kz)/cosh(kh)
+        pz = np.array([q[2] for q in rw.probes])
+        p_max = r.probe_p[m].max(axis=0) if m.any() else np.full(len(pz), np.nan)
+        p_lin = rho * g * (w.h - pz) + rho * g * w.H * np.cosh(w.k * pz) / np.cosh(w.kh)
+        fig, (ax, ax2) = plt.subplots(1, 2, figsize=(12.0, 4.2), gridspec_kw={"width_ratios": [1.8, 1.0]})
         plot_wall_force(r, fl.wet_width, {"linear standing wave, largest": lin, "Sainflou, crest": sain,
                                           "Goda": gd, "hydrostatic": 0.5 * rho * g * w.h**2}, ax)
         ax.axvspan(t_a, t_b, color="C2", alpha=0.12)
         ax.set_title(f"case {name} on a vertical wall: dp = {fl.phys.dp:.3g} m ({args.per_h:g} per H); shaded: "
                      "the steady standing wave", fontsize=9)
+        plot_wall_pressures(pz, p_max, w, goda(w.H, w.T, w.h, rho=rho), rho, ax2)
+        ax2.set_title("pressure on the wall's face, largest in the window", fontsize=9)
         fig.tight_layout()
         print(f"  figure: {save_figure(fig, folder / 'wall_force.png')}")
-        # the probes' largest pressure against linear standing-wave theory: ρg(h − z) + ρgH cosh(kz)/cosh(kh)
-        pz = np.array([q[2] for q in rw.probes])
-        p_max = r.probe_p[m].max(axis=0) if m.any() else np.full(len(pz), np.nan)
-        p_lin = rho * g * (w.h - pz) + rho * g * w.H * np.cosh(w.k * pz) / np.cosh(w.kh)
         print("  wall face pressure, largest in the window (kPa): " + ", ".join(
             f"z = {z:.3f} m: SPH {a / 1e3:.3f} / linear {b / 1e3:.3f} ({100 * (a / b - 1):+.1f} %)"
             for z, a, b in zip(pz, p_max, p_lin, strict=True)))
@@ -251,19 +256,27 @@ def throughput(args: argparse.Namespace) -> None:
     fl = build_flume(rw.wave, rw.length, rw.width, s, 1000.0, rw.end, rw.damping, rw.periodic)
     n_side = max(8, round((fl.parts.n / 1.3) ** (1 / 3)))
     parts, phys = still_water(s.dp, args.arch, n_side)
+    # the same flume in 2-D, its length scaled so that it holds about as many particles
+    nx2 = fl.parts.n / max(1, round(h / s.dp))
+    rw2 = WaveSettings(H=H, T=T, depth=h, end="sponge", dim=2, length=nx2 * s.dp,
+                       damping=rw.damping).resolve(h, s)
+    fl2 = build_flume(rw2.wave, rw2.length, rw2.width, s, 1000.0, rw2.end, rw2.damping, dim=2)
     run_flume(fl, s, 20 * fl.phys.cfl * fl.phys.hs / fl.phys.c0, rw.gauges, quiet=True)  # compile and warm up
-    flume_rates, box_rates = [], []
+    run_flume(fl2, s, 20 * fl.phys.cfl * fl.phys.hs / fl.phys.c0, rw.gauges, quiet=True)
+    flume_rates, box_rates, rates2 = [], [], []
     for _ in range(args.repeat):
         t_end = args.steps * 0.2 * fl.phys.hs / fl.phys.c0  # about ``steps`` steps (dt ≈ CFL hs / c0)
         r = run_flume(fl, s, t_end, rw.gauges, quiet=True)
         flume_rates.append(r.summary["particle_steps_per_s"])
         box_rates.append(run_ours(parts, phys, r.summary["steps"])["particle_steps_per_s"])
-    f, b = statistics.median(flume_rates), statistics.median(box_rates)
+        rates2.append(run_flume(fl2, s, t_end, rw.gauges, quiet=True).summary["particle_steps_per_s"])
+    f, b, f2 = statistics.median(flume_rates), statistics.median(box_rates), statistics.median(rates2)
     print(f"| set-up | particles | M particle-steps/s (median of {args.repeat}) |")
     print("|---|---|---|")
     print(f"| flume, case A, {args.per_h:g} per H (dp = {s.dp:.3g} m) | {fl.parts.n} | {f / 1e6:.2f} |")
     print(f"| still water in a box (the solver alone) | {parts.n} | {b / 1e6:.2f} |")
-    print(f"ratio flume / box: {f / b:.2f}")
+    print(f"| the flume in 2-D (dim = 2), as many particles | {fl2.parts.n} | {f2 / 1e6:.2f} |")
+    print(f"ratio flume / box: {f / b:.2f}; 2-D flume / 3-D flume: {f2 / f:.2f}")
 
 
 def endtoend(args: argparse.Namespace) -> None:

@@ -90,3 +90,36 @@ def plot_shield_pressures(cases: dict[str, Any], hw: float, z_base: float = 0.0,
     ax.legend(fontsize=8, loc="upper right")
     ax.grid(alpha=0.3)
     return ax
+
+
+def plot_wall_pressures(z: np.ndarray, p_max: np.ndarray, wave: Any, goda: Any = None, rho: float = 1000.0,
+                        ax: Axes | None = None) -> Axes:
+    """The wall face's largest pressure (kPa) at each probe height z (m above the floor) beside the standing
+    wave's pressure under its crest: linear theory ρg(h − z) + ρgH cosh(kz)/cosh(kh) (Dean & Dalrymple
+    §4.10), Sainflou's (1928) profile, and, given a :class:`~hyparshield.fluid.goda.GodaResult`, Goda's
+    (wave + hydrostatic). ``wave`` is the :class:`~hyparshield.fluid.wavemaker.RegularWave` in the flume."""
+    import matplotlib.pyplot as plt
+
+    if ax is None:
+        _, ax = plt.subplots(figsize=(4.6, 4.6))
+    g, h, H = wave.g, wave.h, wave.H
+    zz = np.linspace(0.0, h, 60)
+    ax.plot((rho * g * (h - zz) + rho * g * H * np.cosh(wave.k * zz) / np.cosh(wave.kh)) / 1e3, zz, "--",
+            color="k", lw=1.0, label="linear standing wave, crest")
+    s = wave.sainflou(rho)
+    top = h + H + s["delta0"]
+    ax.plot(np.array([rho * g * h + s["p_bed"], s["p_swl_crest"], 0.0]) / 1e3, [0.0, h, top], "-.", color="C3",
+            lw=1.0, label="Sainflou, crest")
+    if goda is not None:
+        zg = np.linspace(-h, goda.eta_star, 200)
+        ax.plot((goda.pressure(zg) + rho * g * np.clip(-zg, 0.0, None)) / 1e3, zg + h, ":", color="C1", lw=1.2,
+                label="Goda + hydrostatic")
+    ax.plot(rho * g * (h - zz) / 1e3, zz, color="grey", lw=0.8, label="hydrostatic")
+    ax.plot(np.asarray(p_max) / 1e3, z, "o", color="C0", ms=6, label="SPH probes on the face, largest")
+    ax.axhline(h, color="k", lw=0.6)
+    ax.set_xlabel("pressure on the wall (kPa)")
+    ax.set_ylabel("height above the floor z (m)")
+    ax.set_xlim(left=0.0)
+    ax.legend(fontsize=8, loc="upper right", frameon=False)
+    ax.grid(alpha=0.3)
+    return ax
