@@ -51,20 +51,20 @@ CASES = {"A": (0.04, 1.2, 0.4), "B": (0.05, 1.6, 0.4), "C": (0.05, 1.0, 0.2), "D
 WALL_PROBES = (0.1, 0.3, 0.5, 0.7, 0.9)  # heights on the wall's face, as fractions of the depth
 
 
-def _settings(dp: float, arch: str, coefsound: float = 20.0):
+def _settings(dp: float, arch: str, coefsound: float = 20.0, fvb: float = 1.0, coefh: float = 0.8):
     from hyparshield.fluid.sph.settings import SphSettings
 
-    return SphSettings(dp=dp, arch=arch, coefsound=coefsound)
+    return SphSettings(dp=dp, arch=arch, coefsound=coefsound, fvb=fvb, coefh=coefh)
 
 
 def _run(name: str, per_h: float, arch: str, end: str, out: Path, lengths: float, dim: int = 3,
-         coefsound: float = 20.0):
+         coefsound: float = 20.0, fvb: float = 1.0, coefh: float = 0.8):
     from hyparshield.fluid.sph.flume import build_flume
     from hyparshield.fluid.sph.flume_run import run_flume
     from hyparshield.fluid.sph.wave_settings import WaveSettings
 
     H, T, h = CASES[name]
-    s = _settings(H / per_h, arch, coefsound)
+    s = _settings(H / per_h, arch, coefsound, fvb, coefh)
     ws = WaveSettings(H=H, T=T, depth=h, end=end, dim=dim)
     w = ws.wave(h)
     # sponge: gauges at 1 and 1.5 L for the wave, and 1.2 L beside the first for the reflection (Δx = 0.2 L)
@@ -76,7 +76,8 @@ def _run(name: str, per_h: float, arch: str, end: str, out: Path, lengths: float
                       t_end=None if end == "sponge" else 2 * T + 3.0 * lengths * w.wavelength / w.group_velocity)
     rw = ws.resolve(h, s)
     fl = build_flume(rw.wave, rw.length, rw.width, s, 1000.0, rw.end, rw.damping, rw.periodic, rw.dim)
-    folder = out / (f"{end}_{name}_perH{per_h:g}" + ("_2d" if dim == 2 else ""))
+    folder = out / (f"{end}_{name}_perH{per_h:g}" + ("_2d" if dim == 2 else "") + (f"_fvb{fvb:g}" if fvb != 1 else "")
+                  + (f"_coefh{coefh:g}" if coefh != 0.8 else ""))
     t = time.perf_counter()
     resume = folder if (folder / "checkpoint.npz").is_file() else None  # a long run continues where it stopped
     r = run_flume(fl, s, rw.t_end, rw.gauges, rw.ramp, rw.sample_every, rw.damping_rate, out=folder,
@@ -97,7 +98,7 @@ def generate(args: argparse.Namespace) -> None:
     print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for name in args.case.split(","):
         fl, rw, r, wall, folder = _run(name, args.per_h, args.arch, "sponge", Path(args.out), 3.0, args.dim,
-                                       args.coefsound)
+                                       args.coefsound, args.fvb, args.coefh)
         fig, axes = plt.subplots(len(r.gauge_x), 1, figsize=(8.0, 3.0 * len(r.gauge_x)), squeeze=False)
         for j, g in enumerate(r.summary["gauge_analysis"]):
             plot_gauge(r, j, axes[j, 0])
@@ -133,7 +134,7 @@ def wall(args: argparse.Namespace) -> None:
     print("|---|---|---|---|---|---|---|---|---|---|---|")
     for name in args.case.split(","):
         fl, rw, r, wt, folder = _run(name, args.per_h, args.arch, "wall", Path(args.out), 2.5, args.dim,
-                                     args.coefsound)
+                                     args.coefsound, args.fvb, args.coefh)
         w = fl.wave
         t_a, t_b = structure_window(rw)  # the steady standing wave, before the paddle's re-reflection
         per_m = r.wall_force / fl.wet_width
@@ -199,7 +200,7 @@ def panel(args: argparse.Namespace) -> None:
     print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     for name in args.case.split(","):
         H, T = PANEL_WAVES[name]
-        s = _settings(H / args.per_h, args.arch, args.coefsound).with_(cells=6)
+        s = _settings(H / args.per_h, args.arch, args.coefsound, args.fvb, args.coefh).with_(cells=6)
         rw = WaveSettings(H=H, T=T, end="panel").resolve(hw, s, g, panel_width=2.0 * p.c)
         fl, loads = build_panel_flume(p, rw.wave, s, rw.length, rho)
         rec = PanelRecorder(loads, structure_window(rw))
@@ -324,6 +325,8 @@ def main() -> None:
         p.add_argument("--out", default="results/flume")
         p.add_argument("--dim", type=int, choices=(2, 3), default=3)
         p.add_argument("--coefsound", type=float, default=20.0)
+        p.add_argument("--fvb", type=float, default=1.0)
+        p.add_argument("--coefh", type=float, default=0.8)
         p.set_defaults(fn=fn)
     a = ap.parse_args()
     np.set_printoptions(precision=4)

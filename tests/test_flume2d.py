@@ -77,9 +77,9 @@ def test_pressure_probes_read_the_hydrostatic_pressure_and_nothing_in_the_air(st
     z = np.array([0.25, 0.5, 0.75]) * fl.depth
     pts = np.column_stack([np.full(3, x), np.zeros(3), z])
     got = solver.probe_pressures(np.vstack([pts, [[x, 0.0, fl.depth + 0.05]], [[fl.length, 0.0, 0.5 * fl.depth]]]))
-    np.testing.assert_allclose(got[:3], 1000.0 * 9.81 * (fl.depth - z), rtol=0.1)
+    np.testing.assert_allclose(got[:3], 1000.0 * 9.81 * (fl.depth - z), rtol=0.07)  # 0.2–5 % measured
     assert got[3] == 0.0  # above the water
-    # on the end wall's face, half the kernel is wall (its DBC pressure): still about the hydrostatic
+    # on the end wall's face half the kernel is wall: the water's pressure beside it, about the hydrostatic
     assert got[4] == pytest.approx(1000.0 * 9.81 * 0.5 * fl.depth, rel=0.15)
 
 
@@ -123,10 +123,12 @@ def test_a_2d_wave_reaches_the_gauges_and_the_sponge_reflects_little(tmp_path):
                   probes=rw.probes)
     g = r.summary["gauge_analysis"][0]
     assert g["waves"] >= 3 and abs(g["T_rel"]) < 0.02
-    assert 0.6 < g["H"] / WAVE.H < 1.15  # coarse (3 per H): the benchmark at 10 per H is within 5 %
+    assert 0.65 < g["H"] / WAVE.H < 1.1  # coarse (3 per H: 0.80 measured); at 10 per H see RESULTS.md
     refl = r.summary["reflection"]
-    assert refl is not None and refl["Kr"] < 0.25  # the sponge, one wavelength long
+    assert refl is not None and refl["Kr"] < 0.1  # the sponge, one wavelength long (0.007 measured)
     assert (tmp_path / "probes.csv").is_file() and r.probe_p.shape == (len(r.t), 1)
     # the probe at mid-depth under the gauge swings about the hydrostatic pressure with the wave
     p = r.probe_p[r.t > 3.0, 0]
-    assert p.mean() == pytest.approx(1000.0 * 9.81 * 0.06, rel=0.1) and np.ptp(p) > 0.3 * 1000 * 9.81 * 0.02
+    # linear theory: a swing of ρ g H cosh(kz)/cosh(kh) ≈ 0.53 ρ g H here for the height that arrives
+    assert p.mean() == pytest.approx(1000.0 * 9.81 * 0.06, rel=0.05)
+    assert 0.3 * 1000 * 9.81 * 0.02 < np.ptp(p) < 1000 * 9.81 * 0.02

@@ -523,10 +523,11 @@ class Solver:
                             self.flow_buf)
         return float(self.flow_buf.to_numpy()[0])
 
-    def probe_pressures(self, points: np.ndarray, dry: float = 0.2) -> np.ndarray:
+    def probe_pressures(self, points: np.ndarray, dry: float = 0.05) -> np.ndarray:
         """Pressure (Pa) at each point of ``points`` (P, 3) m: the Shepard-corrected kernel interpolation of the
-        particles' pressures (:func:`steps.probe_pressure`), 0 where the fluid's kernel sum is below ``dry`` (a
-        point out of the water)."""
+        fluid particles' pressures (:func:`steps.probe_pressure`), 0 where the fluid's kernel sum is below
+        ``dry`` (no water within 2 hs). On a wall's face half the kernel is wall, and the interpolation is the
+        water's pressure beside it."""
         pts = np.ascontiguousarray(np.atleast_2d(points), dtype=self.cfg.np_dtype)
         if not len(pts):
             return np.zeros(0)
@@ -541,7 +542,7 @@ class Solver:
         s = sums.to_numpy()
         with np.errstate(invalid="ignore", divide="ignore"):
             p = np.where(s[:, 1] > 0, s[:, 0] / np.where(s[:, 1] > 0, s[:, 1], 1.0), 0.0)
-        return np.where(s[:, 2] >= dry, p, 0.0)
+        return np.where(s[:, 1] >= dry, p, 0.0)
 
     def panel_forces(self) -> np.ndarray:
         """Force (N) of the fluid on each panel bin at the last interaction, (nbins, 3) float64."""

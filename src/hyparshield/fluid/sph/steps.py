@@ -247,11 +247,13 @@ def column_volume(posp: ti.types.ndarray(ndim=1), velrho: ti.types.ndarray(ndim=
 def probe_pressure(posp: ti.types.ndarray(ndim=1), velrho: ti.types.ndarray(ndim=1),
                    code: ti.types.ndarray(ndim=1), n: ti.i32, probes: ti.types.ndarray(ndim=2), nprobe: ti.i32,
                    hs: float, awen: float, mass: float, ly: float, out: ti.types.ndarray(ndim=2)):
-    """Kernel sums at each probe point j (``probes`` (P, 3) m) over the live particles within 2 hs (fluid and
-    boundary: the boundary particles' DBC pressure stands for the wall's): out[j] = (Σ Pj Vj W, Σ Vj W, the
-    fluid's Σ Vj W), Vj = m/ρj, W the Wendland kernel of normalisation ``awen``; y taken to the nearest image
-    over a period ``ly`` (m, 0: none). The Shepard-corrected pressure is out[j, 0] / out[j, 1]
-    (DualSPHysics' MeasureTool does the same)."""
+    """Kernel sums at each probe point j (``probes`` (P, 3) m) over the fluid particles within 2 hs:
+    out[j] = (Σ Pj Vj W, Σ Vj W, and the same Σ Vj W over every live particle, boundaries included), Vj = m/ρj,
+    W the Wendland kernel of normalisation ``awen``; y taken to the nearest image over a period ``ly`` (m, 0:
+    none). The Shepard-corrected pressure is out[j, 0] / out[j, 1], as DualSPHysics' MeasureTool interpolates.
+    Only the fluid counts: a DBC boundary particle's pressure is no measure of the wall's (where a wave runs
+    up a wall, the wall particles' pressure spikes to several times the water's while the fluid keeps about
+    1.5 hs away; measured on the 2-D standing wave, session 11)."""
     for j in range(nprobe):
         out[j, 0] = 0.0
         out[j, 1] = 0.0
@@ -270,7 +272,7 @@ def probe_pressure(posp: ti.types.ndarray(ndim=1), velrho: ti.types.ndarray(ndim
                 if q < 2.0:
                     u = 1.0 - 0.5 * q
                     w = ti.cast(vol * awen * u * u * u * u * (2.0 * q + 1.0), ti.f64)
-                    ti.atomic_add(out[j, 0], w * ti.cast(p[3], ti.f64))
-                    ti.atomic_add(out[j, 1], w)
+                    ti.atomic_add(out[j, 2], w)
                     if code[i] == FLUID:
-                        ti.atomic_add(out[j, 2], w)
+                        ti.atomic_add(out[j, 0], w * ti.cast(p[3], ti.f64))
+                        ti.atomic_add(out[j, 1], w)
