@@ -171,15 +171,17 @@ def wall(args: argparse.Namespace) -> None:
 
 
 PANEL_WAVES = {"A": (2.0, 10.0), "B": (1.0, 6.0)}  # H (m), T (s) on the validation panel in 0.75 h*
+LAYERS = 4  # brick layers through the shell in the panel benchmark's FEM (reactions and moments; 1 gives no moments)
 
 
 def panel(args: argparse.Namespace) -> None:
     """The validation panel (METHOD §2.5) in 0.75 h* of water with the waves of PANEL_WAVES: the panel flume's
-    load cases through the FEM (the validate model: one brick layer, base pin), against hydrostatics (the
+    load cases through the FEM (LAYERS brick layers, base pin), against hydrostatics (the
     closed form) and Goda on the panel (goda_reactions); figures of the moment in time and of the pressures."""
     from hyparshield.analytic import reactions as closed_form
-    from hyparshield.config import load_case
+    from hyparshield.config import Water, load_case
     from hyparshield.fluid.goda import goda_for_panel, goda_reactions
+    from hyparshield.fluid.models import fluid_model
     from hyparshield.fluid.sph.flume_plots import plot_shield_pressures
     from hyparshield.fluid.sph.flume_run import run_flume
     from hyparshield.fluid.sph.panel_flume import PanelRecorder, build_panel_flume
@@ -206,15 +208,23 @@ def panel(args: argparse.Namespace) -> None:
         rec = PanelRecorder(loads, structure_window(rw))
         folder = Path(args.out) / f"panel_{name}_perH{args.per_h:g}"
         t = time.perf_counter()
-        r = run_flume(fl, s, rw.t_end, rw.gauges, rw.ramp, rw.sample_every, out=folder, recorder=rec)
+        resume = folder if (folder / "checkpoint.npz").is_file() else None  # a finished run: the FEM and figure again
+        r = run_flume(fl, s, rw.t_end, rw.gauges, rw.ramp, rw.sample_every, out=folder, recorder=rec, resume=resume)
         wall_s = time.perf_counter() - t
         refs = {"hydrostatic (closed form)": closed_form(p, hw, rho, mat.rho, g),
                 f"Goda on the panel (H {H:g} m, T {T:g} s)": goda_reactions(p, hw, H, T, rho, mat.rho, g)}
+        # the same FEM on the two references' cell forces, for the moments (LAYERS bricks through the thickness)
+        ref_cells = {"hydrostatic (closed form)": fluid_model("exact").cell_forces(p, Water(hw=hw), 6),
+                     f"Goda on the panel (H {H:g} m, T {T:g} s)": fluid_model("goda", H=H, T=T).cell_forces(
+                         p, Water(hw=hw), 6)}
         for label, ref in refs.items():
+            fem = run_fem(p, ref_cells[label], mat, cells=6, layers=LAYERS, base="pin", rho_g=mat.rho * g,
+                          load_point="pressure")
             print(f"| {name} | — | — | {label} | — | — | {ref.base_x / 1e3:,.1f} | {ref.base_z / 1e3:,.1f} | "
-                  f"{ref.vertex_z / 1e3:,.1f} | — | — | — |")
+                  f"{ref.vertex_z / 1e3:,.1f} | {fem.max_mv / 1e3:,.2f} | — | — |")
         for lc, cf in r.load_cases.items():
-            fem = run_fem(p, cf, mat, cells=cf.n, layers=1, base="pin", rho_g=mat.rho * g, load_point="pressure")
+            fem = run_fem(p, cf, mat, cells=cf.n, layers=LAYERS, base="pin", rho_g=mat.rho * g,
+                          load_point="pressure")
             when = f"{cf.settings['t']:.2f}" if "t" in cf.settings else "mean"
             fs = fem.forces
             print(f"| {name} | {fl.phys.dp:.3g} | {fl.parts.n} | SPH {lc} | {when} | {cf.total()[0] / 1e3:,.1f} | "
@@ -312,6 +322,8 @@ def endtoend(args: argparse.Namespace) -> None:
 
 
 def main() -> None:
+    from hyparshield.fluid.sph.wave_settings import FLUME_NUMERICS
+
     ap = argparse.ArgumentParser()
     sub = ap.add_subparsers(dest="cmd", required=True)
     for name, fn in (("generate", generate), ("wall", wall), ("panel", panel), ("throughput", throughput),
@@ -324,9 +336,10 @@ def main() -> None:
         p.add_argument("--arch", default="cpu")
         p.add_argument("--out", default="results/flume")
         p.add_argument("--dim", type=int, choices=(2, 3), default=3)
-        p.add_argument("--coefsound", type=float, default=20.0)
-        p.add_argument("--fvb", type=float, default=1.0)
-        p.add_argument("--coefh", type=float, default=0.8)
+        # the flume's own numerics by default (wave_settings.FLUME_NUMERICS), as `hyparshield flume` takes them
+        p.add_argument("--coefsound", type=float, default=FLUME_NUMERICS["coefsound"])
+        p.add_argument("--fvb", type=float, default=FLUME_NUMERICS["fvb"])
+        p.add_argument("--coefh", type=float, default=FLUME_NUMERICS["coefh"])
         p.set_defaults(fn=fn)
     a = ap.parse_args()
     np.set_printoptions(precision=4)

@@ -199,6 +199,10 @@ def test_flume_command_with_the_panel_writes_its_load_cases(tmp_path):
     assert "no load case for the FEM: the steady window at the panel runs from" in res.stdout
     for name in ("summary.json", "gauges.csv", "wall_force.csv", "panel_timeseries.csv"):
         assert (out / name).is_file(), name
+    import json
+
+    ran = json.loads((out / "summary.json").read_text())["settings"]
+    assert (ran["coefh"], ran["fvb"], ran["coefsound"], ran["dp"]) == (1.1547, 0.0, 10.0, 0.04)  # the flume's own
     assert not (out / "cell_forces_mean.csv").exists()
 
 

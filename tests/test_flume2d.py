@@ -18,7 +18,7 @@ from hyparshield.fluid.sph.gauges import incident_reflected
 from hyparshield.fluid.sph.kernels import alpha_d, w_numpy
 from hyparshield.fluid.sph.neighbours import FLUID
 from hyparshield.fluid.sph.settings import SphSettings
-from hyparshield.fluid.sph.wave_settings import parse_waves
+from hyparshield.fluid.sph.wave_settings import FLUME_NUMERICS, flume_numerics, parse_waves
 from hyparshield.fluid.wavemaker import RegularWave
 
 WAVE = RegularWave(H=0.02, T=0.7, h=0.12)
@@ -132,3 +132,10 @@ def test_a_2d_wave_reaches_the_gauges_and_the_sponge_reflects_little(tmp_path):
     # linear theory: a swing of ρ g H cosh(kz)/cosh(kh) ≈ 0.53 ρ g H here for the height that arrives
     assert p.mean() == pytest.approx(1000.0 * 9.81 * 0.06, rel=0.05)
     assert 0.3 * 1000 * 9.81 * 0.02 < np.ptp(p) < 1000 * 9.81 * 0.02
+
+
+def test_the_flume_takes_its_own_numerics_unless_sph_gives_them():
+    s = flume_numerics(SphSettings(dp=0.01), {"dp"})
+    assert (s.coefh, s.fvb, s.coefsound, s.dp) == (1.1547, 0.0, 10.0, 0.01) == (*FLUME_NUMERICS.values(), 0.01)
+    kept = flume_numerics(SphSettings(dp=0.01, fvb=0.5, coefh=0.8), {"dp", "fvb", "coefh"})
+    assert (kept.coefh, kept.fvb, kept.coefsound) == (0.8, 0.5, 10.0)

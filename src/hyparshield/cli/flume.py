@@ -35,7 +35,13 @@ def flume(case: Annotated[Path, typer.Argument(help="case file (TOML) with a [wa
         waves = c.sections.get("waves")
         if waves is None:
             raise InputError(f"{case} has no [waves] section: give at least H and T (m, s) there")
+        import tomllib
+
+        from hyparshield.fluid.sph.wave_settings import flume_numerics
+
         s: SphSettings = c.sections.get("sph") or SphSettings()
+        given = set(tomllib.loads(Path(case).read_text(encoding="utf-8")).get("sph", {}))  # (read and checked above)
+        s = flume_numerics(s, given)  # the flume's coefh, fvb and coefsound unless [sph] sets them
         s = s.with_(**{k: v for k, v in (("dp", dp), ("threads", threads), ("arch", arch)) if v is not None})
         if t_end is not None:
             waves = replace(waves, t_end=t_end)

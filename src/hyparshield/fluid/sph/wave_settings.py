@@ -20,7 +20,13 @@ Keys (m, s, 1/s):
   (DualSPHysics' 2-D mode: a tenth of the particles, for long-crested waves on a wall or a sponge; not with
   the panel, and ``width`` and ``periodic`` are then left out).
 
-The numerics (dp, hs, c0, the scheme) are ``[sph]``'s. Everything is checked here, before any particle is made.
+The numerics (dp, hs, c0, the scheme) are ``[sph]``'s, but for three that the flume sets itself where ``[sph]``
+does not give them (:data:`FLUME_NUMERICS`, :func:`flume_numerics`): measured on the 2-D flume at 10 particles
+per H (benchmarks/RESULTS.md "The flume in 2-D"), the tank's coefh 0.8 and fvb 1 let the wave lose 9–11 %
+of its height by one wavelength from the paddle; hs = 2 dp (coefh 1.1547) with free-slip walls (fvb 0, as
+DualSPHysics' wave examples set ViscoBoundFactor) keeps it within 4 %, and coefsound 10 (c0 = 10 √(g h),
+still over 50 times the orbital speed of a wave that does not break) halves the steps. Everything is
+checked here, before any particle is made.
 """
 
 from __future__ import annotations
@@ -33,6 +39,15 @@ from hyparshield.errors import InputError
 from hyparshield.fluid.sph.flume import ENDS, check_flume
 from hyparshield.fluid.sph.settings import SphSettings
 from hyparshield.fluid.wavemaker import RegularWave
+
+#: the flume's numerics where the case's ``[sph]`` leaves them out (see the module's docstring)
+FLUME_NUMERICS = {"coefh": 1.1547, "fvb": 0.0, "coefsound": 10.0}
+
+
+def flume_numerics(sph: SphSettings, given: set[str] | frozenset[str] = frozenset()) -> SphSettings:
+    """``sph`` with :data:`FLUME_NUMERICS` in place of every key that the case's ``[sph]`` did not give
+    (``given``: the keys it did)."""
+    return sph.with_(**{k: v for k, v in FLUME_NUMERICS.items() if k not in given})
 
 
 @dataclass(frozen=True)
