@@ -4,7 +4,7 @@
     .venv/bin/python benchmarks/bench_flume.py wall [--per-h 10] [--case A] [--arch cpu|cuda] [--out DIR]
     .venv/bin/python benchmarks/bench_flume.py panel [--per-h 10] [--case A,B] [--arch cpu|cuda] [--out DIR]
     .venv/bin/python benchmarks/bench_flume.py throughput [--per-h 2] [--steps 300] [--repeat 3] [--arch cpu]
-    .venv/bin/python benchmarks/bench_flume.py endtoend [--per-h 2] [--case A] [--arch cpu]   # the user's commands
+    .venv/bin/python benchmarks/bench_flume.py endtoend [--per-h 1.6] [--case B] [--arch cpu]   # the user's commands
 
 Each prints a markdown table for RESULTS.md and saves a figure (``--out``, default results/flume). The resolution
 is set as particles per wave height (dp = H / per_h; the issue asks for at least 10). On 2 CPU cores 10 per H is
@@ -313,6 +313,8 @@ def endtoend(args: argparse.Namespace) -> None:
         stages.append((name, time.perf_counter() - t, res.returncode))
         print(f"$ {' '.join(cmd)}\n  exit {res.returncode} in {stages[-1][1]:.0f} s")
         print("  " + "\n  ".join((res.stdout.strip() or res.stderr.strip()).splitlines()[-6:]))
+        if res.returncode != 0:
+            return
     summ = json.loads((folder / "flume" / "summary.json").read_text())
     print("| waves | dp (m) | particles | steps | flume (s) | M particle-steps/s | design (s) | total (s) |")
     print("|---|---|---|---|---|---|---|---|")
