@@ -54,7 +54,7 @@ def plot_wall_force(result: FlumeResult, wet_width: float, theory: dict[str, flo
         ax.axhline(value / 1e3, lw=1.0, label=name, **st)
     ax.set_xlabel("time t (s)")
     ax.set_ylabel("force on the wall (kN/m)")
-    ax.legend(loc="lower right", fontsize=8, frameon=False)
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.2), ncol=3, fontsize=8, frameon=False)  # off the record
     ax.grid(alpha=0.3)
     return ax
 
