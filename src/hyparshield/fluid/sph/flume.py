@@ -13,7 +13,7 @@ absorbs the waves (:func:`hyparshield.fluid.sph.steps.damp_zone`). With ``period
 y is periodic over the width (:attr:`~hyparshield.fluid.sph.solver.ParticleSet.ly`). With ``dim = 2`` the
 flume is its vertical x–z slice (DualSPHysics' 2-D mode): one lattice layer at y = 0, no side walls, the 2-D
 kernel, masses ρ0 dp² and every force and volume per metre of width: the classical wave flume, for the
-long-crested waves of the generation and vertical-wall checks at a tenth of the 3-D flume's particles.
+long-crested waves of the generation and vertical-wall checks at about a ninth of the 3-D flume's particles.
 """
 
 from __future__ import annotations
