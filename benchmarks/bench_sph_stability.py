@@ -11,6 +11,7 @@
         [--t-end 4] [--dp 0.25] [--side 2] [--depth 3] [--precision f32]   # water at rest under gravity
     .venv/bin/python benchmarks/bench_sph_stability.py lattice [--case free|lid|pressed] [--alpha 0.01]
         [--coefh 0.8] [--dp 0.1] [--side 1] [--depth 7.4] [--t-end 4] [--every 0.5] [--pressure 7e4]
+        [--scheme verlet|symplectic] [--delta 0]
 
 ``longrun`` is the validation tank (METHOD §2.5 panel, hw = 7.4 m, settling start of 1 s) run with the
 chosen interaction pass. ``switch`` builds the tank that ``validate --dp 0.25`` runs (the panel binned
@@ -254,7 +255,7 @@ def cmd_lattice(a) -> None:
     _ti.ensure_init("cpu", "f32")
     from hyparshield.fluid.sph.solver import Solver
 
-    s = SphSettings(dp=a.dp, alpha=a.alpha, coefh=a.coefh)
+    s = SphSettings(dp=a.dp, alpha=a.alpha, coefh=a.coefh, scheme=a.scheme, delta=a.delta)
     if a.case == "pressed":
         side = 2.0
         parts = water_box((side, side, side), (side, side, side), s, g=0.0, lid=True)
@@ -270,7 +271,7 @@ def cmd_lattice(a) -> None:
         what = f"column {a.side:g} m × {a.side:g} m, {a.depth:g} m deep, " + ("lid on the water" if lid else
                                                                           "free surface")
     print(f"lattice ({a.case}): {what}; dp {a.dp:g} m, alpha {a.alpha:g}, coefh {a.coefh:g} (hs = "
-          f"{s.hs / a.dp:.3f} dp), {parts.n_fluid} fluid particles")
+          f"{s.hs / a.dp:.3f} dp), scheme {a.scheme}, delta {a.delta:g}, {parts.n_fluid} fluid particles")
     sol = Solver(parts, phys)
     nxt = 0.0
     while sol.t < a.t_end:
@@ -332,6 +333,8 @@ def main() -> None:
     p.add_argument("--t-end", type=float, default=4.0)
     p.add_argument("--every", type=float, default=0.5)
     p.add_argument("--pressure", type=float, default=7e4)
+    p.add_argument("--scheme", choices=("verlet", "symplectic"), default="verlet")
+    p.add_argument("--delta", type=float, default=0.0)
     a = ap.parse_args()
     print("machine:", machine(), flush=True)
     {"longrun": cmd_longrun, "switch": cmd_switch, "profile": cmd_profile, "acoustic": cmd_acoustic,
