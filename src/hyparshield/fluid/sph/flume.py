@@ -54,6 +54,11 @@ class Flume:
     dim: int = 3
 
 
+def wall_top(wave: RegularWave) -> float:
+    """Height of the flume's walls and paddle above the floor (m): well above the crests of ``wave``."""
+    return wave.h + max(3.0 * wave.H, 0.25 * wave.h)
+
+
 def check_flume(wave: RegularWave, length: float, width: float, s: SphSettings, end: str = "wall",
                 damping: float = 0.0, periodic: bool = False, dim: int = 3) -> None:
     """Refuse a flume that cannot make or hold ``wave`` (one line naming the value), before any particle."""
@@ -121,7 +126,7 @@ def build_flume(wave: RegularWave, length: float, width: float, s: SphSettings, 
         ylo = -0.5 * width
     else:
         ylo, ny = width_lattice(width, dp, -0.5 * width)
-    top = depth + max(3.0 * wave.H, 0.25 * depth)  # walls well above the crests
+    top = wall_top(wave)
     nzw = math.ceil(top / dp)
     wl = (np.arange(WALL_LAYERS) + 0.5) * dp
     # the paddle's face travels from −S/2 to +S/2; the floor and side walls reach behind its rearmost layer

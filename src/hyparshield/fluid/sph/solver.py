@@ -534,15 +534,16 @@ class Solver:
         if self._probe_buf is None or self._probe_buf[0].shape[0] != len(pts):
             fp = ti.f32 if self.cfg.precision == "f32" else ti.f64
             self._probe_buf = (ti.ndarray(fp, shape=(len(pts), 3)),
-                               ti.ndarray(ti.f64, shape=(len(pts), 3)))
+                               ti.ndarray(ti.f64, shape=(len(pts), 2)))
         where, sums = self._probe_buf
         where.from_numpy(pts)
         steps.probe_pressure(self.a[0], self.a[1], self.a[3], self.ntot, where, len(pts), self.phys.hs,
                              alpha_d(self.phys.hs, self.phys.dim), self.phys.mass, self.grid.ly, sums)
         s = sums.to_numpy()
-        with np.errstate(invalid="ignore", divide="ignore"):
-            p = np.where(s[:, 1] > 0, s[:, 0] / np.where(s[:, 1] > 0, s[:, 1], 1.0), 0.0)
-        return np.where(s[:, 1] >= dry, p, 0.0)
+        wet = s[:, 1] >= dry
+        out = np.zeros(len(pts))
+        out[wet] = s[wet, 0] / s[wet, 1]
+        return out
 
     def panel_forces(self) -> np.ndarray:
         """Force (N) of the fluid on each panel bin at the last interaction, (nbins, 3) float64."""

@@ -7,6 +7,7 @@ are in :mod:`~hyparshield.fluid.sph.symmetric` (CPU) and the solver's gather pas
 import taichi as ti
 
 from hyparshield.fluid.sph import params as pm
+from hyparshield.fluid.sph.kernels import wendland
 from hyparshield.fluid.sph.neighbours import DEAD, FLUID
 
 
@@ -239,8 +240,7 @@ def column_volume(posp: ti.types.ndarray(ndim=1), velrho: ti.types.ndarray(ndim=
         if code[i] == FLUID:
             q = ti.abs(posp[i][0] - x) / hs
             if q < 2.0:
-                u = 1.0 - 0.5 * q
-                ti.atomic_add(out[0], ti.cast(mass / velrho[i][3] * a * u * u * u * u * (2.0 * q + 1.0), ti.f64))
+                ti.atomic_add(out[0], ti.cast(mass / velrho[i][3] * wendland(q, a), ti.f64))
 
 
 @ti.kernel
@@ -248,18 +248,16 @@ def probe_pressure(posp: ti.types.ndarray(ndim=1), velrho: ti.types.ndarray(ndim
                    code: ti.types.ndarray(ndim=1), n: ti.i32, probes: ti.types.ndarray(ndim=2), nprobe: ti.i32,
                    hs: float, awen: float, mass: float, ly: float, out: ti.types.ndarray(ndim=2)):
     """Kernel sums at each probe point j (``probes`` (P, 3) m) over the fluid particles within 2 hs:
-    out[j] = (Σ Pj Vj W, Σ Vj W, and the same Σ Vj W over every live particle, boundaries included), Vj = m/ρj,
-    W the Wendland kernel of normalisation ``awen``; y taken to the nearest image over a period ``ly`` (m, 0:
-    none). The Shepard-corrected pressure is out[j, 0] / out[j, 1], as DualSPHysics' MeasureTool interpolates.
-    Only the fluid counts: a DBC boundary particle's pressure is no measure of the wall's (where a wave runs
-    up a wall, the wall particles' pressure spikes to several times the water's while the fluid keeps about
-    1.5 hs away; measured on the 2-D standing wave, session 11)."""
+    out[j] = (Σ Pj Vj W, Σ Vj W), Vj = m/ρj, W the Wendland kernel of normalisation ``awen``; y taken to the
+    nearest image over a period ``ly`` (m, 0: none). The Shepard-corrected pressure is out[j, 0] / out[j, 1],
+    as DualSPHysics' MeasureTool interpolates. Only the fluid counts: a DBC boundary particle's pressure is no
+    measure of the wall's (where a wave runs up a wall, the wall particles' pressure spikes to several times
+    the water's while the fluid keeps about 1.5 hs away; measured on the 2-D standing wave, session 11)."""
     for j in range(nprobe):
         out[j, 0] = 0.0
         out[j, 1] = 0.0
-        out[j, 2] = 0.0
     for i in range(n):
-        if code[i] != DEAD:
+        if code[i] == FLUID:
             p = posp[i]
             vol = mass / velrho[i][3]
             for j in range(nprobe):
@@ -270,9 +268,6 @@ def probe_pressure(posp: ti.types.ndarray(ndim=1), velrho: ti.types.ndarray(ndim
                     dy -= ly * ti.round(dy / ly)
                 q = ti.sqrt(dx * dx + dy * dy + dz * dz) / hs
                 if q < 2.0:
-                    u = 1.0 - 0.5 * q
-                    w = ti.cast(vol * awen * u * u * u * u * (2.0 * q + 1.0), ti.f64)
-                    ti.atomic_add(out[j, 2], w)
-                    if code[i] == FLUID:
-                        ti.atomic_add(out[j, 0], w * ti.cast(p[3], ti.f64))
-                        ti.atomic_add(out[j, 1], w)
+                    w = ti.cast(vol * wendland(q, awen), ti.f64)
+                    ti.atomic_add(out[j, 0], w * ti.cast(p[3], ti.f64))
+                    ti.atomic_add(out[j, 1], w)

@@ -36,7 +36,7 @@ from typing import Any
 
 from hyparshield._validate import check_range
 from hyparshield.errors import InputError
-from hyparshield.fluid.sph.flume import ENDS, check_flume
+from hyparshield.fluid.sph.flume import ENDS, check_flume, wall_top
 from hyparshield.fluid.sph.settings import SphSettings
 from hyparshield.fluid.wavemaker import RegularWave
 
@@ -141,7 +141,7 @@ class WaveSettings:
             if not 2.0 * sph.hs <= x <= length - 2.0 * sph.hs:
                 raise InputError(f"[waves] gauges: x = {x:g} m is outside the flume's water (from {2 * sph.hs:.3g} "
                                  f"to {length - 2 * sph.hs:.4g} m, 2 hs clear of the paddle and the end wall)")
-        top = w.h + max(3.0 * w.H, 0.25 * w.h)
+        top = wall_top(w)
         for x, y, z in self.probes:
             if not (0.0 <= x <= length and abs(y) <= 0.5 * width and 0.0 <= z <= top) or (self.dim == 2 and y != 0):
                 raise InputError(f"[waves] probes: ({x:g}, {y:g}, {z:g}) m is outside the flume (x from 0 to "
