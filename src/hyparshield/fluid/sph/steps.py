@@ -252,7 +252,8 @@ def probe_pressure(posp: ti.types.ndarray(ndim=1), velrho: ti.types.ndarray(ndim
     nearest image over a period ``ly`` (m, 0: none). The Shepard-corrected pressure is out[j, 0] / out[j, 1],
     as DualSPHysics' MeasureTool interpolates. Only the fluid counts: a DBC boundary particle's pressure is no
     measure of the wall's (where a wave runs up a wall, the wall particles' pressure spikes to several times
-    the water's while the fluid keeps about 1.5 hs away; measured on the 2-D standing wave, session 11)."""
+    the water's while the fluid keeps about 1.5 hs away: a one-off diagnostic on the 2-D standing wave of
+    benchmarks/bench_flume.py wall, session 11, not kept as a script)."""
     for j in range(nprobe):
         out[j, 0] = 0.0
         out[j, 1] = 0.0
