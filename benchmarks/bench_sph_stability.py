@@ -11,7 +11,8 @@
         [--t-end 4] [--dp 0.25] [--side 2] [--depth 3] [--precision f32]   # water at rest under gravity
     .venv/bin/python benchmarks/bench_sph_stability.py lattice [--case free|lid|pressed] [--alpha 0.01]
         [--coefh 0.8] [--dp 0.1] [--side 1] [--depth 7.4] [--t-end 4] [--every 0.5] [--pressure 7e4]
-        [--scheme verlet|symplectic] [--delta 0]
+        [--scheme verlet|symplectic] [--delta 0] [--ddt molteni|fourtakas] [--shifting 0] [--shift-every 10]
+        [--nu 0] [--settle 0 --settle-damping 0]
 
 ``longrun`` is the validation tank (METHOD §2.5 panel, hw = 7.4 m, settling start of 1 s) run with the
 chosen interaction pass. ``switch`` builds the tank that ``validate --dp 0.25`` runs (the panel binned
@@ -34,7 +35,9 @@ defaults of ``[sph]`` but ``--alpha`` and ``--coefh``): every ``--every`` s the 
 its largest speed and 99.9th percentile, how many particles exceed 0.05 m/s and where the five fastest
 are. ``--case free``: the column with its free surface (``still``'s set-up); ``lid``: the same column
 under gravity with a lid on the water (no free surface); ``pressed``: a closed 2 m box, no gravity, a
-uniform pressure ``--pressure`` (Pa), the validation tank's c0. Which of the three grows tells whether
+uniform pressure ``--pressure`` (Pa), the validation tank's c0. ``--shifting A``, ``--nu`` (m²/s), ``--delta``
+with ``--ddt`` and ``--settle`` T s of velocity damping at ``--settle-damping`` (1/s) are the candidate cures
+of issue 15 (RESULTS.md "the start lattice: four candidates on the column"). Which of the three grows tells whether
 the pressure gradient, the free surface or the pressure itself drives the spurious motion.
 """
 
@@ -255,7 +258,8 @@ def cmd_lattice(a) -> None:
     _ti.ensure_init("cpu", "f32")
     from hyparshield.fluid.sph.solver import Solver
 
-    s = SphSettings(dp=a.dp, alpha=a.alpha, coefh=a.coefh, scheme=a.scheme, delta=a.delta)
+    s = SphSettings(dp=a.dp, alpha=a.alpha, coefh=a.coefh, scheme=a.scheme, delta=a.delta, ddt=a.ddt,
+                    shifting=a.shifting, shift_every=a.shift_every, nu=a.nu)
     if a.case == "pressed":
         side = 2.0
         parts = water_box((side, side, side), (side, side, side), s, g=0.0, lid=True)
@@ -271,11 +275,13 @@ def cmd_lattice(a) -> None:
         what = f"column {a.side:g} m × {a.side:g} m, {a.depth:g} m deep, " + ("lid on the water" if lid else
                                                                           "free surface")
     print(f"lattice ({a.case}): {what}; dp {a.dp:g} m, alpha {a.alpha:g}, coefh {a.coefh:g} (hs = "
-          f"{s.hs / a.dp:.3f} dp), scheme {a.scheme}, delta {a.delta:g}, {parts.n_fluid} fluid particles")
+          f"{s.hs / a.dp:.3f} dp), scheme {a.scheme}, delta {a.delta:g} ({a.ddt}), shifting {a.shifting:g} every "
+          f"{a.shift_every} steps, nu {a.nu:g}, damping {a.settle_damping:g}/s for {a.settle:g} s, {parts.n_fluid} "
+          "fluid particles")
     sol = Solver(parts, phys)
     nxt = 0.0
     while sol.t < a.t_end:
-        sol.step()
+        sol.step(a.settle_damping if sol.t < a.settle else 0.0)
         if sol.t >= nxt:
             p = sol.particles()
             f = p["code"] == FLUID
@@ -335,6 +341,12 @@ def main() -> None:
     p.add_argument("--pressure", type=float, default=7e4)
     p.add_argument("--scheme", choices=("verlet", "symplectic"), default="verlet")
     p.add_argument("--delta", type=float, default=0.0)
+    p.add_argument("--shifting", type=float, default=0.0)
+    p.add_argument("--shift-every", type=int, default=10)
+    p.add_argument("--nu", type=float, default=0.0)
+    p.add_argument("--ddt", choices=("molteni", "fourtakas"), default="molteni")
+    p.add_argument("--settle", type=float, default=0.0)
+    p.add_argument("--settle-damping", type=float, default=0.0)
     a = ap.parse_args()
     print("machine:", machine(), flush=True)
     {"longrun": cmd_longrun, "switch": cmd_switch, "profile": cmd_profile, "acoustic": cmd_acoustic,

@@ -84,6 +84,8 @@ def test_case_tank_water_cells_and_parameters(tmp_path, validation_panel):
                    )["DensityDT"] == "0"
     assert _params(ET.parse(write_case(panel, hw, n, SphSettings(scheme="symplectic"), tmp_path / "C_Def.xml").xml
                             ).getroot())["StepAlgorithm"] == "2"
+    assert _params(ET.parse(write_case(panel, hw, n, SphSettings(delta=0.1, ddt="fourtakas"),
+                                       tmp_path / "D_Def.xml").xml).getroot())["DensityDT"] == "2"
 
     # tank: solid slabs that enclose the 6 x 8 x 10 m interior without entering it
     lo, hi = np.full(3, np.inf), np.full(3, -np.inf)

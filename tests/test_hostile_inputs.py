@@ -37,6 +37,8 @@ CASES = {
     "r_negative": VAL.replace("r = 1.92 ", "r = -3.0 "),
     "bad_base": VAL + "\n[fem]\nbase = \"fixed\"\n",
     "sph_dp": VAL + "\n[sph]\ndp = 0.0\n",
+    "sph_ddt": VAL + "\n[sph]\ndelta = 0.1\nddt = \"antuono\"\n",
+    "sph_shift": VAL + "\n[sph]\nshifting = -2.0\n",
     # the wave flume (issue 18): the water 2 m deep in the flume, [sph] dp 0.1 m
     "waves_breaking": VAL + "\n[waves]\nH = 1.7\nT = 10.0\ndepth = 2.0\n",
     "waves_short": VAL + "\n[waves]\nH = 0.5\nT = 10.0\ndepth = 2.0\nlength = 20.0\n",
@@ -72,6 +74,8 @@ HOSTILE = [
     ("negative rise", ["geometry", "{case:r_negative}"], "r"),
     ("unknown base model in [fem]", ["fem", "{case:bad_base}"], "allowed values are plate, hinge, pin, all"),
     ("dp = 0 in [sph]", ["sph", "{case:sph_dp}", "--out", "{out}"], "dp"),
+    ("unknown density diffusion in [sph]", ["sph", "{case:sph_ddt}", "--out", "{out}"], "molteni, fourtakas"),
+    ("negative shifting in [sph]", ["sph", "{case:sph_shift}", "--out", "{out}"], "[sph] shifting"),
     ("missing case file", ["geometry", "{tmp}/nope.toml"], "nope.toml"),
     ("binary case file", ["geometry", "{binary}"], "binary.toml"),
     # --- options ---------------------------------------------------------------------------------------

@@ -205,11 +205,12 @@ def _random_state(seed: int, dp: float):
     return ParticleSet(pos, vel, rho, code, pos.min(axis=0) - 2 * dp, pos.max(axis=0) + 2 * dp)
 
 
+@pytest.mark.parametrize("ddt", ["molteni", "fourtakas"])
 @pytest.mark.parametrize("state", ["dam break", "random"])
-def test_pair_once_pass_matches_gather_pass(ti_cfg, state):
+def test_pair_once_pass_matches_gather_pass(ti_cfg, state, ddt):
     """Each pair once (coloured cells, the CPU default) and each pair from both sides (the CUDA default)
     give the same dv/dt and dρ/dt, on a dam break in motion near walls and on a random disordered state
-    (clusters, particles on cell faces, δ-SPH and the near-boundary flag); and the pair-once pass, which
+    (clusters, particles on cell faces, δ-SPH of either form and the near-boundary flag); and the pair-once pass, which
     writes to both particles of a pair from parallel threads, gives bitwise the same sums every time
     (a write conflict between units of one colour would show here as a run-to-run difference).
 
@@ -220,7 +221,7 @@ def test_pair_once_pass_matches_gather_pass(ti_cfg, state):
     from hyparshield.fluid.sph.solver import Solver
     from hyparshield.fluid.sph.tank import physics_from, water_box
 
-    s = SphSettings(dp=0.04, t_end=1.0, window=0.5, delta=0.1, cell_mode=1)
+    s = SphSettings(dp=0.04, t_end=1.0, window=0.5, delta=0.1, ddt=ddt, cell_mode=1)
     phys = replace(physics_from(s, 1000.0, 9.81, 0.24), gravity=(0.0, 0.0, -9.81))
     if state == "dam break":
         parts = water_box((0.6, 0.2, 0.4), (0.24, 0.2, 0.24), s)
@@ -773,7 +774,7 @@ def test_kernel_parameter_slots_are_named_and_filled(ti_cfg):
     from hyparshield.fluid.sph.solver import Solver
     from hyparshield.fluid.sph.tank import physics_from, water_box
 
-    assert len(set(pm.NAMES)) == len(pm.NAMES) == 33
+    assert len(set(pm.NAMES)) == len(pm.NAMES) == 37
     for name, i in pm.INDEX.items():
         assert getattr(pm, f"I_{name.upper()}") == i
     s = _small_settings()

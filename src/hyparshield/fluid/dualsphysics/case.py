@@ -313,8 +313,11 @@ def _parameters(s: SphSettings) -> dict[str, tuple[str, str]]:
         "ViscoTreatment": ("1", "1:Artificial (Monaghan)"),
         "Visco": (_f(s.alpha), "artificial viscosity alpha"),
         "ViscoBoundFactor": (_f(s.fvb), "alpha factor for fluid-boundary pairs (fvb)"),
-        "DensityDT": ("1" if s.delta > 0 else "0", "0:None, 1:Molteni (delta-SPH)"),
+        "DensityDT": (("2" if s.ddt == "fourtakas" else "1") if s.delta > 0 else "0",
+                      "0:None, 1:Molteni, 2:Fourtakas (delta-SPH)"),
         "DensityDTvalue": (_f(s.delta if s.delta > 0 else 0.1), "delta-SPH coefficient"),
+        # hyparshield's shifting scales with the case's reference speed, DualSPHysics' with each particle's
+        # own (ShiftCoef): no DualSPHysics setting reproduces it, so the export leaves it off (sph/shifting.py)
         "Shifting": ("0", "0:None"),
         "CoefDtMin": ("0.05", "dtmin = CoefDtMin*h/speedsound"),
         "DtAllParticles": ("0", "dt from fluid particles only"),

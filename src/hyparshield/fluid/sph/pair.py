@@ -74,6 +74,11 @@ def pair_terms(drx, dry, drz, r2, dvx, dvy, dvz, rhoi, rhoj, prsi, tensi, csi, p
 
 
 @ti.func
-def delta_term(drx, dry, drz, frx, fry, frz, r2, rhoi, rhoj, d2hc0, eta2, mass):
-    """Molteni & Colagrossi's (2009) δ-SPH density diffusion of i from j, as DualSPHysics writes it (kg/m³/s)."""
-    return d2hc0 * (rhoi / rhoj - 1.0) * (drx * frx + dry * fry + drz * frz) / (r2 + eta2) * mass
+def delta_term(drx, dry, drz, frx, fry, frz, r2, rhoi, rhoj, d2hc0, eta2, mass, dh):
+    """δ-SPH density diffusion of i from j (kg/m³/s): 2δ hs c0 ((ρi − ρj) − dh) (r·∇W)/(r² + η²) mj/ρj.
+
+    dh = 0 is Molteni & Colagrossi's (2009) term as DualSPHysics writes it (DDT 1); dh = ρ0 g·(ri − rj)/c0²,
+    the hydrostatic part of ρi − ρj, is Fourtakas et al.'s (2019) (DDT 2), which diffuses only the density's
+    departure from hydrostatic and so leaves water at rest alone (its ρ0[(1 + ρ0 g·r/B)^(1/γ) − 1] to first
+    order, within 1e-3 of it at the kernel's reach)."""
+    return d2hc0 * ((rhoi - rhoj) - dh) / rhoj * (drx * frx + dry * fry + drz * frz) / (r2 + eta2) * mass

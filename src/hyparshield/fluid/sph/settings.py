@@ -67,6 +67,7 @@ from hyparshield.errors import InputError
 ARCHES = ("cpu", "cuda", "auto")
 PRECISIONS = ("f32", "f64")
 SCHEMES = ("verlet", "symplectic")
+DDTS = ("molteni", "fourtakas")  # δ-SPH's forms: DualSPHysics' DDT 1 and DDT 2
 
 
 @dataclass(frozen=True)
@@ -91,10 +92,14 @@ class SphSettings:
     alpha: float = 0.01
     fvb: float = 1.0
     delta: float = 0.0
+    ddt: str = "molteni"
     tensile: bool = False
     gamma: float = 7.0
     verlet_steps: int = 200
     scheme: str = "verlet"
+    shifting: float = 0.0
+    shift_every: int = 10
+    nu: float = 0.0
     rho_min: float = 700.0
     rho_max: float = 1300.0
     t_end: float = 15.0
@@ -127,8 +132,13 @@ class SphSettings:
         check_range("[sph] alpha", self.alpha, lo=0.0, hi=10.0)
         check_range("[sph] fvb", self.fvb, lo=0.0, hi=1000.0)
         check_range("[sph] delta", self.delta, lo=0.0, hi=1.0)
+        if self.ddt not in DDTS:
+            raise InputError(f"[sph] ddt = {self.ddt!r} is unknown; allowed: {', '.join(DDTS)}")
         check_range("[sph] gamma", self.gamma, lo=1.0, hi=20.0)
         check_int("[sph] verlet_steps", self.verlet_steps, lo=1, hi=10_000)
+        check_range("[sph] shifting", self.shifting, lo=0.0, hi=20.0)
+        check_int("[sph] shift_every", self.shift_every, lo=1, hi=100)
+        check_range("[sph] nu", self.nu, lo=0.0, hi=10.0, unit="m²/s")
         if self.scheme not in SCHEMES:
             raise InputError(f"[sph] scheme = {self.scheme!r} is unknown; allowed: {', '.join(SCHEMES)}")
         check_range("[sph] rho_min", self.rho_min, lo=0.0, hi=1000.0, unit="kg/m³")

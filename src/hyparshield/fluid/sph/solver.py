@@ -39,7 +39,7 @@ import numpy as np
 import taichi as ti
 
 from hyparshield.errors import AnalysisError
-from hyparshield.fluid.sph import _ti, steps, symmetric
+from hyparshield.fluid.sph import _ti, shifting, steps, symmetric, viscous
 from hyparshield.fluid.sph import params as pm
 from hyparshield.fluid.sph.kernels import alpha_d
 from hyparshield.fluid.sph.launch import LaunchPlan
@@ -87,6 +87,11 @@ class Physics:
     rho_min: float
     rho_max: float
     cell_mode: int
+    ddt: str = "molteni"  # the δ-SPH term's form: "molteni" (DDT 1) or "fourtakas" (DDT 2)
+    shifting: float = 0.0  # A of particle shifting (:mod:`shifting`); 0: off
+    shift_every: int = 10  # steps between shifts
+    shift_speed: float = 0.0  # U of the shifting coefficient D = A·hs·U·Δt (m/s), c0/coefsound
+    nu: float = 0.0  # laminar viscosity between fluid particles (m²/s, :mod:`viscous`); 0: none
     xsplit: int = 4
     dim: int = 3  # 2: a vertical slice in x–z, one particle layer at y = 0, masses and forces per metre of width
 
@@ -140,25 +145,27 @@ class ParticleSet:
 @functools.cache
 def _interact(nd: int, use_delta: bool, use_tensile: bool, periodic: bool = False) -> Callable:
     """The gather pass's kernel (every pair visited from both sides) for reach ``nd``, with or without δ-SPH,
-    the tensile correction and a periodic y: ``kernel(posp, velrho, code, starts, acerho, stats, prm, nx, ny,
-    nz, ndx)``. The settings are compile-time constants from this closure, not template arguments
+    the tensile correction and a periodic y: ``kernel(posp, velrho, code, starts, acerho, aux, stats, prm, nx,
+    ny, nz, ndx)``. The settings are compile-time constants from this closure, not template arguments
     (:mod:`launch`)."""
 
     @ti.kernel
     def gather_pass(posp: ti.types.ndarray(ndim=1), velrho: ti.types.ndarray(ndim=1),
                     code: ti.types.ndarray(ndim=1), starts: ti.types.ndarray(ndim=1),
-                    acerho: ti.types.ndarray(ndim=1), stats: ti.types.ndarray(ndim=1),
-                    prm: ti.types.ndarray(ndim=1), nx: ti.i32, ny: ti.i32, nz: ti.i32, ndx: ti.i32):
-        _gather_pass(posp, velrho, code, starts, acerho, stats, prm, nx, ny, nz, nd, ndx, use_delta, use_tensile,
-                     periodic)
+                    acerho: ti.types.ndarray(ndim=1), aux: ti.types.ndarray(ndim=1),
+                    stats: ti.types.ndarray(ndim=1), prm: ti.types.ndarray(ndim=1), nx: ti.i32, ny: ti.i32,
+                    nz: ti.i32, ndx: ti.i32):
+        _gather_pass(posp, velrho, code, starts, acerho, aux, stats, prm, nx, ny, nz, nd, ndx, use_delta,
+                     use_tensile, periodic)
 
     return gather_pass
 
 
 @ti.func
 def _gather_pass(posp: ti.template(), velrho: ti.template(), code: ti.template(), starts: ti.template(),
-                 acerho: ti.template(), stats: ti.template(), prm: ti.template(), nx, ny, nz, nd: ti.template(),
-                 ndx, use_delta: ti.template(), use_tensile: ti.template(), periodic: ti.template()):
+                 acerho: ti.template(), aux: ti.template(), stats: ti.template(), prm: ti.template(), nx, ny, nz,
+                 nd: ti.template(), ndx, use_delta: ti.template(), use_tensile: ti.template(),
+                 periodic: ti.template()):
     """dv/dt and dρ/dt of every live particle from all its neighbours (its loops are the kernel's)."""
     for _ in range(1):
         stats[0] = 0.0
@@ -170,6 +177,7 @@ def _gather_pass(posp: ti.template(), velrho: ti.template(), code: ti.template()
     lo0, lo1, lo2, inv_cs = prm[pm.I_LO0], prm[pm.I_LO1], prm[pm.I_LO2], prm[pm.I_INV_CS]
     four_h2, inv_rho0, inv_csx, cs = prm[pm.I_FOUR_H2], prm[pm.I_INV_RHO0], prm[pm.I_INV_CSX], prm[pm.I_CS]
     ly, inv_ly, csy, inv_csy = prm[pm.I_LY], prm[pm.I_INV_LY], prm[pm.I_CSY], prm[pm.I_INV_CSY]
+    kx, ky, kz = prm[pm.I_DDT_KX], prm[pm.I_DDT_KY], prm[pm.I_DDT_KZ]
     inv_h = 1.0 / h
     ncells = nx * ny * nz
     n = starts[2 * ncells]
@@ -235,15 +243,18 @@ def _gather_pass(posp: ti.template(), velrho: ti.template(), code: ti.template()
                                             nearb = 1
                                         else:
                                             dsum += delta_term(drx, dry, drz, frx, fry, frz, r2, rhoi, rhoj, d2hc0,
-                                                               eta2, mass)
+                                                               eta2, mass, kx * drx + ky * dry + kz * drz)
         if not boundi:
             ax += prm[pm.I_GX]
             ay += prm[pm.I_GY]
             az += prm[pm.I_GZ]
             ti.atomic_max(stats[0], ti.cast(ax * ax + ay * ay + az * az, ti.f64))
-            if ti.static(use_delta):  # noqa: SIM102 (static branch)
-                if nearb == 0:
-                    ar += dsum
+            if ti.static(use_delta):
+                # DDT 1 leaves out fluid particles with a boundary neighbour; DDT 2 (ddt_all) does not
+                if nearb != 0 and prm[pm.I_DDT_ALL] == 0.0:
+                    dsum = 0.0
+                ar += dsum
+                aux[i] = ti.Vector([dsum, 0.0])  # the δ term applied, for the Verlet update's split
         ti.atomic_max(stats[1], ti.cast(vdt, ti.f64))
         acerho[i] = ti.Vector([ax, ay, az, ar])
 
@@ -300,8 +311,9 @@ class Solver:
         self.a = particle_arrays()
         self.b = particle_arrays()
         self.acerho = ti.Vector.ndarray(4, fp, shape=n)
-        self.naux = n if (self.symmetric and phys.delta > 0) else 1
-        self.aux = ti.Vector.ndarray(2, fp, shape=self.naux)  # δ-SPH sum and near-boundary flag
+        self.naux = n if phys.delta > 0 else 1
+        self.aux = ti.Vector.ndarray(2, fp, shape=self.naux)  # δ-SPH term (applied, after the pass) and near-boundary
+
         # the pair-once pass tests candidate distances from one position array per axis, read up to
         # PAD − 1 entries past the last particle (finite values, masked off)
         self.nxyz = n + PAD if self.symmetric else 1
@@ -331,6 +343,13 @@ class Solver:
         self.dt_pre = 0.0
         self.runaway = 0
         self._probe_buf: tuple | None = None
+        self.shift_dt = 0.0  # time since the last shift (s)
+        self._shift = shifting.shift_kernel(self.grid.nd, self.grid.periodic) if phys.shifting > 0 else None
+        self.shift_buf = ti.Vector.ndarray(4, fp, shape=n if phys.shifting > 0 else 1)
+        self.lam_dt = 0.0  # time since the laminar viscosity was last applied (s)
+        self._lam = viscous.laminar_kernel(self.grid.nd, self.grid.periodic) if phys.nu > 0 else None
+        self.lam_buf = ti.Vector.ndarray(4, fp, shape=n if phys.nu > 0 else 1)
+        self._shift_surface = shifting.SURFACE * shifting.lattice_divergence(phys.dp, phys.hs, phys.dim)
         self._load_particles(parts)
         use_graph = self.stable if graph is None else bool(graph)
         sample = self._launch_values()
@@ -350,11 +369,21 @@ class Solver:
                 "gz": p.gravity[2], "four_h2": 4.0 * p.hs**2, "bpress": p.b_press, "gamma": p.gamma,
                 "rho_min": p.rho_min, "rho_max": p.rho_max, "hi0": self.hi[0], "hi1": self.hi[1],
                 "hi2": self.hi[2], "inv_rho0": 1.0 / p.rho0, "inv_csx": 1.0 / g.csx, "cs": g.cs, "ly": g.ly,
-                "inv_ly": 1.0 / g.ly if g.periodic else 0.0, "csy": g.csy, "inv_csy": 1.0 / g.csy}
+                "inv_ly": 1.0 / g.ly if g.periodic else 0.0, "csy": g.csy, "inv_csy": 1.0 / g.csy,
+                **self._ddt_params()}
         out = np.zeros(len(pm.NAMES), dtype=self.cfg.np_dtype)
         for i, k in enumerate(pm.NAMES):
             out[i] = vals[k]
         return out
+
+    def _ddt_params(self) -> dict[str, float]:
+        """The density diffusion's slots: ρ0 g/c0² (kg/m⁴ per axis: ρ0 g·(ri − rj)/c0² is the hydrostatic
+        part of ρi − ρj) and whether fluid particles beside a boundary diffuse too — both for Fourtakas et al.'s
+        term (DualSPHysics' DDT 2), zero for Molteni & Colagrossi's (DDT 1)."""
+        p = self.phys
+        k = p.rho0 / p.c0**2 if p.ddt == "fourtakas" else 0.0
+        return {"ddt_kx": k * p.gravity[0], "ddt_ky": k * p.gravity[1], "ddt_kz": k * p.gravity[2],
+                "ddt_all": 1.0 if p.ddt == "fourtakas" else 0.0}
 
     def _load_particles(self, parts: ParticleSet) -> None:
         fp = self.cfg.np_dtype
@@ -374,7 +403,7 @@ class Solver:
         names = ("posp", "velrho", "velrhom1", "code", "idp")
         out: dict = {k: arr.to_numpy() for k, arr in zip(names, self.a, strict=True)}
         out.update(t=self.t, nstep=self.nstep, verlet_count=self.verlet_count, runaway=self.runaway,
-                   dt_pre=self.dt_pre)
+                   dt_pre=self.dt_pre, shift_dt=self.shift_dt, lam_dt=self.lam_dt)
         return out
 
     def set_state(self, s: dict) -> None:
@@ -389,6 +418,8 @@ class Solver:
         self.nstep = int(s["nstep"])
         self.verlet_count = int(s["verlet_count"])
         self.dt_pre = float(s.get("dt_pre", 0.0))
+        self.shift_dt = float(s.get("shift_dt", 0.0))
+        self.lam_dt = float(s.get("lam_dt", 0.0))
         self.runaway = int(s["runaway"])
 
     @property
@@ -406,7 +437,8 @@ class Solver:
         g, p = self.grid, self.phys
         if not self.symmetric:
             return [(_interact(g.nd, p.delta > 0, p.tensile, g.periodic),
-                     ("b_posp", "b_velrho", "b_code", "starts", "acerho", "stats", "prm", "nx", "ny", "nz", "ndx"))]
+                     ("b_posp", "b_velrho", "b_code", "starts", "acerho", "aux", "stats", "prm", "nx", "ny", "nz",
+                      "ndx"))]
         colour_pass = symmetric.colour_pass(g.nd, self.cfg.precision, p.delta > 0, p.tensile, g.periodic)
         return [(symmetric.zero, ("acerho", "aux", "stats", "starts", "ncells", "use_delta")),
                 (symmetric.positions, ("b_posp", "xs", "ys", "zs", "starts", "ncells")),
@@ -478,8 +510,11 @@ class Solver:
         dt = self.time_step(stats)
         euler = self.verlet_count >= self.phys.verlet_steps
         self.verlet_count = 0 if euler else self.verlet_count + 1
+        shift, lam = self._shift_due(dt), self._laminar_due(dt)
         steps.update(self.a[0], self.a[1], self.a[2], self.acerho, self.a[3], self.cells.starts, self.prm,
-                self.counters, self.grid.ncells, dt, int(euler), math.exp(-damping * dt))
+                self.counters, self.grid.ncells, dt, int(euler), math.exp(-damping * dt), self.aux,
+                int(self.phys.delta > 0))
+        self._apply_splits(shift, lam)
         run = self._counted()
         self.t += dt
         self.nstep += 1
@@ -499,14 +534,84 @@ class Solver:
                      self.counters, g.ncells, dt)
         run = self._counted()
         stats = self._interact_checked()
+        shift, lam = self._shift_due(dt), self._laminar_due(dt)
         steps.sym_correct(self.a[0], self.a[1], self.a[2], self.acerho, self.a[3], self.cells.starts, self.prm,
                      self.counters, g.ncells, dt, math.exp(-damping * dt))
+        self._apply_splits(shift, lam)
         run += self._counted()
         self.dt_pre = self.time_step(stats)
         self.t += dt
         self.nstep += 1
         self.runaway += run
         return StepInfo(dt, self.t, int(stats[2]), run)
+
+    def _shift_due(self, dt: float) -> bool:
+        """With shifting on, count dt and, every ``shift_every`` steps, compute the shifts (:mod:`shifting`) of the
+        positions the last interaction saw into ``shift_buf``; True when they are to be applied after the update."""
+        p = self.phys
+        if self._shift is None:
+            return False
+        self.shift_dt += dt
+        if (self.nstep + 1) % p.shift_every:
+            return False
+        g = self.grid
+        self._shift(self.a[0], self.a[1], self.a[3], self.cells.starts, self.shift_buf, self.prm, g.nx, g.ny, g.nz,
+                    g.ndx, p.shifting * p.hs * p.shift_speed * self.shift_dt, self._shift_surface)
+        self.shift_dt = 0.0
+        return True
+
+    def _laminar_due(self, dt: float) -> bool:
+        """With a laminar viscosity, count dt and, every :data:`viscous.EVERY` steps, compute its velocity changes
+        over the time since the last (:mod:`viscous`) from the state the last interaction saw into ``lam_buf``;
+        True when they are to be applied after the update."""
+        if self._lam is None:
+            return False
+        self.lam_dt += dt
+        if (self.nstep + 1) % viscous.EVERY:
+            return False
+        g = self.grid
+        self._lam(self.a[0], self.a[1], self.a[3], self.cells.starts, self.lam_buf, self.prm, g.nx, g.ny, g.nz,
+                  g.ndx, self.phys.nu * self.lam_dt)
+        self.lam_dt = 0.0
+        return True
+
+    def _apply_splits(self, shift: bool, lam: bool) -> None:
+        """Apply the shifts and the laminar viscosity's velocity changes computed before the update."""
+        g = self.grid
+        if shift:
+            shifting.apply(self.a[0], self.shift_buf, self.a[3], self.cells.starts, self.prm, g.ncells)
+        if lam:
+            viscous.apply(self.a[1], self.a[2], self.lam_buf, self.a[3], self.cells.starts, g.ncells)
+
+    def laminar_change(self, nu: float, dt: float) -> np.ndarray:
+        """Δv (m/s, (n, 3), in the order of ``idp``) that the laminar viscosity ν (m²/s) would give every particle
+        over dt (s) from the state now (:mod:`viscous`), without applying it. Sorts the particles."""
+        g = self.grid
+        kern = self._lam or viscous.laminar_kernel(g.nd, g.periodic)
+        fp = ti.f32 if self.cfg.precision == "f32" else ti.f64
+        out = ti.Vector.ndarray(4, fp, shape=self.ntot)
+        self.sort()
+        kern(self.a[0], self.a[1], self.a[3], self.cells.starts, out, self.prm, g.nx, g.ny, g.nz, g.ndx, nu * dt)
+        res = np.zeros((self.ntot, 3))
+        res[self.a[4].to_numpy()] = out.to_numpy()[:, :3]
+        return res
+
+    def concentration_gradient(self) -> tuple[np.ndarray, np.ndarray]:
+        """∇C (1/m) and the divergence of position divr of every particle now, in the order of ``idp`` (the
+        start's order): the fields particle shifting acts on (:mod:`shifting`), zero ∇C where divr is below
+        the free-surface threshold and for boundary particles. Sorts the particles (as a step does)."""
+        g = self.grid
+        kern = self._shift or shifting.shift_kernel(g.nd, g.periodic)
+        fp = ti.f32 if self.cfg.precision == "f32" else ti.f64
+        out = ti.Vector.ndarray(4, fp, shape=self.ntot)
+        self.sort()
+        kern(self.a[0], self.a[1], self.a[3], self.cells.starts, out, self.prm, g.nx, g.ny, g.nz, g.ndx, -1.0,
+             self._shift_surface)
+        v = out.to_numpy().astype(float)
+        idp = self.a[4].to_numpy()
+        res = np.zeros((self.ntot, 4))
+        res[idp] = v
+        return res[:, :3], res[:, 3]
 
     def move_boundary(self, which: int, dx: float, vx: float) -> None:
         """Move the boundary particles of code ``which`` by dx (m) along x, with velocity vx (m/s)."""

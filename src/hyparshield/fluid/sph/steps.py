@@ -67,14 +67,26 @@ def _set_boundary_density(i, rho_new, velrho: ti.template(), posp: ti.template()
 def update(posp: ti.types.ndarray(ndim=1), velrho: ti.types.ndarray(ndim=1),
             velrhom1: ti.types.ndarray(ndim=1), acerho: ti.types.ndarray(ndim=1), code: ti.types.ndarray(ndim=1),
             starts: ti.types.ndarray(ndim=1), prm: ti.types.ndarray(ndim=1), counters: ti.types.ndarray(ndim=1),
-            ncells: ti.i32, dt: float, euler: ti.i32, damp: float):
+            ncells: ti.i32, dt: float, euler: ti.i32, damp: float, aux: ti.types.ndarray(ndim=1), use_delta: ti.i32):
+    """The Verlet step (METHOD §4.1): ρⁿ⁺¹ = ρⁿ⁻¹ + 2dt dρ/dt, vⁿ⁺¹ = vⁿ⁻¹ + 2dt a, rⁿ⁺¹ = rⁿ + dt vⁿ + dt²a/2, or
+    with ``euler`` the forward Euler step from n; ``damp`` multiplies the new velocities.
+
+    With δ-SPH (``use_delta``: aux[i][0] holds fluid particle i's δ term D, already in dρ/dt) the diffusion
+    is taken as a forward Euler step of dt on both leapfrog levels: ρⁿ⁺¹ = ρⁿ⁻¹ + 2dt (dρ/dt − D) + dt D and
+    the ρⁿ kept for the next step + dt D. A leapfrog step of a diffusion grows its odd mode by about the
+    diffusion's own rate (for the lattice's shortest density wave 2δ hs c0 (π/dp)², 2,300/s at dp = 0.1 m
+    and δ = 0.1, which the Euler step every 200 steps cannot undo); split so, one mode decays as
+    1 − dt·rate and the other is the leapfrog's neutral −1, which the Euler steps damp."""
     _reset_counters(counters)
     n = starts[2 * ncells]
     for i in range(n):
         a = acerho[i]
         v = velrho[i]
         vm = velrhom1[i]
-        rho_new = vm[3] + 2.0 * dt * a[3]
+        d = 0.0
+        if use_delta and code[i] == FLUID and not euler:
+            d = aux[i][0]
+        rho_new = vm[3] + 2.0 * dt * a[3] - dt * d
         if euler:
             rho_new = v[3] + dt * a[3]
         if code[i] == FLUID:
@@ -86,7 +98,7 @@ def update(posp: ti.types.ndarray(ndim=1), velrho: ti.types.ndarray(ndim=1),
             px = p[0] + dt * v[0] + hdt2 * a[0]
             py = p[1] + dt * v[1] + hdt2 * a[1]
             pz = p[2] + dt * v[2] + hdt2 * a[2]
-            velrhom1[i] = ti.Vector([v[0] * damp, v[1] * damp, v[2] * damp, v[3]])
+            velrhom1[i] = ti.Vector([v[0] * damp, v[1] * damp, v[2] * damp, v[3] + dt * d])
             _set_fluid_state(i, vn[0] * damp, vn[1] * damp, vn[2] * damp, rho_new, px, py, pz, velrho, posp, prm,
                              counters, code)
         else:

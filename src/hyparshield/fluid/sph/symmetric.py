@@ -117,6 +117,7 @@ def _batch(jb: ti.template(), cnt, ox: ti.template(), oy: ti.template(), oz: ti.
     h, mass, c0 = prm[pm.I_H], prm[pm.I_MASS], prm[pm.I_C0]
     alpha, fvb, d2hc0, eta2 = prm[pm.I_ALPHA], prm[pm.I_FVB], prm[pm.I_DELTA2HC0], prm[pm.I_ETA2]
     awen, bwen, ovwdp, inv_rho0 = prm[pm.I_AWEN], prm[pm.I_BWEN], prm[pm.I_OVWDP], prm[pm.I_INV_RHO0]
+    kx, ky, kz = prm[pm.I_DDT_KX], prm[pm.I_DDT_KY], prm[pm.I_DDT_KZ]
     inv_h = 1.0 / h
     rhoi = vi[3]
     prsi = pi[3] / (rhoi * rhoi)
@@ -156,11 +157,12 @@ def _batch(jb: ti.template(), cnt, ox: ti.template(), oy: ti.template(), oz: ti.
         if ti.static(use_delta):
             # fluid–fluid pairs diffuse density both ways; a boundary partner marks the fluid particle
             # as near a boundary, where the term is left out (DualSPHysics' DDT 1)
+            dh = kx * drx + ky * dry + kz * drz
             dsum += ti.select(withb, 0.0, delta_term(drx, dry, drz, frx, fry, frz, r2, rhoi, rhoj, d2hc0, eta2,
-                                                     mass))
+                                                     mass, dh))
             nearb += ti.select(withb, 1.0, 0.0)  # a count, not a max: a float max stops the vectoriser
             od[k] = ti.select(withb, 0.0, delta_term(drx, dry, drz, frx, fry, frz, r2, rhoj, rhoi, d2hc0, eta2,
-                                                     mass))
+                                                     mass, -dh))
     return ax, ay, az, ar, dsum, nearb, vdt
 
 
@@ -406,9 +408,11 @@ def finish(acerho: ti.types.ndarray(ndim=1), aux: ti.types.ndarray(ndim=1), code
                 ay = a[1] + prm[pm.I_GY]
                 az = a[2] + prm[pm.I_GZ]
                 ar = a[3]
-                if use_delta:  # noqa: SIM102 (aux holds one entry only without δ-SPH)
-                    if aux[i][1] == 0.0:
-                        ar += aux[i][0]
+                if use_delta:  # aux holds one entry only without δ-SPH
+                    # DDT 1 leaves out fluid particles with a boundary neighbour; DDT 2 (ddt_all) does not
+                    d = ti.select(aux[i][1] == 0.0 or prm[pm.I_DDT_ALL] > 0.0, aux[i][0], 0.0)
+                    ar += d
+                    aux[i][0] = d  # the δ term applied, for the Verlet update's split (steps.update)
                 acerho[i] = ti.Vector([ax, ay, az, ar])
                 amax = ti.max(amax, ax * ax + ay * ay + az * az)
         ti.atomic_max(stats[0], ti.cast(amax, ti.f64))

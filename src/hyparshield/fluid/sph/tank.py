@@ -116,10 +116,12 @@ def physics_from(settings: SphSettings, rho0: float, g: float, hswl: float, dim:
     width in 2-D, ``dim = 2``)."""
     return Physics(dp=settings.dp, hs=settings.hs, mass=rho0 * settings.dp**dim, rho0=rho0,
                    c0=settings.coefsound * math.sqrt(g * hswl), gravity=(0.0, 0.0, -g), gamma=settings.gamma,
-                   alpha=settings.alpha, fvb=settings.fvb, delta=settings.delta, tensile=settings.tensile,
+                   alpha=settings.alpha, fvb=settings.fvb, delta=settings.delta, ddt=settings.ddt,
+                   tensile=settings.tensile,
                    cfl=settings.cfl, verlet_steps=settings.verlet_steps, scheme=settings.scheme,
                    rho_min=settings.rho_min,
-                   rho_max=settings.rho_max, cell_mode=settings.cell_mode, dim=dim)
+                   rho_max=settings.rho_max, cell_mode=settings.cell_mode, shifting=settings.shifting,
+                   shift_every=settings.shift_every, shift_speed=math.sqrt(g * hswl), nu=settings.nu, dim=dim)
 
 
 # ---- the validation tank ---------------------------------------------------------

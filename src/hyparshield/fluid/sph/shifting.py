@@ -1,0 +1,128 @@
+"""Particle shifting: fluid particles moved down the gradient of their concentration (Lind et al. 2012).
+
+Every ``shift_every`` steps each fluid particle i with full kernel support is moved by
+
+    δri = −D ∇Ci,   ∇Ci = Σj Vj ∇iWij,   Vj = mj/ρj (m³),   D = A · hs · U · Δt   (m²),
+
+over all its neighbours, fluid and boundary. Δt is the time since the last shift (s), U = c0/coefsound =
+sqrt(g·hswl) the case's reference speed (m/s) and A the ``[sph] shifting`` coefficient (dimensionless;
+DualSPHysics' ``ShiftCoef`` is A with the particle's own speed in place of U, Skillen et al. 2013, which
+leaves water at rest unshifted; Sun et al.'s (2017) δ+-SPH takes D = CFL·Ma·(2hs)² per step, the same
+form with A = 4 and U the largest expected speed). Only the positions change: velocity and density are
+kept, as in DualSPHysics.
+
+Near the free surface the kernel is truncated and ∇C points into the water, so shifting would pull the
+surface layer out of it; there Lind et al. keep only the shift along the surface, and the normal there
+is ∇C's own direction, so nothing is left. Particles whose divergence of position
+divri = −Σj Vj (ri − rj)·∇iWij falls short of :data:`SURFACE` times the full lattice's own
+(:func:`lattice_divergence`: about 3 in 3-D, 2 in 2-D) are not moved. At hs = 1.386 dp in 3-D the cubic
+lattice's layers under a free surface have 2.02, 2.86 and then the full 2.97, the threshold 2.92; in 2-D
+at hs = 2 dp the flume's have 1.18, 1.63, 1.94 and then the full 2.00, the threshold 1.97.
+
+Why (issue 15, benchmarks/RESULTS.md "particle shifting on the column"): the cubic start lattice under
+the hydrostatic gradient grows a disturbance — lines of the lattice slipping along themselves — after
+some seconds, whatever the smoothing length; shifting pulls a slipping particle back towards an even
+concentration long before the slip grows.
+
+(No ``from __future__ import annotations``: Taichi reads the kernels' annotations as objects.)
+"""
+
+from collections.abc import Callable
+
+import numpy as np
+import taichi as ti
+
+from hyparshield.fluid.sph import params as pm
+from hyparshield.fluid.sph.kernels import alpha_d, grad_factor
+from hyparshield.fluid.sph.neighbours import FLUID, cell_of, row_range
+from hyparshield.fluid.sph.pair import offset, offset_periodic
+
+SURFACE = 0.985  # the fraction of the full lattice's divergence of position below which a particle is not shifted
+
+
+def lattice_divergence(dp: float, hs: float, dim: int = 3) -> float:
+    """divr = −Σj Vj (ri − rj)·∇iWij of a particle inside the full cubic lattice of spacing dp (m), Vj = dp^dim,
+    with the Wendland kernel of smoothing length hs (m): the value that full kernel support gives
+    (dimensionless; dim in 3-D and 2-D up to the lattice's quadrature error)."""
+    k = int(np.ceil(2.0 * hs / dp))
+    ax = np.arange(-k, k + 1) * dp
+    r = np.stack(np.meshgrid(*([ax] * dim), indexing="ij"), axis=-1).reshape(-1, dim)
+    r2 = (r * r).sum(axis=1)
+    q = np.sqrt(r2) / hs
+    m = (q < 2.0) & (r2 > 0)
+    f = -5.0 * alpha_d(hs, dim) * (1.0 - 0.5 * q[m]) ** 3 / hs**2
+    return float(-(dp**dim) * (f * r2[m]).sum())
+
+
+def shift_kernel(nd: int, periodic: bool = False) -> Callable:
+    """The kernel ``shift(posp, velrho, code, starts, out, prm, nx, ny, nz, ndx, coef, surface)`` for reach
+    ``nd`` (cells per 2 hs) and, with ``periodic``, y periodic: out[i] = (δx, δy, δz, divri) of each live
+    particle (δ = −coef·∇Ci for fluid particles with divri ≥ surface, else 0; coef = D in m²). It reads the
+    sorted buffers and the cell starts of the last sort."""
+
+    @ti.kernel
+    def shift(posp: ti.types.ndarray(ndim=1), velrho: ti.types.ndarray(ndim=1), code: ti.types.ndarray(ndim=1),
+              starts: ti.types.ndarray(ndim=1), out: ti.types.ndarray(ndim=1), prm: ti.types.ndarray(ndim=1),
+              nx: ti.i32, ny: ti.i32, nz: ti.i32, ndx: ti.i32, coef: float, surface: float):
+        h, mass, bwen = prm[pm.I_H], prm[pm.I_MASS], prm[pm.I_BWEN]
+        lo0, lo1, lo2, inv_cs = prm[pm.I_LO0], prm[pm.I_LO1], prm[pm.I_LO2], prm[pm.I_INV_CS]
+        four_h2, inv_csx, cs = prm[pm.I_FOUR_H2], prm[pm.I_INV_CSX], prm[pm.I_CS]
+        ly, inv_ly, csy, inv_csy = prm[pm.I_LY], prm[pm.I_INV_LY], prm[pm.I_CSY], prm[pm.I_INV_CSY]
+        inv_h = 1.0 / h
+        ncells = nx * ny * nz
+        n = starts[2 * ncells]
+        for i in range(n):
+            gx = 0.0
+            gy = 0.0
+            gz = 0.0
+            div = 0.0
+            if code[i] == FLUID:
+                pi = posp[i]
+                ix, iy, iz = cell_of(pi, lo0, lo1, lo2, inv_csx, inv_csy, inv_cs, nx, ny, nz)
+                for dz in ti.static(range(-nd, nd + 1)):
+                    cz = iz + dz
+                    for dy in ti.static(range(-nd, nd + 1)):
+                        cy = iy + dy
+                        cym = cy
+                        if ti.static(periodic):
+                            cym = (cy + ny) % ny
+                        if 0 <= cz < nz and 0 <= cym < ny:
+                            row = (cz * ny + cym) * nx
+                            xl, xh = row_range(pi, cy, cz, dy, dz, ix, lo0, lo1, lo2, cs, csy, inv_csx, four_h2,
+                                               h, ndx, nx)
+                            c_lo = row + xl
+                            c_hi = row + ti.max(xh + 1, xl)
+                            for kset in ti.static(range(2)):  # boundary keys, then fluid keys
+                                for j in range(starts[c_lo + kset * ncells], starts[c_hi + kset * ncells]):
+                                    drx, dry, drz, r2 = offset(pi, posp[j])
+                                    if ti.static(periodic):
+                                        drx, dry, drz, r2 = offset_periodic(pi, posp[j], ly, inv_ly)
+                                    if r2 < four_h2 and r2 > 1e-18:
+                                        fv = grad_factor(ti.sqrt(r2) * inv_h, bwen) * mass / velrho[j][3]
+                                        gx += fv * drx
+                                        gy += fv * dry
+                                        gz += fv * drz
+                                        div -= fv * r2
+                if div < surface:
+                    gx = 0.0
+                    gy = 0.0
+                    gz = 0.0
+            out[i] = ti.Vector([-coef * gx, -coef * gy, -coef * gz, div])
+
+    return shift
+
+
+@ti.kernel
+def apply(posp: ti.types.ndarray(ndim=1), out: ti.types.ndarray(ndim=1), code: ti.types.ndarray(ndim=1),
+          starts: ti.types.ndarray(ndim=1), prm: ti.types.ndarray(ndim=1), ncells: ti.i32):
+    """Add each live fluid particle's shift out[i][:3] (m) to its position (y back into a periodic period)."""
+    n = starts[2 * ncells]
+    for i in range(n):
+        if code[i] == FLUID:
+            p = posp[i]
+            s = out[i]
+            py = p[1] + s[1]
+            if prm[pm.I_LY] > 0.0:
+                py -= prm[pm.I_LY] * ti.floor((py - prm[pm.I_LO1]) * prm[pm.I_INV_LY])
+            posp[i] = ti.Vector([p[0] + s[0], py, p[2] + s[2], p[3]])
+
