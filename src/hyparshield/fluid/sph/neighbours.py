@@ -194,22 +194,23 @@ def _scan(counts: ti.types.ndarray(ndim=1), starts: ti.types.ndarray(ndim=1), bl
 
 @ti.func
 def _copy(i, d, posp: ti.template(), velrho: ti.template(), velrhom1: ti.template(), code: ti.template(),
-          idp: ti.template(), posp2: ti.template(), velrho2: ti.template(), velrhom12: ti.template(),
-          code2: ti.template(), idp2: ti.template()):
+          idp: ti.template(), posd: ti.template(), posp2: ti.template(), velrho2: ti.template(),
+          velrhom12: ti.template(), code2: ti.template(), idp2: ti.template(), posd2: ti.template()):
     posp2[d] = posp[i]
     velrho2[d] = velrho[i]
     velrhom12[d] = velrhom1[i]
     code2[d] = code[i]
     idp2[d] = idp[i]
+    posd2[d] = posd[i]
 
 
 @ti.kernel
 def _scatter(hashes: ti.types.ndarray(ndim=1), starts: ti.types.ndarray(ndim=1), offs: ti.types.ndarray(ndim=1),
              dest: ti.types.ndarray(ndim=1), posp: ti.types.ndarray(ndim=1), velrho: ti.types.ndarray(ndim=1),
              velrhom1: ti.types.ndarray(ndim=1), code: ti.types.ndarray(ndim=1), idp: ti.types.ndarray(ndim=1),
-             posp2: ti.types.ndarray(ndim=1), velrho2: ti.types.ndarray(ndim=1),
+             posd: ti.types.ndarray(ndim=1), posp2: ti.types.ndarray(ndim=1), velrho2: ti.types.ndarray(ndim=1),
              velrhom12: ti.types.ndarray(ndim=1), code2: ti.types.ndarray(ndim=1), idp2: ti.types.ndarray(ndim=1),
-             ntot: ti.i32, ncells1: ti.i32, stable: ti.i32):
+             posd2: ti.types.ndarray(ndim=1), ntot: ti.i32, ncells1: ti.i32, stable: ti.i32):
     """Move each particle to its slot. ``stable`` = 1: the slots are handed out serially, in index order
     (the same order every run), into ``dest``, and the particles are then moved in parallel (the move was
     most of the serial loop's time); 0: one parallel loop with atomics (the order inside a cell may vary)."""
@@ -222,13 +223,15 @@ def _scatter(hashes: ti.types.ndarray(ndim=1), starts: ti.types.ndarray(ndim=1),
             offs[h] = d + 1
             dest[i] = d
     for i in range(ntot * stable):
-        _copy(i, dest[i], posp, velrho, velrhom1, code, idp, posp2, velrho2, velrhom12, code2, idp2)
+        _copy(i, dest[i], posp, velrho, velrhom1, code, idp, posd, posp2, velrho2, velrhom12, code2, idp2, posd2)
     for i in range(ntot * (1 - stable)):
         d = ti.atomic_add(offs[hashes[i]], 1)
-        _copy(i, d, posp, velrho, velrhom1, code, idp, posp2, velrho2, velrhom12, code2, idp2)
+        _copy(i, d, posp, velrho, velrhom1, code, idp, posd, posp2, velrho2, velrhom12, code2, idp2, posd2)
 
 
-PARTICLE_BUFFERS = ("posp", "velrho", "velrhom1", "code", "idp")  # the arrays the sort moves, in this order
+# the arrays the sort moves, in this order; posd is the positions in float64 (the master copy: posp's x, y, z are
+# its rounding, which the pair passes read; see steps.update)
+PARTICLE_BUFFERS = ("posp", "velrho", "velrhom1", "code", "idp", "posd")
 
 
 class CellList:

@@ -114,15 +114,20 @@ def shift_kernel(nd: int, periodic: bool = False) -> Callable:
 
 @ti.kernel
 def apply(posp: ti.types.ndarray(ndim=1), out: ti.types.ndarray(ndim=1), code: ti.types.ndarray(ndim=1),
-          starts: ti.types.ndarray(ndim=1), prm: ti.types.ndarray(ndim=1), ncells: ti.i32):
-    """Add each live fluid particle's shift out[i][:3] (m) to its position (y back into a periodic period)."""
+          starts: ti.types.ndarray(ndim=1), prm: ti.types.ndarray(ndim=1), ncells: ti.i32,
+          posd: ti.types.ndarray(ndim=1)):
+    """Add each live fluid particle's shift out[i][:3] (m) to its position, in float64 (posd; posp its rounding;
+    y back into a periodic period)."""
     n = starts[2 * ncells]
     for i in range(n):
         if code[i] == FLUID:
-            p = posp[i]
+            p = posd[i]
             s = out[i]
-            py = p[1] + s[1]
+            py = p[1] + ti.cast(s[1], ti.f64)
             if prm[pm.I_LY] > 0.0:
-                py -= prm[pm.I_LY] * ti.floor((py - prm[pm.I_LO1]) * prm[pm.I_INV_LY])
-            posp[i] = ti.Vector([p[0] + s[0], py, p[2] + s[2], p[3]])
+                ly = ti.cast(prm[pm.I_LY], ti.f64)
+                py -= ly * ti.floor((py - ti.cast(prm[pm.I_LO1], ti.f64)) / ly)
+            q = ti.Vector([p[0] + ti.cast(s[0], ti.f64), py, p[2] + ti.cast(s[2], ti.f64)])
+            posd[i] = q
+            posp[i] = ti.Vector([q[0], q[1], q[2], posp[i][3]])
 

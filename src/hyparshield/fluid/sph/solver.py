@@ -304,9 +304,10 @@ class Solver:
             self.hi[1] = self.lo[1] + parts.ly
         n = self.ntot
 
-        def particle_arrays() -> tuple:
+        def particle_arrays() -> tuple:  # PARTICLE_BUFFERS: posp, velrho, velrhom1, code, idp, posd (float64)
             return (ti.Vector.ndarray(4, fp, shape=n), ti.Vector.ndarray(4, fp, shape=n),
-                    ti.Vector.ndarray(4, fp, shape=n), ti.ndarray(ti.i32, shape=n), ti.ndarray(ti.i32, shape=n))
+                    ti.Vector.ndarray(4, fp, shape=n), ti.ndarray(ti.i32, shape=n), ti.ndarray(ti.i32, shape=n),
+                    ti.Vector.ndarray(3, ti.f64, shape=n))
 
         self.a = particle_arrays()
         self.b = particle_arrays()
@@ -395,25 +396,29 @@ class Solver:
         velrho[:, 3] = parts.rho
         self.set_state({"posp": posp, "velrho": velrho, "velrhom1": velrho.copy(),
                         "code": parts.code.astype(np.int32), "idp": np.arange(self.ntot, dtype=np.int32),
-                        "t": 0.0, "nstep": 0, "verlet_count": 0, "runaway": 0})
+                        "posd": np.asarray(parts.pos, np.float64), "t": 0.0, "nstep": 0, "verlet_count": 0,
+                        "runaway": 0})
 
     # ---- state ---------------------------------------------------------------
     def get_state(self) -> dict[str, np.ndarray | float | int]:
         """Everything needed to continue the run exactly (numpy arrays and counters)."""
-        names = ("posp", "velrho", "velrhom1", "code", "idp")
-        out: dict = {k: arr.to_numpy() for k, arr in zip(names, self.a, strict=True)}
+        out: dict = {k: arr.to_numpy() for k, arr in zip(PARTICLE_BUFFERS, self.a, strict=True)}
         out.update(t=self.t, nstep=self.nstep, verlet_count=self.verlet_count, runaway=self.runaway,
                    dt_pre=self.dt_pre, shift_dt=self.shift_dt, lam_dt=self.lam_dt)
         return out
 
     def set_state(self, s: dict) -> None:
-        """Load a state written by :meth:`get_state` (same particle count and precision)."""
+        """Load a state written by :meth:`get_state` (same particle count and precision). A state without the
+        float64 positions (``posd``: a checkpoint of version 0.8 or before) takes them from ``posp``."""
         fp = self.cfg.np_dtype
-        for arr, k in zip(self.a, ("posp", "velrho", "velrhom1", "code", "idp"), strict=True):
+        if "posd" not in s:
+            s = {**s, "posd": np.asarray(s["posp"])[:, :3].astype(np.float64)}
+        for arr, k in zip(self.a, PARTICLE_BUFFERS, strict=True):
             v = np.asarray(s[k])
             if len(v) != self.ntot:
                 raise ValueError(f"state array {k} has {len(v)} particles; this solver holds {self.ntot}")
-            arr.from_numpy(np.ascontiguousarray(v, dtype=np.int32 if k in ("code", "idp") else fp))
+            dtype = np.int32 if k in ("code", "idp") else np.float64 if k == "posd" else fp
+            arr.from_numpy(np.ascontiguousarray(v, dtype=dtype))
         self.t = float(s["t"])
         self.nstep = int(s["nstep"])
         self.verlet_count = int(s["verlet_count"])
@@ -425,7 +430,7 @@ class Solver:
     @property
     def nbytes(self) -> int:
         """Device bytes held by the particle arrays, the search grid and the bins."""
-        per = 3 * 16 + 2 * 4 if self.cfg.precision == "f32" else 3 * 32 + 2 * 4
+        per = (3 * 16 if self.cfg.precision == "f32" else 3 * 32) + 2 * 4 + 24
         acc = 16 if self.cfg.precision == "f32" else 32
         aux = 8 if self.cfg.precision == "f32" else 16
         return (self.ntot * (2 * per + acc) + self.naux * aux + self.nxyz * 3 * (acc // 4) + self.cells.nbytes
@@ -513,7 +518,7 @@ class Solver:
         shift, lam = self._shift_due(dt), self._laminar_due(dt)
         steps.update(self.a[0], self.a[1], self.a[2], self.acerho, self.a[3], self.cells.starts, self.prm,
                 self.counters, self.grid.ncells, dt, int(euler), math.exp(-damping * dt), self.aux,
-                int(self.phys.delta > 0))
+                int(self.phys.delta > 0), self.a[5])
         self._apply_splits(shift, lam)
         run = self._counted()
         self.t += dt
@@ -531,12 +536,12 @@ class Solver:
         if self.dt_pre > 0:
             dt = min(dt, self.dt_pre)
         steps.sym_predict(self.a[0], self.a[1], self.a[2], self.acerho, self.a[3], self.cells.starts, self.prm,
-                     self.counters, g.ncells, dt)
+                     self.counters, g.ncells, dt, self.a[5])
         run = self._counted()
         stats = self._interact_checked()
         shift, lam = self._shift_due(dt), self._laminar_due(dt)
         steps.sym_correct(self.a[0], self.a[1], self.a[2], self.acerho, self.a[3], self.cells.starts, self.prm,
-                     self.counters, g.ncells, dt, math.exp(-damping * dt))
+                     self.counters, g.ncells, dt, math.exp(-damping * dt), self.a[5])
         self._apply_splits(shift, lam)
         run += self._counted()
         self.dt_pre = self.time_step(stats)
@@ -579,7 +584,7 @@ class Solver:
         """Apply the shifts and the laminar viscosity's velocity changes computed before the update."""
         g = self.grid
         if shift:
-            shifting.apply(self.a[0], self.shift_buf, self.a[3], self.cells.starts, self.prm, g.ncells)
+            shifting.apply(self.a[0], self.shift_buf, self.a[3], self.cells.starts, self.prm, g.ncells, self.a[5])
         if lam:
             viscous.apply(self.a[1], self.a[2], self.lam_buf, self.a[3], self.cells.starts, g.ncells)
 
@@ -615,7 +620,7 @@ class Solver:
 
     def move_boundary(self, which: int, dx: float, vx: float) -> None:
         """Move the boundary particles of code ``which`` by dx (m) along x, with velocity vx (m/s)."""
-        steps.move_boundary(self.a[0], self.a[1], self.a[3], self.ntot, int(which), float(dx), float(vx))
+        steps.move_boundary(self.a[0], self.a[1], self.a[3], self.ntot, int(which), float(dx), float(vx), self.a[5])
 
     def damp_zone(self, x0: float, x1: float, rate: float, dt: float) -> None:
         """Damp the fluid's velocities in the zone from x0 to x1 (m) by exp(−rate·dt·f²) (rate 1/s, dt s)."""
@@ -672,6 +677,6 @@ class Solver:
         s = self.get_state()
         live = s["code"] != DEAD
         ace = self.acerho.to_numpy()
-        return {"pos": s["posp"][live, :3].astype(float), "press": s["posp"][live, 3].astype(float),
+        return {"pos": s["posd"][live], "press": s["posp"][live, 3].astype(float),
                 "vel": s["velrho"][live, :3].astype(float), "rho": s["velrho"][live, 3].astype(float),
                 "code": s["code"][live], "idp": s["idp"][live], "ace": ace[live].astype(float)}

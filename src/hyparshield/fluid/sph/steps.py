@@ -35,13 +35,31 @@ def _reset_counters(counters: ti.template()):
 
 
 @ti.func
+def _moved(posd: ti.template(), i, dx, dy, dz):
+    """Particle i's position (float64, m) moved by (dx, dy, dz) (m): the sum taken in float64.
+
+    Why float64 (issue 15): a step moves a slow particle far less than float32 resolves at its coordinate
+    (at dp = 0.1 m, dt = 1.6e-4 s, a particle at 1 mm/s moves 1.6e-7 m a step; float32 spaces its numbers
+    2.4e-7 m apart from z = 2 m, 4.8e-7 m from 4 m). Summed in float32 the step is rounded to a whole
+    spacing: the particle does not move at all, or moves at up to twice its speed (in the 7.4 m column at
+    0.5 s a third of the fluid's coordinates did not move in a step). Position then no longer follows
+    velocity, and the start lattice, whose restoring forces rest on small displacements, gains energy from
+    it. DualSPHysics keeps positions in double precision for the same reason; the pair passes read
+    the positions rounded to float32 (posp), which resolve a pair's separation to 1e-6 of it."""
+    p = posd[i]
+    return (p[0] + ti.cast(dx, ti.f64), p[1] + ti.cast(dy, ti.f64), p[2] + ti.cast(dz, ti.f64))
+
+
+@ti.func
 def _set_fluid_state(i, vx, vy, vz, rho_new, px, py, pz, velrho: ti.template(), posp: ti.template(),
-                     prm: ti.template(), counters: ti.template(), code: ti.template()):
-    """Store fluid particle i's new velocity, density, position and pressure, then exclude it if the new
-    state is NaN (counters[1]) or a runaway (counters[0])."""
+                     posd: ti.template(), prm: ti.template(), counters: ti.template(), code: ti.template()):
+    """Store fluid particle i's new velocity, density, position (float64 px, py, pz in posd, their rounding in
+    posp) and pressure, then exclude it if the new state is NaN (counters[1]) or a runaway (counters[0])."""
     if prm[pm.I_LY] > 0.0:  # a periodic y: back into the period [lo1, lo1 + ly)
-        py -= prm[pm.I_LY] * ti.floor((py - prm[pm.I_LO1]) * prm[pm.I_INV_LY])
+        ly = ti.cast(prm[pm.I_LY], ti.f64)
+        py -= ly * ti.floor((py - ti.cast(prm[pm.I_LO1], ti.f64)) / ly)
     velrho[i] = ti.Vector([vx, vy, vz, rho_new])
+    posd[i] = ti.Vector([px, py, pz])
     posp[i] = ti.Vector([px, py, pz, press(rho_new, prm)])
     if rho_new != rho_new or px != px or py != py or pz != pz:
         ti.atomic_add(counters[1], 1)
@@ -67,7 +85,8 @@ def _set_boundary_density(i, rho_new, velrho: ti.template(), posp: ti.template()
 def update(posp: ti.types.ndarray(ndim=1), velrho: ti.types.ndarray(ndim=1),
             velrhom1: ti.types.ndarray(ndim=1), acerho: ti.types.ndarray(ndim=1), code: ti.types.ndarray(ndim=1),
             starts: ti.types.ndarray(ndim=1), prm: ti.types.ndarray(ndim=1), counters: ti.types.ndarray(ndim=1),
-            ncells: ti.i32, dt: float, euler: ti.i32, damp: float, aux: ti.types.ndarray(ndim=1), use_delta: ti.i32):
+            ncells: ti.i32, dt: float, euler: ti.i32, damp: float, aux: ti.types.ndarray(ndim=1), use_delta: ti.i32,
+            posd: ti.types.ndarray(ndim=1)):
     """The Verlet step (METHOD §4.1): ρⁿ⁺¹ = ρⁿ⁻¹ + 2dt dρ/dt, vⁿ⁺¹ = vⁿ⁻¹ + 2dt a, rⁿ⁺¹ = rⁿ + dt vⁿ + dt²a/2, or
     with ``euler`` the forward Euler step from n; ``damp`` multiplies the new velocities.
 
@@ -93,14 +112,11 @@ def update(posp: ti.types.ndarray(ndim=1), velrho: ti.types.ndarray(ndim=1),
             vn = ti.Vector([vm[0] + 2.0 * dt * a[0], vm[1] + 2.0 * dt * a[1], vm[2] + 2.0 * dt * a[2]])
             if euler:
                 vn = ti.Vector([v[0] + dt * a[0], v[1] + dt * a[1], v[2] + dt * a[2]])
-            p = posp[i]
             hdt2 = 0.5 * dt * dt
-            px = p[0] + dt * v[0] + hdt2 * a[0]
-            py = p[1] + dt * v[1] + hdt2 * a[1]
-            pz = p[2] + dt * v[2] + hdt2 * a[2]
+            px, py, pz = _moved(posd, i, dt * v[0] + hdt2 * a[0], dt * v[1] + hdt2 * a[1], dt * v[2] + hdt2 * a[2])
             velrhom1[i] = ti.Vector([v[0] * damp, v[1] * damp, v[2] * damp, v[3] + dt * d])
-            _set_fluid_state(i, vn[0] * damp, vn[1] * damp, vn[2] * damp, rho_new, px, py, pz, velrho, posp, prm,
-                             counters, code)
+            _set_fluid_state(i, vn[0] * damp, vn[1] * damp, vn[2] * damp, rho_new, px, py, pz, velrho, posp, posd,
+                             prm, counters, code)
         else:
             velrhom1[i][3] = v[3]
             _set_boundary_density(i, rho_new, velrho, posp, prm, counters)
@@ -110,7 +126,7 @@ def update(posp: ti.types.ndarray(ndim=1), velrho: ti.types.ndarray(ndim=1),
 def sym_predict(posp: ti.types.ndarray(ndim=1), velrho: ti.types.ndarray(ndim=1),
                  velrhom1: ti.types.ndarray(ndim=1), acerho: ti.types.ndarray(ndim=1),
                  code: ti.types.ndarray(ndim=1), starts: ti.types.ndarray(ndim=1), prm: ti.types.ndarray(ndim=1),
-                 counters: ti.types.ndarray(ndim=1), ncells: ti.i32, dt: float):
+                 counters: ti.types.ndarray(ndim=1), ncells: ti.i32, dt: float, posd: ti.types.ndarray(ndim=1)):
     """Symplectic half step: keep (vⁿ, ρⁿ) in velrhom1, advance v, ρ and r by dt/2 with the forces at n."""
     _reset_counters(counters)
     n = starts[2 * ncells]
@@ -120,12 +136,9 @@ def sym_predict(posp: ti.types.ndarray(ndim=1), velrho: ti.types.ndarray(ndim=1)
         velrhom1[i] = v
         rho_h = v[3] + 0.5 * dt * a[3]
         if code[i] == FLUID:
-            p = posp[i]
-            px = p[0] + 0.5 * dt * v[0]
-            py = p[1] + 0.5 * dt * v[1]
-            pz = p[2] + 0.5 * dt * v[2]
+            px, py, pz = _moved(posd, i, 0.5 * dt * v[0], 0.5 * dt * v[1], 0.5 * dt * v[2])
             _set_fluid_state(i, v[0] + 0.5 * dt * a[0], v[1] + 0.5 * dt * a[1], v[2] + 0.5 * dt * a[2], rho_h, px,
-                             py, pz, velrho, posp, prm, counters, code)
+                             py, pz, velrho, posp, posd, prm, counters, code)
         else:
             _set_boundary_density(i, rho_h, velrho, posp, prm, counters)
 
@@ -134,7 +147,8 @@ def sym_predict(posp: ti.types.ndarray(ndim=1), velrho: ti.types.ndarray(ndim=1)
 def sym_correct(posp: ti.types.ndarray(ndim=1), velrho: ti.types.ndarray(ndim=1),
                  velrhom1: ti.types.ndarray(ndim=1), acerho: ti.types.ndarray(ndim=1),
                  code: ti.types.ndarray(ndim=1), starts: ti.types.ndarray(ndim=1), prm: ti.types.ndarray(ndim=1),
-                 counters: ti.types.ndarray(ndim=1), ncells: ti.i32, dt: float, damp: float):
+                 counters: ti.types.ndarray(ndim=1), ncells: ti.i32, dt: float, damp: float,
+                 posd: ti.types.ndarray(ndim=1)):
     """Symplectic full step with the forces at n + 1/2 (DualSPHysics' corrector).
 
     vⁿ⁺¹ = vⁿ + dt a, r from n + 1/2 on by dt/2 vⁿ⁺¹ (so rⁿ⁺¹ = rⁿ + dt (vⁿ + vⁿ⁺¹)/2), and
@@ -152,11 +166,8 @@ def sym_correct(posp: ti.types.ndarray(ndim=1), velrho: ti.types.ndarray(ndim=1)
             vx = (vm[0] + dt * a[0]) * damp
             vy = (vm[1] + dt * a[1]) * damp
             vz = (vm[2] + dt * a[2]) * damp
-            p = posp[i]
-            px = p[0] + 0.5 * dt * vx
-            py = p[1] + 0.5 * dt * vy
-            pz = p[2] + 0.5 * dt * vz
-            _set_fluid_state(i, vx, vy, vz, rho_new, px, py, pz, velrho, posp, prm, counters, code)
+            px, py, pz = _moved(posd, i, 0.5 * dt * vx, 0.5 * dt * vy, 0.5 * dt * vz)
+            _set_fluid_state(i, vx, vy, vz, rho_new, px, py, pz, velrho, posp, posd, prm, counters, code)
         else:
             _set_boundary_density(i, rho_new, velrho, posp, prm, counters)
 
@@ -208,13 +219,16 @@ def flow_stats(velrho: ti.types.ndarray(ndim=1), code: ti.types.ndarray(ndim=1),
 
 @ti.kernel
 def move_boundary(posp: ti.types.ndarray(ndim=1), velrho: ti.types.ndarray(ndim=1),
-                  code: ti.types.ndarray(ndim=1), n: ti.i32, which: ti.i32, dx: float, vx: float):
+                  code: ti.types.ndarray(ndim=1), n: ti.i32, which: ti.i32, dx: float, vx: float,
+                  posd: ti.types.ndarray(ndim=1)):
     """Translate the boundary particles of code ``which`` by dx (m) along x and give them the velocity vx (m/s)
     (a prescribed motion: their pair forces then see the moving wall). It visits all n particles, not the
     live count of the last sort, which a solver just loaded from a checkpoint has not made yet."""
     for i in range(n):
         if code[i] == which:
-            posp[i][0] += dx
+            x = posd[i][0] + ti.cast(dx, ti.f64)
+            posd[i][0] = x
+            posp[i][0] = x
             velrho[i][0] = vx
 
 
