@@ -255,11 +255,11 @@ def cmd_lattice(a) -> None:
     from hyparshield.fluid.sph.settings import SphSettings
     from hyparshield.fluid.sph.tank import physics_from, water_box
 
-    _ti.ensure_init("cpu", "f32")
+    _ti.ensure_init("cpu", a.precision)
     from hyparshield.fluid.sph.solver import Solver
 
     s = SphSettings(dp=a.dp, alpha=a.alpha, coefh=a.coefh, scheme=a.scheme, delta=a.delta, ddt=a.ddt,
-                    shifting=a.shifting, shift_every=a.shift_every, nu=a.nu)
+                    shifting=a.shifting, shift_every=a.shift_every, nu=a.nu, precision=a.precision)
     if a.case == "pressed":
         side = 2.0
         parts = water_box((side, side, side), (side, side, side), s, g=0.0, lid=True)
@@ -277,7 +277,7 @@ def cmd_lattice(a) -> None:
     print(f"lattice ({a.case}): {what}; dp {a.dp:g} m, alpha {a.alpha:g}, coefh {a.coefh:g} (hs = "
           f"{s.hs / a.dp:.3f} dp), scheme {a.scheme}, delta {a.delta:g} ({a.ddt}), shifting {a.shifting:g} every "
           f"{a.shift_every} steps, nu {a.nu:g}, damping {a.settle_damping:g}/s for {a.settle:g} s, {parts.n_fluid} "
-          "fluid particles")
+          "fluid particles, " + a.precision)
     sol = Solver(parts, phys)
     nxt = 0.0
     while sol.t < a.t_end:
@@ -347,6 +347,7 @@ def main() -> None:
     p.add_argument("--ddt", choices=("molteni", "fourtakas"), default="molteni")
     p.add_argument("--settle", type=float, default=0.0)
     p.add_argument("--settle-damping", type=float, default=0.0)
+    p.add_argument("--precision", choices=("f32", "f64"), default="f32")
     a = ap.parse_args()
     print("machine:", machine(), flush=True)
     {"longrun": cmd_longrun, "switch": cmd_switch, "profile": cmd_profile, "acoustic": cmd_acoustic,

@@ -726,6 +726,29 @@ def test_sound_noise_decays_with_the_defaults(ti_cfg):
     assert at(5.6) < at(4.0) < at(2.4), ke
 
 
+@pytest.mark.parametrize("scheme", ["verlet", "symplectic"])
+def test_a_slow_particle_far_from_the_origin_moves_at_its_speed(ti_cfg, scheme):
+    """Issue 15's cause: positions are summed in float64. A lone fluid particle (no neighbours, no gravity) at
+    z = 7 m moving at 0.1 mm/s covers v·t to 1e-6. Each step moves it about 1e-8 m, under half the spacing of
+    float32 numbers at 7 m (4.8e-7 m): summed in float32, as before 0.9, it did not move at all."""
+    from dataclasses import replace
+
+    from hyparshield.fluid.sph.neighbours import FLUID
+    from hyparshield.fluid.sph.solver import ParticleSet, Solver
+    from hyparshield.fluid.sph.tank import physics_from
+
+    s = SphSettings(dp=0.1, scheme=scheme)
+    v = np.array([[1e-4, -2e-4, 1e-4]])
+    parts = ParticleSet(np.array([[0.5, 0.5, 7.0]]), v, np.array([1000.0]), np.array([FLUID], np.int32),
+                        np.array([0.0, 0.0, 0.0]), np.array([1.0, 1.0, 8.0]))
+    sol = Solver(parts, replace(physics_from(s, 1000.0, 9.81, 7.4), gravity=(0.0, 0.0, 0.0)))
+    steps = [sol.step() for _ in range(200)]
+    moved = sol.particles()["pos"][0] - parts.pos[0]
+    assert max(st.dt for st in steps) * v[0, 2] < 0.05 * 4.8e-7  # each step far below float32's spacing at 7 m
+    np.testing.assert_allclose(moved, v[0] * sol.t, rtol=1e-6)
+    assert np.all(np.abs(moved) > 4 * 4.8e-7)  # several float32 spacings: rounded each step it stays put
+
+
 def test_lattice_start_stays_at_rest_under_gravity_with_the_defaults(ti_cfg):
     """Issue 15: a water column started from the lattice at rest (hydrostatic density) stays at rest with the
     default smoothing length. With DualSPHysics' hs = 1.5 dp (coefh 0.866025) the lattice grows a disturbance
