@@ -13,6 +13,7 @@
         [--coefh 0.8] [--dp 0.1] [--side 1] [--depth 7.4] [--t-end 4] [--every 0.5] [--pressure 7e4]
         [--scheme verlet|symplectic] [--delta 0] [--ddt molteni|fourtakas] [--shifting 0] [--shift-every 10]
         [--nu 0] [--settle 0 --settle-damping 0]
+    .venv/bin/python benchmarks/bench_sph_stability.py rounding [--dp 0.1] [--t 0.5]  # float32 vs float64 positions
 
 ``longrun`` is the validation tank (METHOD §2.5 panel, hw = 7.4 m, settling start of 1 s) run with the
 chosen interaction pass. ``switch`` builds the tank that ``validate --dp 0.25`` runs (the panel binned
@@ -294,6 +295,36 @@ def cmd_lattice(a) -> None:
             nxt += a.every
 
 
+def cmd_rounding(a) -> None:
+    """The 7.4 m column (``lattice``'s set-up) run to ``--t`` s, then one step: each fluid coordinate's increment
+    dt·v + dt²a/2 added to the position in float32 (as before 0.9) and in float64 (posd, since 0.9)."""
+    from hyparshield.fluid.sph import _ti
+    from hyparshield.fluid.sph.neighbours import FLUID
+    from hyparshield.fluid.sph.settings import SphSettings
+    from hyparshield.fluid.sph.tank import physics_from, water_box
+
+    _ti.ensure_init("cpu", "f32")
+    from hyparshield.fluid.sph.solver import Solver
+
+    s = SphSettings(dp=a.dp)
+    parts = water_box((a.side, a.side, a.depth + 1.0), (a.side, a.side, a.depth), s)
+    sol = Solver(parts, physics_from(s, 1000.0, 9.81, round(a.depth / a.dp) * a.dp))
+    while sol.t < a.t:
+        sol.step()
+    st = sol.get_state()
+    dt = sol.time_step(sol.interact())
+    fl = st["code"] == FLUID
+    inc = dt * st["velrho"][fl, :3].astype(np.float64)  # the step's increment (the dt²a/2 term is below 1e-9 m)
+    pos = st["posd"][fl]
+    sum32 = (pos.astype(np.float32) + inc.astype(np.float32)).astype(np.float64) - pos.astype(np.float32)
+    sum64 = (pos + inc) - pos
+    for name, got in (("float32", sum32), ("float64", sum64)):
+        err = np.abs(got - inc) / np.maximum(np.abs(inc), 1e-30)
+        print(f"{name}: t = {sol.t:.2f} s, dt = {dt:.3g} s, |increment| median {np.median(np.abs(inc)):.2e} m; "
+              f"coordinates that did not move {np.mean(got == 0):.1%}; increment error median {np.median(err):.1%}, "
+              f"90th percentile {np.percentile(err, 90):.1%}", flush=True)
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = ap.add_subparsers(dest="cmd", required=True)
@@ -348,10 +379,15 @@ def main() -> None:
     p.add_argument("--settle", type=float, default=0.0)
     p.add_argument("--settle-damping", type=float, default=0.0)
     p.add_argument("--precision", choices=("f32", "f64"), default="f32")
+    p = sub.add_parser("rounding")
+    p.add_argument("--dp", type=float, default=0.1)
+    p.add_argument("--side", type=float, default=1.0)
+    p.add_argument("--depth", type=float, default=7.4)
+    p.add_argument("--t", type=float, default=0.5)
     a = ap.parse_args()
     print("machine:", machine(), flush=True)
     {"longrun": cmd_longrun, "switch": cmd_switch, "profile": cmd_profile, "acoustic": cmd_acoustic,
-     "still": cmd_still, "lattice": cmd_lattice}[a.cmd](a)
+     "still": cmd_still, "lattice": cmd_lattice, "rounding": cmd_rounding}[a.cmd](a)
 
 
 if __name__ == "__main__":
