@@ -12,7 +12,7 @@
     .venv/bin/python benchmarks/bench_sph_stability.py lattice [--case free|lid|pressed] [--alpha 0.01]
         [--coefh 0.8] [--dp 0.1] [--side 1] [--depth 7.4] [--t-end 4] [--every 0.5] [--pressure 7e4]
         [--scheme verlet|symplectic] [--delta 0] [--ddt molteni|fourtakas] [--shifting 0] [--shift-every 10]
-        [--nu 0] [--settle 0 --settle-damping 0]
+        [--nu 0] [--settle 0 --settle-damping 0] [--precision f32|f64] [--noise 0]
     .venv/bin/python benchmarks/bench_sph_stability.py rounding [--dp 0.1] [--t 0.5]  # float32 vs float64 positions
 
 ``longrun`` is the validation tank (METHOD §2.5 panel, hw = 7.4 m, settling start of 1 s) run with the
@@ -38,7 +38,8 @@ are. ``--case free``: the column with its free surface (``still``'s set-up); ``l
 under gravity with a lid on the water (no free surface); ``pressed``: a closed 2 m box, no gravity, a
 uniform pressure ``--pressure`` (Pa), the validation tank's c0. ``--shifting A``, ``--nu`` (m²/s), ``--delta``
 with ``--ddt`` and ``--settle`` T s of velocity damping at ``--settle-damping`` (1/s) are the candidate cures
-of issue 15 (RESULTS.md "the start lattice: four candidates on the column"). Which of the three grows tells whether
+of issue 15 (RESULTS.md "the start lattice: four candidates on the column"); ``--noise`` (m/s) starts the fluid
+with random velocities of that standard deviation, a seed far above round-off's. Which of the three grows tells whether
 the pressure gradient, the free surface or the pressure itself drives the spurious motion.
 """
 
@@ -263,7 +264,7 @@ def cmd_lattice(a) -> None:
                     shifting=a.shifting, shift_every=a.shift_every, nu=a.nu, precision=a.precision)
     if a.case == "pressed":
         side = 2.0
-        parts = water_box((side, side, side), (side, side, side), s, g=0.0, lid=True)
+        parts = water_box((side, side, side), (side, side, side), s, g=0.0, lid=True, noise=a.noise)
         phys = replace(physics_from(s, 1000.0, 9.81, 7.4), gravity=(0.0, 0.0, 0.0))
         b = phys.c0**2 * phys.rho0 / phys.gamma
         parts = replace(parts, rho=np.full(parts.n, phys.rho0 * (1.0 + a.pressure / b) ** (1.0 / phys.gamma)))
@@ -271,7 +272,7 @@ def cmd_lattice(a) -> None:
     else:
         lid = a.case == "lid"
         parts = water_box((a.side, a.side, a.depth if lid else a.depth + 1.0), (a.side, a.side, a.depth), s,
-                          lid=lid)
+                          lid=lid, noise=a.noise)
         phys = physics_from(s, 1000.0, 9.81, round(a.depth / a.dp) * a.dp)
         what = f"column {a.side:g} m × {a.side:g} m, {a.depth:g} m deep, " + ("lid on the water" if lid else
                                                                           "free surface")
@@ -379,6 +380,7 @@ def main() -> None:
     p.add_argument("--settle", type=float, default=0.0)
     p.add_argument("--settle-damping", type=float, default=0.0)
     p.add_argument("--precision", choices=("f32", "f64"), default="f32")
+    p.add_argument("--noise", type=float, default=0.0)
     p = sub.add_parser("rounding")
     p.add_argument("--dp", type=float, default=0.1)
     p.add_argument("--side", type=float, default=1.0)

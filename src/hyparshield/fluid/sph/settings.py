@@ -13,10 +13,12 @@ Why coefh = 0.8 (benchmarks/RESULTS.md "SPH — the start lattice"): every run s
 from the cubic lattice at rest, and under gravity that lattice is not stable for
 every hs/dp. With hs = 1.5 dp a water column 7.4 m deep at dp = 0.1 m grows a
 disturbance from its bottom up (kinetic energy 0.003 J at 1 s, 2.2 J at 2.5 s, lines
-of particles at 0.08 m/s), with a lid on the water too, and not in a closed box at
-a uniform 70 kPa without gravity: the pressure gradient on the lattice drives it,
-neither the free surface nor the pressure level, nor the time scheme (the
-symplectic scheme grows it alike), nor the pressure term's form. hs = 1.73 dp
+of particles at 0.08 m/s), with a lid on the water too, and neither the free surface
+nor the time scheme (the symplectic scheme grows it alike) nor the pressure term's
+form changes that. (Session 9 read a closed box at a uniform 70 kPa without gravity,
+which stayed at rest, as the gradient driving it; session 12 found that box only
+unseeded: started with random velocities of 1 mm/s it grows the disturbance too, so
+it is the cubic lattice under pressure that is unstable. See below.) hs = 1.73 dp
 (coefh 1.0) grows it faster; hs = 1.386 dp and 2 dp stay calm. It is what left a few
 particles at 0.086 m/s after the paper's 15 s at dp = 0.1 m (and the validation
 tank's 33 J at 3.5 s); with coefh 0.8 the tank at dp = 0.25 m ends its 15 s at
@@ -30,6 +32,23 @@ and ends at 0.111 m/s (0.086 m/s with 0.866025), its reactions within 0.8 % of t
 form all the same; the converging recipe (``until_converged``, 2.5 s) ends before it. Nor is
 hs = 2 dp (coefh 1.1547; session 11, the 7.4 m column to 12 s): it stays calm to 8 s and then grows the same
 disturbance in the column's lower half (0.35 J at 11 s against coefh 0.8's 0.21 J at 9 s), at twice the cost.
+
+Three options against that disturbance, all off by default (session 12, benchmarks/RESULTS.md "the start
+lattice: the candidates on the column"): ``shifting = A`` moves fluid particles down their concentration
+gradient every ``shift_every`` steps (:mod:`~hyparshield.fluid.sph.shifting`); ``ddt = "fourtakas"`` makes the
+δ-SPH term (``delta``) diffuse only the density's departure from hydrostatic (Fourtakas et al. 2019,
+DualSPHysics' DDT 2; ``"molteni"``, the default form, is DDT 1); ``nu`` (m²/s) adds a laminar viscosity
+between fluid particles (:mod:`~hyparshield.fluid.sph.viscous`). None of them keeps the 7.4 m column at rest
+for 15 s at dp = 0.1 m. Since 0.9 the positions are summed in float64 (DualSPHysics does so too): in
+float32 a third of the slow particles' coordinates did not move in a step. That was not the cause either:
+what session 12 established is that the disturbance is a linear instability of the cubic lattice under
+pressure (a closed box at a uniform 70 kPa without gravity, seeded with random velocities of 1 mm/s, grows
+it about twentyfold in kinetic energy per second; run all in float64 the column grows it exactly as in
+float32 once so seeded). Round-off only seeds it, which is why every measure that lowers the seed (float64,
+damping the start, δ-SPH, hs) merely delays it, and why the validation tank, whose shield breaks every
+symmetry, shows it first. After its peak the particles have left the cubic lattice and the motion decays
+(session 10's tank: 159 J at 6.8 s, 4.4 J at 15 s), so the cure to build next is a start that is not the
+cubic lattice: the fluid packed (relaxed) before t = 0 into the arrangement the instability ends in.
 
 No tensile correction (``tensile = false``): METHOD §4.1 lists Monaghan's (1999)
 correction, but DualSPHysics, which ran the paper's cases, applies it only with
@@ -51,8 +70,9 @@ at 15 s without the tensile term (0.078 m/s with it), its reactions those of the
 Euler step) is calm too (0.053 m/s with the tensile term) at twice the cost.
 ``verlet_steps = 40`` gives DualSPHysics' default back. δ-SPH (delta = 0.1) is no
 cure under the Verlet scheme: its diffusion needs the Euler step often, and the
-still tank blows up sooner with it (bench_sph_stability.py still). Or end a run
-with ``until_converged``.
+still tank blows up sooner with it (bench_sph_stability.py still). Since 0.9 the Verlet
+update takes δ-SPH's term as a forward Euler step on both leapfrog levels (:func:`steps.update`),
+which a diffusion needs. Or end a run with ``until_converged``.
 """
 
 from __future__ import annotations

@@ -41,11 +41,10 @@ def _moved(posd: ti.template(), i, dx, dy, dz):
     Why float64 (issue 15): a step moves a slow particle far less than float32 resolves at its coordinate
     (at dp = 0.1 m, dt = 1.6e-4 s, a particle at 1 mm/s moves 1.6e-7 m a step; float32 spaces its numbers
     2.4e-7 m apart from z = 2 m, 4.8e-7 m from 4 m). Summed in float32 the step is rounded to a whole
-    spacing: the particle does not move at all, or moves at up to twice its speed (in the 7.4 m column at
-    0.5 s a third of the fluid's coordinates did not move in a step). Position then no longer follows
-    velocity, and the start lattice, whose restoring forces rest on small displacements, gains energy from
-    it. DualSPHysics keeps positions in double precision for the same reason; the pair passes read
-    the positions rounded to float32 (posp), which resolve a pair's separation to 1e-6 of it."""
+    spacing: the particle does not move at all, or moves at up to twice its speed. In the 7.4 m column at
+    0.5 s, 35 % of the fluid's coordinates did not move in a step and the median increment was 28 % wrong
+    (``benchmarks/bench_sph_stability.py rounding``); in float64 none and 0 %. DualSPHysics keeps positions
+    in double precision too. The pair passes read the positions rounded to float32 (posp)."""
     p = posd[i]
     return (p[0] + ti.cast(dx, ti.f64), p[1] + ti.cast(dy, ti.f64), p[2] + ti.cast(dz, ti.f64))
 
