@@ -36,11 +36,13 @@ defaults of ``[sph]`` but ``--alpha`` and ``--coefh``): every ``--every`` s the 
 its largest speed and 99.9th percentile, how many particles exceed 0.05 m/s and where the five fastest
 are. ``--case free``: the column with its free surface (``still``'s set-up); ``lid``: the same column
 under gravity with a lid on the water (no free surface); ``pressed``: a closed 2 m box, no gravity, a
-uniform pressure ``--pressure`` (Pa), the validation tank's c0. ``--shifting A``, ``--nu`` (m²/s), ``--delta``
-with ``--ddt`` and ``--settle`` T s of velocity damping at ``--settle-damping`` (1/s) are the candidate cures
-of issue 15 (RESULTS.md "the start lattice: four candidates on the column"); ``--noise`` (m/s) starts the fluid
-with random velocities of that standard deviation, a seed far above round-off's. Which of the three grows tells whether
-the pressure gradient, the free surface or the pressure itself drives the spurious motion.
+uniform pressure ``--pressure`` (Pa), the validation tank's c0. Which of the three grows tells whether
+the pressure gradient, the free surface or the pressure itself drives the spurious motion — once seeded:
+``--noise`` (m/s) starts the fluid with random velocities of that standard deviation, a seed far above
+round-off's (unseeded, the closed box stays at rest only for want of a seed). ``--shifting A``, ``--nu``
+(m²/s), ``--delta`` with ``--ddt``, ``--settle`` T s of velocity damping at ``--settle-damping`` (1/s) and
+``--precision`` are the candidate cures of issue 15 (RESULTS.md "the start lattice: the candidates on the
+column"). ``rounding`` compares one step's position increments summed in float32 and in float64.
 """
 
 from __future__ import annotations

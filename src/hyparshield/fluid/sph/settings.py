@@ -38,9 +38,11 @@ lattice: the candidates on the column"): ``shifting = A`` moves fluid particles 
 gradient every ``shift_every`` steps (:mod:`~hyparshield.fluid.sph.shifting`); ``ddt = "fourtakas"`` makes the
 δ-SPH term (``delta``) diffuse only the density's departure from hydrostatic (Fourtakas et al. 2019,
 DualSPHysics' DDT 2; ``"molteni"``, the default form, is DDT 1); ``nu`` (m²/s) adds a laminar viscosity
-between fluid particles (:mod:`~hyparshield.fluid.sph.viscous`). None of them keeps the 7.4 m column at rest
-for 15 s at dp = 0.1 m. Since 0.9 the positions are summed in float64 (DualSPHysics does so too): in
-float32 a third of the slow particles' coordinates did not move in a step. That was not the cause either:
+between fluid particles (:mod:`~hyparshield.fluid.sph.viscous`). Shifting, Fourtakas' term and ν = 0.01 m²/s
+only delay it on the 7.4 m column at dp = 0.1 m; ν = 0.03 m²/s holds the column seeded with random velocities
+of 1 mm/s at rest (2.2e-4 J at 7 s, against 0.13 J without); what the validation tank needs is not measured
+yet. Since 0.9 the positions are summed in float64 (DualSPHysics does so too): in float32 a third of the slow
+particles' coordinates did not move in a step. That was not the cause either:
 what session 12 established is that the disturbance is a linear instability of the cubic lattice under
 pressure (a closed box at a uniform 70 kPa without gravity, seeded with random velocities of 1 mm/s, grows
 it about twentyfold in kinetic energy per second; run all in float64 the column grows it exactly as in
