@@ -27,6 +27,7 @@ concentration long before the slip grows.
 (No ``from __future__ import annotations``: Taichi reads the kernels' annotations as objects.)
 """
 
+import functools
 from collections.abc import Callable
 
 import numpy as np
@@ -34,8 +35,8 @@ import taichi as ti
 
 from hyparshield.fluid.sph import params as pm
 from hyparshield.fluid.sph.kernels import alpha_d, grad_factor
-from hyparshield.fluid.sph.neighbours import FLUID, cell_of, row_range
-from hyparshield.fluid.sph.pair import offset, offset_periodic
+from hyparshield.fluid.sph.neighbours import FLUID
+from hyparshield.fluid.sph.sums import fluid_sum_kernel
 
 SURFACE = 0.985  # the fraction of the full lattice's divergence of position below which a particle is not shifted
 
@@ -54,62 +55,27 @@ def lattice_divergence(dp: float, hs: float, dim: int = 3) -> float:
     return float(-(dp**dim) * (f * r2[m]).sum())
 
 
+@ti.func
+def _gradient_pair(vi, vj, drx, dry, drz, r2, prm: ti.template()):
+    """(Vj ∇iWij, −Vj (ri − rj)·∇iWij) of one pair: its share of ∇Ci and of divri."""
+    fv = grad_factor(ti.sqrt(r2) / prm[pm.I_H], prm[pm.I_BWEN]) * prm[pm.I_MASS] / vj[3]
+    return ti.Vector([fv * drx, fv * dry, fv * drz, -fv * r2])
+
+
+@ti.func
+def _shift_of(s, coef, surface):
+    """(δx, δy, δz, divri): δ = −coef ∇Ci where divri ≥ surface, else 0."""
+    g = ti.select(s[3] < surface, 0.0, -coef)
+    return ti.Vector([g * s[0], g * s[1], g * s[2], s[3]])
+
+
+@functools.cache
 def shift_kernel(nd: int, periodic: bool = False) -> Callable:
     """The kernel ``shift(posp, velrho, code, starts, out, prm, nx, ny, nz, ndx, coef, surface)`` for reach
     ``nd`` (cells per 2 hs) and, with ``periodic``, y periodic: out[i] = (δx, δy, δz, divri) of each live
-    particle (δ = −coef·∇Ci for fluid particles with divri ≥ surface, else 0; coef = D in m²). It reads the
-    sorted buffers and the cell starts of the last sort."""
-
-    @ti.kernel
-    def shift(posp: ti.types.ndarray(ndim=1), velrho: ti.types.ndarray(ndim=1), code: ti.types.ndarray(ndim=1),
-              starts: ti.types.ndarray(ndim=1), out: ti.types.ndarray(ndim=1), prm: ti.types.ndarray(ndim=1),
-              nx: ti.i32, ny: ti.i32, nz: ti.i32, ndx: ti.i32, coef: float, surface: float):
-        h, mass, bwen = prm[pm.I_H], prm[pm.I_MASS], prm[pm.I_BWEN]
-        lo0, lo1, lo2, inv_cs = prm[pm.I_LO0], prm[pm.I_LO1], prm[pm.I_LO2], prm[pm.I_INV_CS]
-        four_h2, inv_csx, cs = prm[pm.I_FOUR_H2], prm[pm.I_INV_CSX], prm[pm.I_CS]
-        ly, inv_ly, csy, inv_csy = prm[pm.I_LY], prm[pm.I_INV_LY], prm[pm.I_CSY], prm[pm.I_INV_CSY]
-        inv_h = 1.0 / h
-        ncells = nx * ny * nz
-        n = starts[2 * ncells]
-        for i in range(n):
-            gx = 0.0
-            gy = 0.0
-            gz = 0.0
-            div = 0.0
-            if code[i] == FLUID:
-                pi = posp[i]
-                ix, iy, iz = cell_of(pi, lo0, lo1, lo2, inv_csx, inv_csy, inv_cs, nx, ny, nz)
-                for dz in ti.static(range(-nd, nd + 1)):
-                    cz = iz + dz
-                    for dy in ti.static(range(-nd, nd + 1)):
-                        cy = iy + dy
-                        cym = cy
-                        if ti.static(periodic):
-                            cym = (cy + ny) % ny
-                        if 0 <= cz < nz and 0 <= cym < ny:
-                            row = (cz * ny + cym) * nx
-                            xl, xh = row_range(pi, cy, cz, dy, dz, ix, lo0, lo1, lo2, cs, csy, inv_csx, four_h2,
-                                               h, ndx, nx)
-                            c_lo = row + xl
-                            c_hi = row + ti.max(xh + 1, xl)
-                            for kset in ti.static(range(2)):  # boundary keys, then fluid keys
-                                for j in range(starts[c_lo + kset * ncells], starts[c_hi + kset * ncells]):
-                                    drx, dry, drz, r2 = offset(pi, posp[j])
-                                    if ti.static(periodic):
-                                        drx, dry, drz, r2 = offset_periodic(pi, posp[j], ly, inv_ly)
-                                    if r2 < four_h2 and r2 > 1e-18:
-                                        fv = grad_factor(ti.sqrt(r2) * inv_h, bwen) * mass / velrho[j][3]
-                                        gx += fv * drx
-                                        gy += fv * dry
-                                        gz += fv * drz
-                                        div -= fv * r2
-                if div < surface:
-                    gx = 0.0
-                    gy = 0.0
-                    gz = 0.0
-            out[i] = ti.Vector([-coef * gx, -coef * gy, -coef * gz, div])
-
-    return shift
+    fluid particle over all its neighbours (δ = −coef·∇Ci where divri ≥ surface, else 0; coef = D in m²), 0 for
+    boundary particles (:func:`sums.fluid_sum_kernel`)."""
+    return fluid_sum_kernel(nd, periodic, True, _gradient_pair, _shift_of)
 
 
 @ti.kernel

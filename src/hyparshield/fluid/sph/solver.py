@@ -455,7 +455,7 @@ class Solver:
             return False
         g = self.grid
         self._lam(self.a[0], self.a[1], self.a[3], self.cells.starts, self.lam_buf, self.prm, g.nx, g.ny, g.nz,
-                  g.ndx, self.phys.nu * self.lam_dt)
+                  g.ndx, self.phys.nu * self.lam_dt, 0.0)
         self.lam_dt = 0.0
         return True
 
@@ -475,7 +475,7 @@ class Solver:
         fp = ti.f32 if self.cfg.precision == "f32" else ti.f64
         out = ti.Vector.ndarray(4, fp, shape=self.ntot)
         self.sort()
-        kern(self.a[0], self.a[1], self.a[3], self.cells.starts, out, self.prm, g.nx, g.ny, g.nz, g.ndx, nu * dt)
+        kern(self.a[0], self.a[1], self.a[3], self.cells.starts, out, self.prm, g.nx, g.ny, g.nz, g.ndx, nu * dt, 0.0)
         res = np.zeros((self.ntot, 3))
         res[self.a[4].to_numpy()] = out.to_numpy()[:, :3]
         return res
