@@ -2,6 +2,7 @@
 
     .venv/bin/python benchmarks/bench_sph.py throughput [--arch cpu|cuda] [--dp 0.02] [--steps 10] [--n-side 48]
         [--pairs once,both] [--xsplit 4] [--cell-mode 1] [--coefh 0.8] [--repeat 1]   # lists: compared in one run
+        [--extra none,nu,shifting,delta]
     .venv/bin/python benchmarks/bench_sph.py pysph [--dp 0.02] [--steps 10]     # ours and PySPH, same run
     .venv/bin/python benchmarks/bench_sph.py tank [--dps 0.3,0.25,0.2] [--t-end 0.4]
     .venv/bin/python benchmarks/bench_sph.py converge [--dp 0.05]   # settling + monitor vs the 15 s recipe
@@ -52,7 +53,7 @@ def run_ours(parts, phys, steps: int, symmetric: bool | None = None) -> dict:
     from hyparshield.fluid.sph.solver import Solver
 
     solver = Solver(parts, phys, symmetric=symmetric)
-    for _ in range(3):  # compile and warm up
+    for _ in range(10):  # compile and warm up (the optional passes run every 10th step)
         solver.step()
     ti.sync()
     t0, c0 = time.perf_counter(), time.process_time()
@@ -64,6 +65,11 @@ def run_ours(parts, phys, steps: int, symmetric: bool | None = None) -> dict:
             "pairs": "once" if solver.symmetric else "both", "xsplit": phys.xsplit, "cell_mode": phys.cell_mode,
             "particle_steps_per_s": parts.n * steps / wall, "cpu_core_particle_steps_per_s": parts.n * steps / cpu,
             "bytes_per_particle": solver.nbytes / parts.n, "dt": info.dt}
+
+
+# --extra: the step's optional passes (issue 15's candidates), each as the Physics fields it sets
+EXTRAS = {"none": {}, "nu": {"nu": 0.03}, "shifting": {"shifting": 2.0, "shift_speed": 8.52},
+          "delta": {"delta": 0.1, "ddt": "fourtakas"}}
 
 
 def cmd_throughput(a) -> dict:
@@ -80,14 +86,16 @@ def cmd_throughput(a) -> dict:
             for pairs in a.pairs.split(","):
                 for xs in (int(v) for v in a.xsplit.split(",")):
                     for cm in (int(v) for v in a.cell_mode.split(",")):
-                        ph = replace(phys, hs=coefh * math.sqrt(3.0) * a.dp, xsplit=xs, cell_mode=cm)
-                        r = run_ours(parts, ph, a.steps, {"once": True, "both": False, "auto": None}[pairs])
-                        r.update(arch=a.arch, coefh=coefh)
-                        print(json.dumps(r), flush=True)
-                        rows.append(r)
-                        speeds.setdefault((coefh, pairs, xs, cm), []).append(r["particle_steps_per_s"])
-    for (coefh, pairs, xs, cm), v in speeds.items():
-        print(f"coefh {coefh:g}, pairs {pairs}, xsplit {xs}, cell_mode {cm}: median "
+                        for extra in a.extra.split(","):
+                            ph = replace(phys, hs=coefh * math.sqrt(3.0) * a.dp, xsplit=xs, cell_mode=cm,
+                                         **EXTRAS[extra])
+                            r = run_ours(parts, ph, a.steps, {"once": True, "both": False, "auto": None}[pairs])
+                            r.update(arch=a.arch, coefh=coefh, extra=extra)
+                            print(json.dumps(r), flush=True)
+                            rows.append(r)
+                            speeds.setdefault((coefh, pairs, xs, cm, extra), []).append(r["particle_steps_per_s"])
+    for (coefh, pairs, xs, cm, extra), v in speeds.items():
+        print(f"coefh {coefh:g}, pairs {pairs}, xsplit {xs}, cell_mode {cm}, {extra}: median "
               f"{statistics.median(v) / 1e6:.3f} M particle-steps/s of {len(v)}")
     return {"rows": rows}
 
@@ -188,6 +196,8 @@ def main() -> None:
     p.add_argument("--cell-mode", default="1", help="1 (cells of 2hs) or 2 (hs); comma list")
     p.add_argument("--coefh", default="0.8", help="hs = coefh·sqrt(3 dp²); comma list")
     p.add_argument("--repeat", type=int, default=1, help="run the whole set this many times, alternating")
+    p.add_argument("--extra", default="none", help="none, nu (0.03 m²/s), shifting (A = 2), delta (0.1, "
+                   "Fourtakas): the optional passes; comma list")
     p = sub.add_parser("pysph")
     p.add_argument("--dp", type=float, default=0.02)
     p.add_argument("--steps", type=int, default=10)
