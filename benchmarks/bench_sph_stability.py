@@ -12,7 +12,7 @@
     .venv/bin/python benchmarks/bench_sph_stability.py lattice [--case free|lid|pressed] [--alpha 0.01]
         [--coefh 0.8] [--dp 0.1] [--side 1] [--depth 7.4] [--t-end 4] [--every 0.5] [--pressure 7e4]
         [--scheme verlet|symplectic] [--delta 0] [--ddt molteni|fourtakas] [--shifting 0] [--shift-every 10]
-        [--nu 0] [--settle 0 --settle-damping 0] [--precision f32|f64] [--noise 0]
+        [--nu 0] [--settle 0 --settle-damping 0] [--precision f32|f64] [--noise 0] [--pack 0 --pack-damping 5]
     .venv/bin/python benchmarks/bench_sph_stability.py rounding [--dp 0.1] [--t 0.5]  # float32 vs float64 positions
 
 ``longrun`` is the validation tank (METHOD §2.5 panel, hw = 7.4 m, settling start of 1 s) run with the
@@ -40,9 +40,11 @@ uniform pressure ``--pressure`` (Pa), the validation tank's c0. Which of the thr
 the pressure gradient, the free surface or the pressure itself drives the spurious motion — once seeded:
 ``--noise`` (m/s) starts the fluid with random velocities of that standard deviation, a seed far above
 round-off's (unseeded, the closed box stays at rest only for want of a seed). ``--shifting A``, ``--nu``
-(m²/s), ``--delta`` with ``--ddt``, ``--settle`` T s of velocity damping at ``--settle-damping`` (1/s) and
-``--precision`` are the candidate cures of issue 15 (RESULTS.md "the start lattice: the candidates on the
-column"). ``rounding`` compares one step's position increments summed in float32 and in float64.
+(m²/s), ``--delta`` with ``--ddt``, ``--settle`` T s of velocity damping at ``--settle-damping`` (1/s),
+``--precision``, and ``--pack`` T s (the seeded lattice left to its instability for T/2, damped at
+``--pack-damping`` 1/s for T/2, then put to rest at t = 0) are the candidate cures of issue 15 (RESULTS.md
+"the start lattice: the candidates on the column"). ``rounding`` compares one step's position increments
+summed in float32 and in float64.
 """
 
 from __future__ import annotations
@@ -283,6 +285,17 @@ def cmd_lattice(a) -> None:
           f"{a.shift_every} steps, nu {a.nu:g}, damping {a.settle_damping:g}/s for {a.settle:g} s, {parts.n_fluid} "
           "fluid particles, " + a.precision)
     sol = Solver(parts, phys)
+    if a.pack > 0:  # a packed start: the lattice's instability run to its end, then the water put to rest at t = 0
+        while sol.t < a.pack:
+            sol.step(a.pack_damping if sol.t > 0.5 * a.pack else 0.0)
+        ke, vmax = sol.flow()
+        st = sol.get_state()
+        st["velrho"][:, :3] = 0.0
+        st["velrhom1"][:, :3] = 0.0
+        st.update(t=0.0, nstep=0)
+        sol.set_state(st)
+        print(f"packed for {a.pack:g} s (damped at {a.pack_damping:g}/s for the second half): KE {ke:.3g} J, largest "
+              f"{vmax:.4f} m/s, then at rest from t = 0", flush=True)
     nxt = 0.0
     while sol.t < a.t_end:
         sol.step(a.settle_damping if sol.t < a.settle else 0.0)
@@ -383,6 +396,8 @@ def main() -> None:
     p.add_argument("--settle-damping", type=float, default=0.0)
     p.add_argument("--precision", choices=("f32", "f64"), default="f32")
     p.add_argument("--noise", type=float, default=0.0)
+    p.add_argument("--pack", type=float, default=0.0)
+    p.add_argument("--pack-damping", type=float, default=5.0)
     p = sub.add_parser("rounding")
     p.add_argument("--dp", type=float, default=0.1)
     p.add_argument("--side", type=float, default=1.0)
