@@ -11,7 +11,7 @@ from collections.abc import Callable
 import taichi as ti
 
 from hyparshield.fluid.sph import params as pm
-from hyparshield.fluid.sph.neighbours import FLUID, cell_of, row_range
+from hyparshield.fluid.sph.neighbours import FLUID, cell_of, row_cells
 from hyparshield.fluid.sph.pair import delta_term, offset, offset_periodic, pair_terms, tensile_coef
 
 
@@ -72,51 +72,42 @@ def _gather_pass(posp: ti.template(), velrho: ti.template(), code: ti.template()
         dsum = 0.0
         nearb = 0
         for dz in ti.static(range(-nd, nd + 1)):
-            cz = iz + dz
             for dy in ti.static(range(-nd, nd + 1)):
-                cy = iy + dy
-                cym = cy
-                if ti.static(periodic):
-                    cym = (cy + ny) % ny  # the row's cell; cy (unwrapped) is the image's geometry
-                if 0 <= cz < nz and 0 <= cym < ny:
-                    row = (cz * ny + cym) * nx
-                    xl, xh = row_range(pi, cy, cz, dy, dz, ix, lo0, lo1, lo2, cs, csy, inv_csx, four_h2, h, ndx,
-                                       nx)
-                    c_lo = row + xl
-                    c_hi = row + ti.max(xh + 1, xl)
-                    for kset in ti.static(range(2)):  # 0: boundary keys, 1: fluid keys
-                        boundj = ti.static(kset == 0)
-                        if kset == 1 or not boundi:
-                            j0 = starts[c_lo + kset * ncells]
-                            j1 = starts[c_hi + kset * ncells]
-                            for j in range(j0, j1):
-                                pj = posp[j]
-                                drx, dry, drz, r2 = offset(pi, pj)
-                                if ti.static(periodic):
-                                    drx, dry, drz, r2 = offset_periodic(pi, pj, ly, inv_ly)
-                                if r2 < four_h2 and r2 > 1e-18:
-                                    vj = velrho[j]
-                                    rhoj = vj[3]
-                                    a_ij = alpha
-                                    if ti.static(boundj):  # noqa: SIM114 (static branch)
-                                        a_ij = alpha * fvb
-                                    elif boundi:
-                                        a_ij = alpha * fvb
-                                    mp, arc, frx, fry, frz, dot_rr2 = pair_terms(
-                                        drx, dry, drz, r2, vi[0] - vj[0], vi[1] - vj[1], vi[2] - vj[2], rhoi, rhoj,
-                                        prsi, tensi, csi, pj[3], a_ij, inv_h, h, mass, c0, eta2, awen, bwen, ovwdp,
-                                        inv_rho0, use_tensile)
-                                    vdt = ti.max(vdt, ti.abs(dot_rr2))
-                                    ar += arc
-                                    ax -= mp * frx
-                                    ay -= mp * fry
-                                    az -= mp * frz
-                                    if ti.static(use_delta):
-                                        if ti.static(boundj):
-                                            nearb = 1
-                                        else:
-                                            dsum += delta_term(drx, dry, drz, frx, fry, frz, r2, rhoi, rhoj, d2hc0,
-                                                               eta2, mass, kx * drx + ky * dry + kz * drz)
+                c_lo, c_hi = row_cells(pi, iy, iz, dy, dz, ix, lo0, lo1, lo2, cs, csy, inv_csx, four_h2, h, ndx, nx,
+                                       ny, nz, periodic)
+                for kset in ti.static(range(2)):  # 0: boundary keys, 1: fluid keys
+                    boundj = ti.static(kset == 0)
+                    if kset == 1 or not boundi:
+                        j0 = starts[c_lo + kset * ncells]
+                        j1 = starts[c_hi + kset * ncells]
+                        for j in range(j0, j1):
+                            pj = posp[j]
+                            drx, dry, drz, r2 = offset(pi, pj)
+                            if ti.static(periodic):
+                                drx, dry, drz, r2 = offset_periodic(pi, pj, ly, inv_ly)
+                            if r2 < four_h2 and r2 > 1e-18:
+                                vj = velrho[j]
+                                rhoj = vj[3]
+                                a_ij = alpha
+                                if ti.static(boundj):  # noqa: SIM114 (static branch)
+                                    a_ij = alpha * fvb
+                                elif boundi:
+                                    a_ij = alpha * fvb
+                                mp, arc, frx, fry, frz, dot_rr2 = pair_terms(
+                                    drx, dry, drz, r2, vi[0] - vj[0], vi[1] - vj[1], vi[2] - vj[2], rhoi, rhoj,
+                                    prsi, tensi, csi, pj[3], a_ij, inv_h, h, mass, c0, eta2, awen, bwen, ovwdp,
+                                    inv_rho0, use_tensile)
+                                vdt = ti.max(vdt, ti.abs(dot_rr2))
+                                ar += arc
+                                ax -= mp * frx
+                                ay -= mp * fry
+                                az -= mp * frz
+                                if ti.static(use_delta):
+                                    if ti.static(boundj):
+                                        nearb = 1
+                                    else:
+                                        dsum += delta_term(drx, dry, drz, frx, fry, frz, r2, rhoi, rhoj, d2hc0,
+                                                           eta2, mass, kx * drx + ky * dry + kz * drz)
         if not boundi:
             ax += prm[pm.I_GX]
             ay += prm[pm.I_GY]

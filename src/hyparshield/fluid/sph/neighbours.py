@@ -148,6 +148,27 @@ def row_range(p, cy, cz, dy: ti.template(), dz: ti.template(), ix, lo0, lo1, lo2
     return xl, xh
 
 
+@ti.func
+def row_cells(p, iy, iz, dy: ti.template(), dz: ti.template(), ix, lo0, lo1, lo2, cs, csy, inv_csx, four_h2, h,
+              ndx, nx, ny, nz, periodic: ti.template()):
+    """The keys [c_lo, c_hi) of the (y, z) row (iy + dy, iz + dz) that can hold a neighbour of a particle at ``p``
+    in cell (ix, iy, iz) (:func:`row_range`; with a periodic y the row's cell is wrapped, its geometry the
+    image's); c_lo = c_hi = 0 (no keys) for a row outside the grid. Add k·ncells for key set k."""
+    cz = iz + dz
+    cy = iy + dy
+    cym = cy
+    if ti.static(periodic):
+        cym = (cy + ny) % ny
+    c_lo = 0
+    c_hi = 0
+    if 0 <= cz < nz and 0 <= cym < ny:
+        row = (cz * ny + cym) * nx
+        xl, xh = row_range(p, cy, cz, dy, dz, ix, lo0, lo1, lo2, cs, csy, inv_csx, four_h2, h, ndx, nx)
+        c_lo = row + xl
+        c_hi = row + ti.max(xh + 1, xl)
+    return c_lo, c_hi
+
+
 @ti.kernel
 def _hash(posp: ti.types.ndarray(ndim=1), code: ti.types.ndarray(ndim=1), hashes: ti.types.ndarray(ndim=1),
           counts: ti.types.ndarray(ndim=1), ntot: ti.i32, lo0: float, lo1: float, lo2: float, inv_csx: float,

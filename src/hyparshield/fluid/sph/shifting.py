@@ -36,6 +36,7 @@ import taichi as ti
 from hyparshield.fluid.sph import params as pm
 from hyparshield.fluid.sph.kernels import alpha_d, grad_factor
 from hyparshield.fluid.sph.neighbours import FLUID
+from hyparshield.fluid.sph.steps import wrap_y
 from hyparshield.fluid.sph.sums import fluid_sum_kernel
 
 SURFACE = 0.985  # the fraction of the full lattice's divergence of position below which a particle is not shifted
@@ -89,11 +90,8 @@ def apply(posp: ti.types.ndarray(ndim=1), out: ti.types.ndarray(ndim=1), code: t
         if code[i] == FLUID:
             p = posd[i]
             s = out[i]
-            py = p[1] + ti.cast(s[1], ti.f64)
-            if prm[pm.I_LY] > 0.0:
-                ly = ti.cast(prm[pm.I_LY], ti.f64)
-                py -= ly * ti.floor((py - ti.cast(prm[pm.I_LO1], ti.f64)) / ly)
-            q = ti.Vector([p[0] + ti.cast(s[0], ti.f64), py, p[2] + ti.cast(s[2], ti.f64)])
+            q = ti.Vector([p[0] + ti.cast(s[0], ti.f64), wrap_y(p[1] + ti.cast(s[1], ti.f64), prm),
+                           p[2] + ti.cast(s[2], ti.f64)])
             posd[i] = q
             posp[i] = ti.Vector([q[0], q[1], q[2], posp[i][3]])
 

@@ -429,6 +429,11 @@ class Solver:
         self.runaway += run
         return StepInfo(dt, self.t, int(stats[2]), run)
 
+    def _sum_pass(self, kern: Callable, out: Any, coef: float, limit: float) -> None:
+        """Launch a neighbour-sum kernel (:mod:`sums`) on the sorted buffers into ``out``."""
+        g = self.grid
+        kern(self.a[0], self.a[1], self.a[3], self.cells.starts, out, self.prm, g.nx, g.ny, g.nz, g.ndx, coef, limit)
+
     def _shift_due(self, dt: float) -> bool:
         """With shifting on, count dt and, every ``shift_every`` steps, compute the shifts (:mod:`shifting`) of the
         positions the last interaction saw into ``shift_buf``; True when they are to be applied after the update."""
@@ -438,9 +443,8 @@ class Solver:
         self.shift_dt += dt
         if (self.nstep + 1) % p.shift_every:
             return False
-        g = self.grid
-        self._shift(self.a[0], self.a[1], self.a[3], self.cells.starts, self.shift_buf, self.prm, g.nx, g.ny, g.nz,
-                    g.ndx, p.shifting * p.hs * p.shift_speed * self.shift_dt, self._shift_surface)
+        self._sum_pass(self._shift, self.shift_buf, p.shifting * p.hs * p.shift_speed * self.shift_dt,
+                       self._shift_surface)
         self.shift_dt = 0.0
         return True
 
@@ -453,9 +457,7 @@ class Solver:
         self.lam_dt += dt
         if (self.nstep + 1) % viscous.EVERY:
             return False
-        g = self.grid
-        self._lam(self.a[0], self.a[1], self.a[3], self.cells.starts, self.lam_buf, self.prm, g.nx, g.ny, g.nz,
-                  g.ndx, self.phys.nu * self.lam_dt, 0.0)
+        self._sum_pass(self._lam, self.lam_buf, self.phys.nu * self.lam_dt, 0.0)
         self.lam_dt = 0.0
         return True
 
@@ -467,34 +469,28 @@ class Solver:
         if lam:
             viscous.apply(self.a[1], self.a[2], self.lam_buf, self.a[3], self.cells.starts, g.ncells)
 
+    def _sum_now(self, kern: Callable, coef: float, limit: float) -> np.ndarray:
+        """(n, 4) float64 in the order of ``idp``: a neighbour-sum kernel's output on the state now (sorts it)."""
+        fp = ti.f32 if self.cfg.precision == "f32" else ti.f64
+        out = ti.Vector.ndarray(4, fp, shape=self.ntot)
+        self.sort()
+        self._sum_pass(kern, out, coef, limit)
+        res = np.zeros((self.ntot, 4))
+        res[self.a[4].to_numpy()] = out.to_numpy()
+        return res
+
     def laminar_change(self, nu: float, dt: float) -> np.ndarray:
         """Δv (m/s, (n, 3), in the order of ``idp``) that the laminar viscosity ν (m²/s) would give every particle
         over dt (s) from the state now (:mod:`viscous`), without applying it. Sorts the particles."""
         g = self.grid
-        kern = self._lam or viscous.laminar_kernel(g.nd, g.periodic)
-        fp = ti.f32 if self.cfg.precision == "f32" else ti.f64
-        out = ti.Vector.ndarray(4, fp, shape=self.ntot)
-        self.sort()
-        kern(self.a[0], self.a[1], self.a[3], self.cells.starts, out, self.prm, g.nx, g.ny, g.nz, g.ndx, nu * dt, 0.0)
-        res = np.zeros((self.ntot, 3))
-        res[self.a[4].to_numpy()] = out.to_numpy()[:, :3]
-        return res
+        return self._sum_now(self._lam or viscous.laminar_kernel(g.nd, g.periodic), nu * dt, 0.0)[:, :3]
 
     def concentration_gradient(self) -> tuple[np.ndarray, np.ndarray]:
         """∇C (1/m) and the divergence of position divr of every particle now, in the order of ``idp`` (the
         start's order): the fields particle shifting acts on (:mod:`shifting`), zero ∇C where divr is below
         the free-surface threshold and for boundary particles. Sorts the particles (as a step does)."""
         g = self.grid
-        kern = self._shift or shifting.shift_kernel(g.nd, g.periodic)
-        fp = ti.f32 if self.cfg.precision == "f32" else ti.f64
-        out = ti.Vector.ndarray(4, fp, shape=self.ntot)
-        self.sort()
-        kern(self.a[0], self.a[1], self.a[3], self.cells.starts, out, self.prm, g.nx, g.ny, g.nz, g.ndx, -1.0,
-             self._shift_surface)
-        v = out.to_numpy().astype(float)
-        idp = self.a[4].to_numpy()
-        res = np.zeros((self.ntot, 4))
-        res[idp] = v
+        res = self._sum_now(self._shift or shifting.shift_kernel(g.nd, g.periodic), -1.0, self._shift_surface)
         return res[:, :3], res[:, 3]
 
     def move_boundary(self, which: int, dx: float, vx: float) -> None:

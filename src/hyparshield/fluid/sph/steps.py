@@ -50,13 +50,20 @@ def _moved(posd: ti.template(), i, dx, dy, dz):
 
 
 @ti.func
+def wrap_y(py, prm: ti.template()):
+    """A float64 y (m) back into the periodic period [lo1, lo1 + ly) when y is periodic (ly > 0), else y."""
+    if prm[pm.I_LY] > 0.0:
+        ly = ti.cast(prm[pm.I_LY], ti.f64)
+        py -= ly * ti.floor((py - ti.cast(prm[pm.I_LO1], ti.f64)) / ly)
+    return py
+
+
+@ti.func
 def _set_fluid_state(i, vx, vy, vz, rho_new, px, py, pz, velrho: ti.template(), posp: ti.template(),
                      posd: ti.template(), prm: ti.template(), counters: ti.template(), code: ti.template()):
     """Store fluid particle i's new velocity, density, position (float64 px, py, pz in posd, their rounding in
     posp) and pressure, then exclude it if the new state is NaN (counters[1]) or a runaway (counters[0])."""
-    if prm[pm.I_LY] > 0.0:  # a periodic y: back into the period [lo1, lo1 + ly)
-        ly = ti.cast(prm[pm.I_LY], ti.f64)
-        py -= ly * ti.floor((py - ti.cast(prm[pm.I_LO1], ti.f64)) / ly)
+    py = wrap_y(py, prm)
     velrho[i] = ti.Vector([vx, vy, vz, rho_new])
     posd[i] = ti.Vector([px, py, pz])
     posp[i] = ti.Vector([px, py, pz, press(rho_new, prm)])

@@ -10,7 +10,7 @@ from collections.abc import Callable
 import taichi as ti
 
 from hyparshield.fluid.sph import params as pm
-from hyparshield.fluid.sph.neighbours import FLUID, cell_of, row_range
+from hyparshield.fluid.sph.neighbours import FLUID, cell_of, row_cells
 from hyparshield.fluid.sph.pair import offset, offset_periodic
 
 
@@ -40,25 +40,16 @@ def fluid_sum_kernel(nd: int, periodic: bool, with_boundary: bool, pair: Callabl
                 s = ti.Vector([0.0, 0.0, 0.0, 0.0])
                 ix, iy, iz = cell_of(pi, lo0, lo1, lo2, inv_csx, inv_csy, inv_cs, nx, ny, nz)
                 for dz in ti.static(range(-nd, nd + 1)):
-                    cz = iz + dz
                     for dy in ti.static(range(-nd, nd + 1)):
-                        cy = iy + dy
-                        cym = cy
-                        if ti.static(periodic):
-                            cym = (cy + ny) % ny
-                        if 0 <= cz < nz and 0 <= cym < ny:
-                            row = (cz * ny + cym) * nx
-                            xl, xh = row_range(pi, cy, cz, dy, dz, ix, lo0, lo1, lo2, cs, csy, inv_csx, four_h2,
-                                               h, ndx, nx)
-                            for kset in ti.static(range(first, 2)):
-                                j0 = starts[row + xl + kset * ncells]
-                                j1 = starts[row + ti.max(xh + 1, xl) + kset * ncells]
-                                for j in range(j0, j1):
-                                    drx, dry, drz, r2 = offset(pi, posp[j])
-                                    if ti.static(periodic):
-                                        drx, dry, drz, r2 = offset_periodic(pi, posp[j], ly, inv_ly)
-                                    if r2 < four_h2 and r2 > 1e-18:
-                                        s += pair(vi, velrho[j], drx, dry, drz, r2, prm)
+                        c_lo, c_hi = row_cells(pi, iy, iz, dy, dz, ix, lo0, lo1, lo2, cs, csy, inv_csx, four_h2, h,
+                                               ndx, nx, ny, nz, periodic)
+                        for kset in ti.static(range(first, 2)):
+                            for j in range(starts[c_lo + kset * ncells], starts[c_hi + kset * ncells]):
+                                drx, dry, drz, r2 = offset(pi, posp[j])
+                                if ti.static(periodic):
+                                    drx, dry, drz, r2 = offset_periodic(pi, posp[j], ly, inv_ly)
+                                if r2 < four_h2 and r2 > 1e-18:
+                                    s += pair(vi, velrho[j], drx, dry, drz, r2, prm)
                 res = finish(s, coef, limit)
             out[i] = res
 
