@@ -67,9 +67,10 @@ def run_ours(parts, phys, steps: int, symmetric: bool | None = None) -> dict:
             "bytes_per_particle": solver.nbytes / parts.n, "dt": info.dt}
 
 
-# --extra: the step's optional passes (issue 15's candidates), each as the Physics fields it sets
-EXTRAS = {"none": {}, "nu": {"nu": 0.03}, "shifting": {"shifting": 2.0, "shift_speed": 8.52},
-          "delta": {"delta": 0.1, "ddt": "fourtakas"}}
+# --extra: the step's optional passes (issue 15's candidates), each as the Physics fields it sets; "nu" is the
+# default laminar viscosity (SphSettings.laminar_nu), "none" turns it off, and so do the other two
+EXTRAS = {"none": {"nu": 0.0}, "nu": {}, "shifting": {"nu": 0.0, "shifting": 2.0, "shift_speed": 8.52},
+          "delta": {"nu": 0.0, "delta": 0.1, "ddt": "fourtakas"}}
 
 
 def cmd_throughput(a) -> dict:
@@ -196,8 +197,8 @@ def main() -> None:
     p.add_argument("--cell-mode", default="1", help="1 (cells of 2hs) or 2 (hs); comma list")
     p.add_argument("--coefh", default="0.8", help="hs = coefh·sqrt(3 dp²); comma list")
     p.add_argument("--repeat", type=int, default=1, help="run the whole set this many times, alternating")
-    p.add_argument("--extra", default="none", help="none, nu (0.03 m²/s), shifting (A = 2), delta (0.1, "
-                   "Fourtakas): the optional passes; comma list")
+    p.add_argument("--extra", default="none", help="none (no laminar viscosity), nu (the default one), shifting "
+                   "(A = 2), delta (0.1, Fourtakas): the optional passes; comma list")
     p = sub.add_parser("pysph")
     p.add_argument("--dp", type=float, default=0.02)
     p.add_argument("--steps", type=int, default=10)

@@ -267,7 +267,7 @@ def cmd_lattice(a) -> None:
     s = SphSettings(dp=a.dp, alpha=a.alpha, coefh=a.coefh, scheme=a.scheme, delta=a.delta, ddt=a.ddt,
                     shifting=a.shifting, shift_every=a.shift_every, nu=a.nu, precision=a.precision)
     if a.case == "pressed":
-        side = 2.0
+        side = a.box
         parts = water_box((side, side, side), (side, side, side), s, g=0.0, lid=True, noise=a.noise)
         phys = replace(physics_from(s, 1000.0, 9.81, 7.4), gravity=(0.0, 0.0, 0.0))
         b = phys.c0**2 * phys.rho0 / phys.gamma
@@ -282,8 +282,8 @@ def cmd_lattice(a) -> None:
                                                                           "free surface")
     print(f"lattice ({a.case}): {what}; dp {a.dp:g} m, alpha {a.alpha:g}, coefh {a.coefh:g} (hs = "
           f"{s.hs / a.dp:.3f} dp), scheme {a.scheme}, delta {a.delta:g} ({a.ddt}), shifting {a.shifting:g} every "
-          f"{a.shift_every} steps, nu {a.nu:g}, damping {a.settle_damping:g}/s for {a.settle:g} s, {parts.n_fluid} "
-          "fluid particles, " + a.precision)
+          f"{a.shift_every} steps, nu {phys.nu:.4g} m²/s, damping {a.settle_damping:g}/s for {a.settle:g} s, "
+          f"{parts.n_fluid} fluid particles, " + a.precision)
     sol = Solver(parts, phys)
     if a.pack > 0:  # a packed start: the lattice's instability run to its end, then the water put to rest at t = 0
         while sol.t < a.pack:
@@ -386,11 +386,12 @@ def main() -> None:
     p.add_argument("--t-end", type=float, default=4.0)
     p.add_argument("--every", type=float, default=0.5)
     p.add_argument("--pressure", type=float, default=7e4)
+    p.add_argument("--box", type=float, default=2.0, help="side of the pressed box (m)")
     p.add_argument("--scheme", choices=("verlet", "symplectic"), default="verlet")
     p.add_argument("--delta", type=float, default=0.0)
     p.add_argument("--shifting", type=float, default=0.0)
     p.add_argument("--shift-every", type=int, default=10)
-    p.add_argument("--nu", type=float, default=0.0)
+    p.add_argument("--nu", type=float, default=None, help="m²/s (default: SphSettings' resolution-scaled ν)")
     p.add_argument("--ddt", choices=("molteni", "fourtakas"), default="molteni")
     p.add_argument("--settle", type=float, default=0.0)
     p.add_argument("--settle-damping", type=float, default=0.0)

@@ -22,7 +22,8 @@ from hyparshield.fluid.sph.wave_settings import parse_waves
 from hyparshield.fluid.wavemaker import PistonMotion, RegularWave
 
 WAVE = RegularWave(H=0.02, T=0.7, h=0.12)
-SPH = SphSettings(dp=0.02, coefsound=7.0, arch="cpu")  # c0 = 7.6 m/s, about 65 times the orbital speed
+SPH = SphSettings(dp=0.02, coefsound=7.0, nu=0.0, arch="cpu")  # c0 = 7.6 m/s, about 65 times the orbital speed;
+# nu = 0: the flume's own (wave_settings.FLUME_NUMERICS)
 
 
 def test_gauge_reads_the_depth_of_a_still_lattice_and_a_known_wave():

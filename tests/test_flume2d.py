@@ -22,7 +22,7 @@ from hyparshield.fluid.sph.wave_settings import FLUME_NUMERICS, flume_numerics, 
 from hyparshield.fluid.wavemaker import RegularWave
 
 WAVE = RegularWave(H=0.02, T=0.7, h=0.12)
-SPH = SphSettings(dp=0.02 / 3, coefsound=7.0, arch="cpu")  # 3 particles per H
+SPH = SphSettings(dp=0.02 / 3, coefsound=7.0, nu=0.0, arch="cpu")  # 3 particles per H; nu = 0 as FLUME_NUMERICS
 
 
 def test_the_2d_kernel_integrates_to_one_over_the_plane():
@@ -136,6 +136,7 @@ def test_a_2d_wave_reaches_the_gauges_and_the_sponge_reflects_little(tmp_path):
 
 def test_the_flume_takes_its_own_numerics_unless_sph_gives_them():
     s = flume_numerics(SphSettings(dp=0.01), {"dp"})
-    assert (s.coefh, s.fvb, s.coefsound, s.dp) == (1.1547, 0.0, 10.0, 0.01) == (*FLUME_NUMERICS.values(), 0.01)
+    assert (s.coefh, s.fvb, s.coefsound, s.nu, s.dp) == (1.1547, 0.0, 10.0, 0.0, 0.01)
+    assert (*FLUME_NUMERICS.values(), 0.01) == (1.1547, 0.0, 10.0, 0.0, 0.01)
     kept = flume_numerics(SphSettings(dp=0.01, fvb=0.5, coefh=0.8), {"dp", "fvb", "coefh"})
     assert (kept.coefh, kept.fvb, kept.coefsound) == (0.8, 0.5, 10.0)

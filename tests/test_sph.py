@@ -716,10 +716,12 @@ def test_sound_noise_decays_with_the_defaults(ti_cfg):
     in). Measured on this box: the defaults since 0.5.0 (Euler every 200 steps, no tensile term) 0.0132 J at 1.6 s
     → 0.00127 J at 5.6 s; the default before (every 40 steps, tensile term) 0.0198 → 0.0418 J, and every 40 steps
     without the tensile term 0.0207 → 0.0362 J: they grow, so this test fails on the old default. Tested:
-    KE(5.6 s) < 0.3 · KE(1.6 s) and still falling."""
+    KE(5.6 s) < 0.3 · KE(1.6 s) and still falling. The default laminar viscosity (since 0.10) is left out
+    (``nu = 0``): it takes the random part of the noise out within a second (5.1e-4 J at 0.8 s) and would hide
+    whether the time scheme feeds the sound."""
     if ARCH != "cpu":
         pytest.skip("the CPU run is the reference")
-    ke = dict(_sound_in_a_closed_box(5.7))
+    ke = dict(_sound_in_a_closed_box(5.7, nu=0.0))
     t = sorted(ke)
     at = lambda x: ke[min(t, key=lambda v: abs(v - x))]  # noqa: E731
     assert at(5.6) < 0.3 * at(1.6), ke

@@ -44,7 +44,8 @@ documented in DualSPHysics' own sources (``doc/xml_format/GenCase_CaseTemplate.x
   averages each cell's force over the last ``window`` seconds.
 
 Parameters follow METHOD §4.1 with DualSPHysics' names: Kernel 2 (Wendland),
-ViscoTreatment 1 (artificial) with Visco α and ViscoBoundFactor fvb, DensityDT 1
+ViscoTreatment 1 (artificial) with Visco α and ViscoBoundFactor fvb (not hyparshield's laminar ``nu`` on top of
+it: DualSPHysics takes one viscosity or the other), DensityDT 1
 (Molteni) with DensityDTvalue δΦ (0 when δΦ = 0), StepAlgorithm 1 (Verlet) with
 VerletSteps, Boundary 1 (DBC), cflnumber, coefh, coefsound, gamma, hswl auto,
 rhopgradient 2 (hydrostatic start), TimeMax = t_end, TimeOut = series_every,

@@ -310,6 +310,9 @@ def _parameters(s: SphSettings) -> dict[str, tuple[str, str]]:
         "VerletSteps": (str(s.verlet_steps), "Euler step every VerletSteps steps"),
         "Kernel": ("2", "2:Wendland"),
         "Boundary": ("1", "1:DBC (dynamic boundary conditions)"),
+        # hyparshield's default laminar viscosity (nu) comes on top of the artificial one; DualSPHysics has one or
+        # the other (ViscoTreatment 2, laminar+SPS, replaces alpha), so the export keeps the paper's artificial
+        # viscosity alone, with which DualSPHysics ran the paper's 15 s (settings.py, "Why the laminar viscosity")
         "ViscoTreatment": ("1", "1:Artificial (Monaghan)"),
         "Visco": (_f(s.alpha), "artificial viscosity alpha"),
         "ViscoBoundFactor": (_f(s.fvb), "alpha factor for fluid-boundary pairs (fvb)"),

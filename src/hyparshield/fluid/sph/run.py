@@ -74,6 +74,7 @@ class SphSummary:
     panel_shift: float  # m
     c0: float  # m/s
     hs: float  # m
+    nu: float  # m²/s, the laminar viscosity between fluid particles (SphSettings.laminar_nu)
     mass: float  # kg per particle
     averaged_from: float  # s
     averaged_to: float  # s
@@ -243,7 +244,8 @@ def _result(tank: Any, solver: Any, acc: _Accum, s: SphSettings, cfg: Any, panel
         "particle_steps_per_s": tank.parts.n * steps / wall if wall > 0 else math.nan,
         "bytes_per_particle": solver.nbytes / tank.parts.n, "runaway": solver.runaway,
         "arch": cfg.arch, "precision": cfg.precision, "hw": hw, "hw_particles": tank.hw_particles,
-        "panel_shift": tank.panel_shift, "c0": tank.phys.c0, "hs": tank.phys.hs, "mass": tank.phys.mass,
+        "panel_shift": tank.panel_shift, "c0": tank.phys.c0, "hs": tank.phys.hs, "nu": tank.phys.nu,
+        "mass": tank.phys.mass,
         "averaged_from": s.t_avg_start,
         "averaged_to": solver.t, "converged_at": acc.converged_at if math.isfinite(acc.converged_at) else None,
         "convergence": [list(c) for c in acc.changes], "total_force": cf.total().tolist(),

@@ -1,80 +1,54 @@
 """Settings of an SPH run: the ``[sph]`` section of a case file (METHOD §4.1, §4.2).
 
-Every default follows DualSPHysics or the paper — dp = 0.1 m, coefsound = 20
-(c0 = coefsound·sqrt(g·hswl)), CFL = 0.2, Monaghan viscosity α = 0.01 (×fvb for
-fluid–boundary pairs), δΦ = 0 (delta-SPH off), t_end = 15 s averaged over the last
-7.5 s, the tank 6 × 8 × 10 m with the panel at x0 = (0.5, 0, 0), and no tensile
-correction — but two: the smoothing length hs = coefh·sqrt(3 dp²) with coefh =
-**0.8** (hs = 1.386 dp), not DualSPHysics' 0.866025 (1.5 dp), and the Verlet
-scheme's full Euler step every **200** steps, not DualSPHysics' 40. Nothing here
-imports Taichi.
+Every default follows DualSPHysics or the paper — dp = 0.1 m, coefsound = 20 (c0 = coefsound·sqrt(g·hswl),
+hswl the still water's depth), CFL = 0.2, Monaghan viscosity α = 0.01 (×fvb for fluid–boundary pairs), δΦ = 0
+(delta-SPH off), t_end = 15 s averaged over the last 7.5 s, the tank 6 × 8 × 10 m with the panel at
+x0 = (0.5, 0, 0), no tensile correction — but three, each measured in benchmarks/RESULTS.md (issue 15):
 
-Why coefh = 0.8 (benchmarks/RESULTS.md "SPH — the start lattice"): every run starts
-from the cubic lattice at rest, and under gravity that lattice is not stable for
-every hs/dp. With hs = 1.5 dp a water column 7.4 m deep at dp = 0.1 m grows a
-disturbance from its bottom up (kinetic energy 0.003 J at 1 s, 2.2 J at 2.5 s, lines
-of particles at 0.08 m/s), with a lid on the water too, and neither the free surface
-nor the time scheme (the symplectic scheme grows it alike) nor the pressure term's
-form changes that. (Session 9 read a closed box at a uniform 70 kPa without gravity,
-which stayed at rest, as the gradient driving it; session 12 found that box only
-unseeded: started with random velocities of 1 mm/s it grows the disturbance too, so
-it is the cubic lattice under pressure that is unstable. See below.) hs = 1.73 dp
-(coefh 1.0) grows it faster; hs = 1.386 dp and 2 dp stay calm. It is what left a few
-particles at 0.086 m/s after the paper's 15 s at dp = 0.1 m (and the validation
-tank's 33 J at 3.5 s); with coefh 0.8 the tank at dp = 0.25 m ends its 15 s at
-0.0015 m/s (0.035 m/s with 0.866025) with reactions as close to the closed form, and
-a step costs less (fewer neighbours). More viscosity only delays the growth (α = 0.05
-by about 1 s) or slows it (α = 0.1 in the tank at dp = 0.25 m: still doubling every
-1.3 s from 6 s), and would damp waves. **Not a cure at dp = 0.1 m** (session 10): the
-validation tank by the paper's 15 s recipe stays calm to 4 s with coefh 0.8, then grows
-the same disturbance later and larger (159 J at 6.8 s against 33 J at 3.5 s with 0.866025)
-and ends at 0.111 m/s (0.086 m/s with 0.866025), its reactions within 0.8 % of the closed
-form all the same; the converging recipe (``until_converged``, 2.5 s) ends before it. Nor is
-hs = 2 dp (coefh 1.1547; session 11, the 7.4 m column to 12 s): it stays calm to 8 s and then grows the same
-disturbance in the column's lower half (0.35 J at 11 s against coefh 0.8's 0.21 J at 9 s), at twice the cost.
+1. a **laminar viscosity** between fluid particles on top of the artificial one, ``nu`` = :data:`NU_COEF`·dp·
+   sqrt(g·hswl) with NU_COEF = 0.12 (0.10 m²/s in the validation tank at dp = 0.1 m; DualSPHysics ran the
+   paper with the artificial viscosity alone);
+2. hs = coefh·sqrt(3 dp²) with coefh = **0.8** (hs = 1.386 dp), not DualSPHysics' 0.866025 (1.5 dp);
+3. the Verlet scheme's full Euler step every **200** steps, not DualSPHysics' 40.
 
-Three options against that disturbance, all off by default (session 12, benchmarks/RESULTS.md "the start
-lattice: the candidates on the column"): ``shifting = A`` moves fluid particles down their concentration
-gradient every ``shift_every`` steps (:mod:`~hyparshield.fluid.sph.shifting`); ``ddt = "fourtakas"`` makes the
-δ-SPH term (``delta``) diffuse only the density's departure from hydrostatic (Fourtakas et al. 2019,
-DualSPHysics' DDT 2; ``"molteni"``, the default form, is DDT 1); ``nu`` (m²/s) adds a laminar viscosity
-between fluid particles (:mod:`~hyparshield.fluid.sph.viscous`). Shifting, Fourtakas' term and ν = 0.01 m²/s
-only delay it on the 7.4 m column at dp = 0.1 m; ν = 0.03 m²/s holds the column seeded with random velocities
-of 1 mm/s at rest (2.2e-4 J at 7 s, against 0.13 J without); what the validation tank needs is not measured
-yet. Since 0.9 the positions are summed in float64 (DualSPHysics does so too): in float32 a third of the slow
-particles' coordinates did not move in a step. That was not the cause either:
-what session 12 established is that the disturbance is a linear instability of the cubic lattice under
-pressure (a closed box at a uniform 70 kPa without gravity, seeded with random velocities of 1 mm/s, grows
-it about twentyfold in kinetic energy per second; run all in float64 the column grows it exactly as in
-float32 once so seeded). Round-off only seeds it, which is why every measure that lowers the seed (float64,
-damping the start, δ-SPH, hs) merely delays it, and why the validation tank, whose shield breaks every
-symmetry, shows it first. After its peak the particles have left the cubic lattice and the motion decays
-(session 10's tank: 159 J at 6.8 s, 4.4 J at 15 s), so the cure to build next is a start that is not the
-cubic lattice: the fluid packed (relaxed) before t = 0 into the arrangement the instability ends in.
+Nothing here imports Taichi.
 
-No tensile correction (``tensile = false``): METHOD §4.1 lists Monaghan's (1999)
-correction, but DualSPHysics, which ran the paper's cases, applies it only with
-the cubic-spline kernel (``tker == KERNEL_Cubic`` in its momentum equation), never
-with the Wendland kernel the paper used; ``tensile = true`` adds it (with
-DualSPHysics' coefficients) to our Wendland runs.
+**Why the laminar viscosity.** Every run starts from the cubic lattice at rest (DualSPHysics' GenCase layout),
+and that lattice is linearly unstable under pressure: seeded by round-off, lines of particles slide along
+themselves and the motion grows exponentially (a closed box at a uniform 70 kPa without gravity, seeded with
+random velocities of 1 mm/s, grows it about twentyfold in kinetic energy per second; run all in float64 a
+column grows it exactly as in float32 once seeded). With the defaults of 0.9 the validation tank run by the
+paper's 15 s recipe at dp = 0.1 m stayed calm to 4 s, then grew it to 159 J at 6.8 s and ended at 0.11 m/s.
+Between neighbours side by side such a slide has v·r = 0, so the artificial viscosity, which acts on v·r alone,
+barely sees it; a laminar term (Lo & Shao 2002, :mod:`~hyparshield.fluid.sph.viscous`) acts on v itself. The
+instability is scale-free in steps: at the default coefsound the lattice's compression at the bottom of the
+water is 1/coefsound² whatever the depth, so its growth rate scales as c0/dp (the tank at dp = 0.25 m grows it
+from about 11 s, 2.5 times later than at dp = 0.1 m), and the viscosity that holds a mode of wavelength ∝ dp
+scales as (c0/dp)·dp², i.e. as dp·sqrt(g·hswl). On the 7.4 m column at dp = 0.1 m seeded with 1 mm/s, ν =
+0.01 m²/s (NU_COEF 0.012) only slows the growth and 0.03 m²/s (0.035) holds it; NU_COEF = 0.12 is over three
+times that, the value that held the validation tank by the 15 s recipe (RESULTS.md "the laminar viscosity by
+default"). Its cost is one neighbour pass every 10 steps; as an explicit diffusion its stability number,
+about 4 ν Δt d/hs² over the 10 steps, is 0.10 at every dp and depth. Waves lose height to it at the rate 2νk²,
+so the flume turns it off (:data:`~hyparshield.fluid.sph.wave_settings.FLUME_NUMERICS`); ``nu = 0`` does so here.
 
-Why 200 (issue 15, benchmarks/RESULTS.md "SPH — the paper's 15 s recipe"): with
-δΦ = 0 and α = 0.01 the Euler step every 40 steps feeds sound noise faster than
-the viscosity removes it (in a closed box of water the noise's kinetic energy
-grows, 0.020 → 0.041 J from 1.6 to 5.6 s; every 200 steps it decays, 0.015 →
-0.0012 J), and the validation tank run by the paper's recipe (no settling, 15 s)
-blows up from about 10 s at dp = 0.25 m (largest speed 1.69 m/s at 15 s, kinetic
-energy doubling every 0.3 s; without the tensile term too, 1.57 m/s). Every 200
-steps the same run stays calm to 15 s at the same cost: largest speed 0.035 m/s
-at 15 s without the tensile term (0.078 m/s with it), its reactions those of the
-40-step run within 0.1 % of the closed form. The symplectic scheme (``scheme =
-"symplectic"``: DualSPHysics' predictor–corrector, two interactions a step, no
-Euler step) is calm too (0.053 m/s with the tensile term) at twice the cost.
-``verlet_steps = 40`` gives DualSPHysics' default back. δ-SPH (delta = 0.1) is no
-cure under the Verlet scheme: its diffusion needs the Euler step often, and the
-still tank blows up sooner with it (bench_sph_stability.py still). Since 0.9 the Verlet
-update takes δ-SPH's term as a forward Euler step on both leapfrog levels (:func:`steps.update`),
-which a diffusion needs. Or end a run with ``until_converged``.
+**Why coefh = 0.8.** hs = 1.5 dp grows the same disturbance sooner (the 7.4 m column at dp = 0.1 m: 2.2 J at
+2.5 s), 1.73 dp sooner still, while 1.386 dp and 2 dp hold it longer; 1.386 dp costs least (fewer neighbours).
+
+**Why 200.** With δΦ = 0 and α = 0.01 the Euler step every 40 steps feeds sound noise faster than the viscosity
+removes it (in a closed box the noise's kinetic energy grows, 0.020 → 0.041 J from 1.6 to 5.6 s; every 200
+steps it decays, 0.015 → 0.0012 J), and the validation tank at dp = 0.25 m blew up from about 10 s; every 200
+steps it stays calm at the same cost. ``verlet_steps = 40`` gives DualSPHysics' default back. The symplectic
+scheme (``scheme = "symplectic"``: DualSPHysics' predictor–corrector, no Euler step) is calm too, at twice the
+cost. Since 0.9 the Verlet update takes δ-SPH's term as a forward Euler step on both leapfrog levels
+(:func:`steps.update`), which a diffusion needs.
+
+**Options off by default.** ``shifting = A`` moves fluid particles down their concentration gradient every
+``shift_every`` steps (:mod:`~hyparshield.fluid.sph.shifting`); ``ddt = "fourtakas"`` makes the δ-SPH term
+diffuse only the density's departure from hydrostatic (Fourtakas et al. 2019, DualSPHysics' DDT 2; the default
+``"molteni"`` is DDT 1); both only delay the lattice's instability on the column. ``tensile = true`` adds
+Monaghan's (1999) correction, which METHOD §4.1 lists but DualSPHysics applies only with the cubic-spline kernel
+(``tker == KERNEL_Cubic``), never with the Wendland kernel the paper used. Positions are summed in float64 (as
+in DualSPHysics): in float32 a third of the slow particles' coordinates did not move in a step.
 """
 
 from __future__ import annotations
@@ -90,6 +64,7 @@ ARCHES = ("cpu", "cuda", "auto")
 PRECISIONS = ("f32", "f64")
 SCHEMES = ("verlet", "symplectic")
 DDTS = ("molteni", "fourtakas")  # δ-SPH's forms: DualSPHysics' DDT 1 and DDT 2
+NU_COEF = 0.12  # the default laminar viscosity ν = NU_COEF·dp·sqrt(g·hswl) (dimensionless; see above)
 
 
 @dataclass(frozen=True)
@@ -121,7 +96,7 @@ class SphSettings:
     scheme: str = "verlet"
     shifting: float = 0.0
     shift_every: int = 10
-    nu: float = 0.0
+    nu: float | None = None
     rho_min: float = 700.0
     rho_max: float = 1300.0
     t_end: float = 15.0
@@ -160,7 +135,8 @@ class SphSettings:
         check_int("[sph] verlet_steps", self.verlet_steps, lo=1, hi=10_000)
         check_range("[sph] shifting", self.shifting, lo=0.0, hi=20.0)
         check_int("[sph] shift_every", self.shift_every, lo=1, hi=100)
-        check_range("[sph] nu", self.nu, lo=0.0, hi=10.0, unit="m²/s")
+        if self.nu is not None:
+            check_range("[sph] nu", self.nu, lo=0.0, hi=10.0, unit="m²/s")
         if self.scheme not in SCHEMES:
             raise InputError(f"[sph] scheme = {self.scheme!r} is unknown; allowed: {', '.join(SCHEMES)}")
         check_range("[sph] rho_min", self.rho_min, lo=0.0, hi=1000.0, unit="kg/m³")
@@ -204,6 +180,13 @@ class SphSettings:
     def hs(self) -> float:
         """Smoothing length hs = coefh·sqrt(3 dp²) (m), DualSPHysics' 3-D convention."""
         return self.coefh * math.sqrt(3.0 * self.dp**2)
+
+    def laminar_nu(self, g: float, hswl: float) -> float:
+        """The laminar viscosity of a run (m²/s): ``nu`` when given, else :data:`NU_COEF`·dp·sqrt(g·hswl), with g
+        in m/s² and hswl the still water's depth (m)."""
+        if self.nu is not None:
+            return self.nu
+        return NU_COEF * self.dp * math.sqrt(max(g, 0.0) * max(hswl, 0.0))
 
     @property
     def t_avg_start(self) -> float:

@@ -113,7 +113,8 @@ def hydrostatic_density(phys: Physics, z: np.ndarray, z_surface: float, g: float
 
 def physics_from(settings: SphSettings, rho0: float, g: float, hswl: float, dim: int = 3) -> Physics:
     """Physics constants of a run: c0 = coefsound·sqrt(g·hswl), mass ρ0 dp³ (DualSPHysics; ρ0 dp² per metre of
-    width in 2-D, ``dim = 2``)."""
+    width in 2-D, ``dim = 2``), the laminar viscosity :meth:`SphSettings.laminar_nu` (hswl: the still water's
+    depth, m)."""
     return Physics(dp=settings.dp, hs=settings.hs, mass=rho0 * settings.dp**dim, rho0=rho0,
                    c0=settings.coefsound * math.sqrt(g * hswl), gravity=(0.0, 0.0, -g), gamma=settings.gamma,
                    alpha=settings.alpha, fvb=settings.fvb, delta=settings.delta, ddt=settings.ddt,
@@ -121,7 +122,8 @@ def physics_from(settings: SphSettings, rho0: float, g: float, hswl: float, dim:
                    cfl=settings.cfl, verlet_steps=settings.verlet_steps, scheme=settings.scheme,
                    rho_min=settings.rho_min,
                    rho_max=settings.rho_max, cell_mode=settings.cell_mode, shifting=settings.shifting,
-                   shift_every=settings.shift_every, shift_speed=math.sqrt(g * hswl), nu=settings.nu, dim=dim)
+                   shift_every=settings.shift_every, shift_speed=math.sqrt(g * hswl), nu=settings.laminar_nu(g, hswl),
+                   dim=dim)
 
 
 # ---- the validation tank ---------------------------------------------------------

@@ -8,11 +8,12 @@ over its fluid neighbours j, where Δt is the time since the last application (s
 viscosity (m²/s). Both of the Verlet scheme's velocity levels get the same Δv (as the settling damping
 does), so the split adds no leapfrog mode. The term is antisymmetric in i and j, so momentum is kept, and
 (r·∇W < 0) it only takes kinetic energy out of relative motion. As an explicit diffusion it is stable for
-ν Δt Σj 4 mj |r·∇W|/((ρi + ρj)(r² + η²)) ≪ 1, about 4 ν Δt d/hs² (d the dimension): 0.005 at dp = 0.1 m with
-the default ν, every 10 steps.
+ν Δt Σj 4 mj |r·∇W|/((ρi + ρj)(r² + η²)) < 1, about 4 ν Δt d/hs² (d the dimension): 0.10 with the default
+ν (:meth:`~hyparshield.fluid.sph.settings.SphSettings.laminar_nu`) applied every 10 steps, at every dp and depth
+(ν ∝ dp·sqrt(g·hswl) and the step ∝ hs/c0 ∝ dp/sqrt(g·hswl), so ν Δt/hs² stays the same).
 
-Why (issue 15, benchmarks/RESULTS.md "the start lattice: a laminar viscosity"): under the hydrostatic
-gradient the cubic start lattice grows a disturbance in which lines of particles slide along themselves.
+Why (issue 15, benchmarks/RESULTS.md "the start lattice"): under pressure the cubic start lattice grows a
+disturbance in which lines of particles slide along themselves.
 Between neighbours side by side such a slide has v·r = 0, so Monaghan's artificial viscosity, which acts
 on v·r alone, does not see it, and neither does shifting (the concentration does not change). A laminar
 term acts on v itself.

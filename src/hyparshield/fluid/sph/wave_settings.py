@@ -20,12 +20,15 @@ Keys (m, s, 1/s):
   (DualSPHysics' 2-D mode: a tenth of the particles, for long-crested waves on a wall or a sponge; not with
   the panel, and ``width`` and ``periodic`` are then left out).
 
-The numerics (dp, hs, c0, the scheme) are ``[sph]``'s, but for three that the flume sets itself where ``[sph]``
+The numerics (dp, hs, c0, the scheme) are ``[sph]``'s, but for four that the flume sets itself where ``[sph]``
 does not give them (:data:`FLUME_NUMERICS`, :func:`flume_numerics`): measured on the 2-D flume at 10 particles
 per H (benchmarks/RESULTS.md "The flume in 2-D"), the tank's coefh 0.8 and fvb 1 let the wave lose 9–11 %
 of its height by one wavelength from the paddle; hs = 2 dp (coefh 1.1547) with free-slip walls (fvb 0, as
 DualSPHysics' wave examples set ViscoBoundFactor) keeps it within 4 %, and coefsound 10 (c0 = 10 √(g h),
-still over 50 times the orbital speed of a wave that does not break) halves the steps. Everything is
+still over 50 times the orbital speed of a wave that does not break) halves the steps. The tank's laminar
+viscosity (``nu``, by default 0.12·dp·sqrt(g·hswl), against the start lattice's instability in deep still water)
+is off (nu = 0): a wave of wavenumber k loses its height to it at the rate 2νk² (1/s), which at 10 particles
+per H is several per cent a period, and a flume's water does not stay at rest long. Everything is
 checked here, before any particle is made.
 """
 
@@ -41,7 +44,7 @@ from hyparshield.fluid.sph.settings import SphSettings
 from hyparshield.fluid.wavemaker import RegularWave
 
 #: the flume's numerics where the case's ``[sph]`` leaves them out (see the module's docstring)
-FLUME_NUMERICS = {"coefh": 1.1547, "fvb": 0.0, "coefsound": 10.0}
+FLUME_NUMERICS = {"coefh": 1.1547, "fvb": 0.0, "coefsound": 10.0, "nu": 0.0}
 
 
 def flume_numerics(sph: SphSettings, given: set[str] | frozenset[str] = frozenset()) -> SphSettings:
