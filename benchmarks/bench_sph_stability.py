@@ -10,9 +10,9 @@
     .venv/bin/python benchmarks/bench_sph_stability.py still [--verlet-steps 10,40,200,sym] [--delta 0]
         [--t-end 4] [--dp 0.25] [--side 2] [--depth 3] [--precision f32]   # water at rest under gravity
     .venv/bin/python benchmarks/bench_sph_stability.py lattice [--case free|lid|pressed] [--alpha 0.01]
-        [--coefh 0.8] [--dp 0.1] [--side 1] [--depth 7.4] [--t-end 4] [--every 0.5] [--pressure 7e4]
+        [--coefh 0.8] [--dp 0.1] [--side 1] [--depth 7.4] [--t-end 4] [--every 0.5] [--pressure 7e4] [--box 2]
         [--scheme verlet|symplectic] [--delta 0] [--ddt molteni|fourtakas] [--shifting 0] [--shift-every 10]
-        [--nu 0] [--settle 0 --settle-damping 0] [--precision f32|f64] [--noise 0] [--pack 0 --pack-damping 5]
+        [--nu ν] [--settle 0 --settle-damping 0] [--precision f32|f64] [--noise 0] [--pack 0 --pack-damping 5]
     .venv/bin/python benchmarks/bench_sph_stability.py rounding [--dp 0.1] [--t 0.5]  # float32 vs float64 positions
 
 ``longrun`` is the validation tank (METHOD §2.5 panel, hw = 7.4 m, settling start of 1 s) run with the
@@ -35,13 +35,14 @@ stably on its own.
 defaults of ``[sph]`` but ``--alpha`` and ``--coefh``): every ``--every`` s the fluid's kinetic energy,
 its largest speed and 99.9th percentile, how many particles exceed 0.05 m/s and where the five fastest
 are. ``--case free``: the column with its free surface (``still``'s set-up); ``lid``: the same column
-under gravity with a lid on the water (no free surface); ``pressed``: a closed 2 m box, no gravity, a
-uniform pressure ``--pressure`` (Pa), the validation tank's c0. Which of the three grows tells whether
-the pressure gradient, the free surface or the pressure itself drives the spurious motion — once seeded:
-``--noise`` (m/s) starts the fluid with random velocities of that standard deviation, a seed far above
+under gravity with a lid on the water (no free surface); ``pressed``: a closed box ``--box`` m a side
+(2 m), no gravity, a uniform pressure ``--pressure`` (Pa), the validation tank's c0. Which of the three grows
+tells whether the pressure gradient, the free surface or the pressure itself drives the spurious motion — once
+seeded: ``--noise`` (m/s) starts the fluid with random velocities of that standard deviation, a seed far above
 round-off's (unseeded, the closed box stays at rest only for want of a seed). ``--shifting A``, ``--nu``
-(m²/s), ``--delta`` with ``--ddt``, ``--settle`` T s of velocity damping at ``--settle-damping`` (1/s),
-``--precision``, and ``--pack`` T s (the seeded lattice left to its instability for T/2, damped at
+(m²/s; left out: the default ν = 0.12·dp·sqrt(g·hswl) of 0.10; ``--nu 0`` the runs before 0.10), ``--delta``
+with ``--ddt``, ``--settle`` T s of velocity damping at ``--settle-damping`` (1/s), ``--precision``, and
+``--pack`` T s (the seeded lattice left to its instability for T/2, damped at
 ``--pack-damping`` 1/s for T/2, then put to rest at t = 0) are the candidate cures of issue 15 (RESULTS.md
 "the start lattice: the candidates on the column"). ``rounding`` compares one step's position increments
 summed in float32 and in float64.
