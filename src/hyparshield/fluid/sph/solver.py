@@ -23,6 +23,10 @@ Time stepping: Verlet, with a full Euler step every ``verlet_steps`` steps
 step), and dt = CFL·min(sqrt(hs/max|ai|), hs/(c0 + hs·max|vij·rij/(rij² + η²)|))
 (Monaghan & Kos 1999 in DualSPHysics' form; METHOD §4.1 writes one more hs
 inside the max, which is not a velocity: we follow DualSPHysics).
+Split off the step, every 10 steps: a laminar viscosity between fluid particles
+(:mod:`viscous`, Lo & Shao; on by default against the start lattice's instability,
+see :mod:`~hyparshield.fluid.sph.settings`) and, optionally, particle shifting
+(:mod:`shifting`).
 Runaway fluid particles (ρ outside [rho_min, rho_max] or out of the domain)
 are excluded and counted; a NaN stops the run with :class:`SphBlowUpError`.
 """
