@@ -22,12 +22,13 @@ paper's 15 s recipe at dp = 0.1 m stayed calm to 4 s, then grew it to 159 J at 6
 Between neighbours side by side such a slide has v·r = 0, so the artificial viscosity, which acts on v·r alone,
 barely sees it; a laminar term (Lo & Shao 2002, :mod:`~hyparshield.fluid.sph.viscous`) acts on v itself. The
 instability is scale-free in steps: at the default coefsound the lattice's compression at the bottom of the
-water is 1/coefsound² whatever the depth, so its growth rate scales as c0/dp (the tank at dp = 0.25 m grows it
-from about 11 s, 2.5 times later than at dp = 0.1 m), and the viscosity that holds a mode of wavelength ∝ dp
+water is 1/coefsound² whatever the depth, so its growth rate scales as c0/dp (the tank grew it from about 4 s
+at dp = 0.1 m and from about 11 s at dp = 0.25 m), and the viscosity that holds a mode of wavelength ∝ dp
 scales as (c0/dp)·dp², i.e. as dp·sqrt(g·hswl). On the 7.4 m column at dp = 0.1 m seeded with 1 mm/s, ν =
-0.01 m²/s (NU_COEF 0.012) only slows the growth and 0.03 m²/s (0.035) holds it; NU_COEF = 0.12 is over three
-times that, the value that held the validation tank by the 15 s recipe (RESULTS.md "the laminar viscosity by
-default"). Its cost is one neighbour pass every 10 steps; as an explicit diffusion its stability number,
+0.01 m²/s (a coefficient of 0.012) only slows the growth, 0.02 (0.023) holds it to 6 s and 0.03 (0.035) for good;
+NU_COEF = 0.12 is five times that threshold, holds a box at four times the default compression, and held the
+validation tank by the paper's 15 s recipe (benchmarks/RESULTS.md "SPH — a laminar viscosity by default").
+Its cost is one neighbour pass every 10 steps (4 % of a run); as an explicit diffusion its stability number,
 about 4 ν Δt d/hs² over the 10 steps, is 0.10 at every dp and depth. Waves lose height to it at the rate 2νk²,
 so the flume turns it off (:data:`~hyparshield.fluid.sph.wave_settings.FLUME_NUMERICS`); ``nu = 0`` does so here.
 
