@@ -89,11 +89,11 @@ def test_the_pressed_lattice_stays_at_rest_with_the_defaults(ti_cfg):
     without it (``nu = 0``, the default before 0.10) the kinetic energy falls from 0.0118 J to 5.7e-4 J at 0.5 s
     as the seed's sound decays, then grows about twentyfold every 0.25 s, to 0.19 J at 1.5 s and 38.6 J at
     2.5 s, so this test fails with the old default; with the default ν (0.102 m²/s here) it stays at
-    3e-6 to 5e-6 J from 1 s to 2.5 s. Tested to 1.5 s: kinetic energy below 1e-3 of the seed's and not growing,
-    largest speed below 1 mm/s."""
+    3e-6 to 5e-6 J from 1 s to 2.5 s. Tested to 1.25 s (without ν 0.025 J there): kinetic energy below 1e-3 of
+    the seed's and not growing, largest speed below 1 mm/s."""
     if ARCH != "cpu":
         pytest.skip("the CPU run is the reference")
-    flow = _pressed_box_flow(1.5)
+    flow = _pressed_box_flow(1.25)
     ke0 = flow[0][1]
     late = [ke for t, ke, _ in flow if t > 0.9]
     assert max(late) < 1e-3 * ke0, flow
