@@ -1,4 +1,4 @@
-"""Shared fixtures: the paper's validation and proof-of-concept panels."""
+"""Shared fixtures: Taichi for the SPH tests, the paper's validation and proof-of-concept panels."""
 
 from __future__ import annotations
 
@@ -11,6 +11,18 @@ matplotlib.use("Agg")
 os.environ.setdefault("TI_LOG_LEVEL", "error")
 
 from hyparshield.geometry import Panel
+
+
+@pytest.fixture(scope="module")
+def ti_cfg():
+    """Taichi initialised on HYPARSHIELD_TEST_SPH_ARCH (default cpu) in f32 (ti.init is global: once per process,
+    :func:`ensure_init`); a CUDA run without a CUDA device is skipped."""
+    from hyparshield.fluid.sph import _ti
+
+    arch = os.environ.get("HYPARSHIELD_TEST_SPH_ARCH", "cpu")
+    if arch == "cuda" and not _ti.cuda_available():
+        pytest.skip("no CUDA device")
+    return _ti.ensure_init(arch, "f32")
 
 
 @pytest.fixture

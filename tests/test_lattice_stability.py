@@ -48,15 +48,6 @@ def test_the_run_takes_the_default_viscosity_and_records_it():
     assert flume_numerics(s, {"dp"}).nu == 0.0 and flume_numerics(s.with_(nu=0.01), {"dp", "nu"}).nu == 0.01
 
 
-@pytest.fixture(scope="module")
-def ti_cfg():
-    from hyparshield.fluid.sph import _ti
-
-    if ARCH == "cuda" and not _ti.cuda_available():
-        pytest.skip("no CUDA device")
-    return _ti.ensure_init(ARCH, "f32")
-
-
 def _pressed_box_flow(t_end: float, **settings) -> list[tuple[float, float, float]]:
     """(t s, fluid kinetic energy J, largest speed m/s) every 0.25 s of a closed 2 m box of water at dp = 0.1 m
     (8,000 fluid particles, no gravity) at a uniform 280 kPa with the 7.4 m tank's c0 (170.4 m/s): four times the

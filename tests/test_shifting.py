@@ -9,7 +9,6 @@ The 15 s runs on the 7.4 m column are benchmarks (``benchmarks/bench_sph_stabili
 from __future__ import annotations
 
 import math
-import os
 from dataclasses import replace
 
 import numpy as np
@@ -18,17 +17,6 @@ import pytest
 from hyparshield.errors import InputError
 from hyparshield.fluid.sph.settings import SphSettings
 from hyparshield.fluid.sph.shifting import SURFACE, lattice_divergence
-
-ARCH = os.environ.get("HYPARSHIELD_TEST_SPH_ARCH", "cpu")
-
-
-@pytest.fixture(scope="module")
-def ti_cfg():
-    from hyparshield.fluid.sph import _ti
-
-    if ARCH == "cuda" and not _ti.cuda_available():
-        pytest.skip("no CUDA device")
-    return _ti.ensure_init(ARCH, "f32")
 
 
 def test_full_support_gives_the_dimension_as_divergence_of_position():

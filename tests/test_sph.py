@@ -22,15 +22,6 @@ SMALL = Panel(b1=0.4, b2=0.4, c=0.4, r=0.192, h=0.3, tpv=0.0089, tpe=0.0089)  # 
 SMALL_BOX = (1.0, None, 1.0)
 
 
-@pytest.fixture(scope="module")
-def ti_cfg():
-    from hyparshield.fluid.sph import _ti
-
-    if ARCH == "cuda" and not _ti.cuda_available():
-        pytest.skip("no CUDA device")
-    return _ti.ensure_init(ARCH, "f32")
-
-
 def _arch_param(arch: str) -> None:
     from hyparshield.fluid.sph import _ti
 
