@@ -2,14 +2,18 @@
 
 :func:`run_tank` validates everything, builds the tank, initialises Taichi
 (once per process), steps the solver with a progress bar, samples the panel
-forces every ``force_every`` steps, averages them over the window (weighted
-by time), writes checkpoints every ``checkpoint_every`` s of wall time and on
+particles' forces every ``force_every`` steps and averages them over the window
+(weighted by time); with ``loads = "pressure"`` (the default) it also samples the
+pressure on the shield every ``probe_every`` s of the window
+(:mod:`~hyparshield.fluid.sph.probes`) and makes the cell forces from that. It
+writes checkpoints every ``checkpoint_every`` s of wall time and on
 Ctrl-C/SIGTERM, optionally VTK snapshots, and can stop early once the
-running average is steady (``until_converged``). It returns an
-:class:`SphResult`; with ``out`` it also writes cell_forces.csv,
-forces_timeseries.csv, fluid_timeseries.csv (the fluid's kinetic energy and largest
-speed: spurious motion of a tank that should be at rest), panel_bins.npz and
-summary.json there.
+running average of the particles' forces is steady (``until_converged``). It
+returns an :class:`SphResult`; with ``out`` it also writes cell_forces.csv,
+forces_timeseries.csv (the particles' sums), fluid_timeseries.csv (the fluid's
+kinetic energy and largest speed: spurious motion of a tank that should be at
+rest), panel_bins.npz, shield_pressure.npz (the pressure loads' points and mean
+pressures) and summary.json there.
 """
 
 from __future__ import annotations
@@ -31,6 +35,8 @@ from hyparshield.errors import InputError
 from hyparshield.fluid.sph.checkpoint import CHECKPOINT_NAME, load_checkpoint, save_checkpoint
 from hyparshield.fluid.sph.forces import BinMap, cell_forces
 from hyparshield.fluid.sph.loop import progress, signals
+from hyparshield.fluid.sph.probes import PressureLoads as _Loads
+from hyparshield.fluid.sph.probes import ShieldProbes
 from hyparshield.fluid.sph.settings import SphSettings
 from hyparshield.geometry import Panel
 
@@ -59,6 +65,10 @@ class SphSummary:
     panel_layers: int
     bins: int
     floor_bins: int
+    loads: str  # "pressure" (the cells' forces integrate the pressure on the shield) or "particles" (bin sums)
+    probe_points: int  # points on the shield where the pressure is sampled (0 with "particles")
+    probe_samples: int  # samples of the pressure in the window
+    traction_factor: float  # M: the force per point is M·p·A (probes.lattice_moment; 1 with "particles")
     steps: int
     steps_this_run: int
     physical_time: float  # s
@@ -80,7 +90,8 @@ class SphSummary:
     averaged_to: float  # s
     converged_at: float | None  # s
     convergence: list[list[float]]  # (t s, relative change of the running average)
-    total_force: list[float]  # N, the shield's averaged force
+    total_force: list[float]  # N, the shield's averaged force (from the loads)
+    total_force_particles: list[float]  # N, the same from the panel particles' sums (METHOD §4.2)
     fluid_kinetic_energy: float | None  # J at the end
     fluid_max_speed: float | None  # m/s at the end
     fluid_max_speed_in_window: float | None  # m/s, the largest in the averaging window
@@ -106,12 +117,18 @@ class SphResult:
     series_header: list[str]
     summary: SphSummary
     flow: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))  # t (s), fluid KE (J), max speed (m/s)
+    probes: ShieldProbes | None = None  # the pressure loads' points (loads = "pressure")
+    probe_pressure: np.ndarray | None = None  # (K,) Pa, their mean pressure over the window
+    traction_factor: float = 1.0
 
     def cells_for(self, panel: Panel, n: int) -> CellForces:
-        """CellForces for another grid of n × n cells per quadrant, from the same run."""
+        """CellForces for another grid of n × n cells per quadrant, from the same run (and the same loads)."""
         cf = self.cell_forces
-        return cell_forces(self.bins, self.bin_force, panel, n, cf.x0, {k: v for k, v in cf.settings.items()
-                                                                      if k != "cells"})
+        keep = {k: v for k, v in cf.settings.items() if k != "cells"}
+        if self.probes is not None and self.probe_pressure is not None:
+            return cell_forces(self.probes.bins, self.probes.forces(self.probe_pressure, self.traction_factor),
+                               panel, n, cf.x0, keep)
+        return cell_forces(self.bins, self.bin_force, panel, n, cf.x0, keep)
 
 
 class _Accum:
@@ -216,7 +233,7 @@ def _check_resume_window(old: dict[str, Any], t: float, s: SphSettings) -> None:
 
 
 def _result(tank: Any, solver: Any, acc: _Accum, s: SphSettings, cfg: Any, panel: Panel, hw: float, status: str,
-            wall: float, wall_before: float, steps_before: int) -> SphResult:
+            wall: float, wall_before: float, steps_before: int, loads: _Loads | None) -> SphResult:
     """The run's result: the averaged cell forces, the series and the summary (what a run folder holds)."""
     g = -tank.phys.gravity[2]
     n_main = s.cells
@@ -227,7 +244,13 @@ def _result(tank: Any, solver: Any, acc: _Accum, s: SphSettings, cfg: Any, panel
     cf_settings = {**s.to_dict(), "hw": hw, "hw_particles": tank.hw_particles,
                    "arch": cfg.arch, "precision": cfg.precision, "averaged_from": s.t_avg_start,
                    "averaged_to": solver.t, "status": status}
-    cf = cell_forces(tank.bins, avg, panel, n_main, s.x0, cf_settings)
+    cf_particles = cell_forces(tank.bins, avg, panel, n_main, s.x0, cf_settings)
+    cf = cf_particles
+    pmean = None
+    if loads is not None:
+        pmean = loads.average.mean()
+        cf = cell_forces(loads.probes.bins, loads.probes.forces(pmean, loads.factor), panel, n_main, s.x0,
+                         cf_settings)
     series = np.array(acc.rows) if acc.rows else np.zeros((0, 4 + 3 * ncell))
     header = ["t", "fx", "fy", "fz"] + [f"c{i}_{a}" for i in range(ncell) for a in ("fx", "fy", "fz")]
     steps = solver.nstep - steps_before
@@ -238,7 +261,9 @@ def _result(tank: Any, solver: Any, acc: _Accum, s: SphSettings, cfg: Any, panel
     summary = SphSummary(**{
         "version": __version__, "status": status, "particles": tank.parts.n, "fluid": tank.n_fluid,
         "wall": tank.n_wall, "panel": tank.n_panel, "panel_layers": tank.panel_layers, "bins": tank.bins.size,
-        "floor_bins": tank.n_floor_bins, "steps": solver.nstep, "steps_this_run": steps,
+        "floor_bins": tank.n_floor_bins, "loads": s.loads, "probe_points": loads.probes.size if loads else 0,
+        "probe_samples": loads.average.samples if loads else 0, "traction_factor": loads.factor if loads else 1.0,
+        "steps": solver.nstep, "steps_this_run": steps,
         "physical_time": solver.t,
         "wall_time": wall_before + wall, "wall_time_this_run": wall,
         "particle_steps_per_s": tank.parts.n * steps / wall if wall > 0 else math.nan,
@@ -249,13 +274,15 @@ def _result(tank: Any, solver: Any, acc: _Accum, s: SphSettings, cfg: Any, panel
         "averaged_from": s.t_avg_start,
         "averaged_to": solver.t, "converged_at": acc.converged_at if math.isfinite(acc.converged_at) else None,
         "convergence": [list(c) for c in acc.changes], "total_force": cf.total().tolist(),
+        "total_force_particles": cf_particles.total().tolist(),
         "fluid_kinetic_energy": float(flow[-1, 1]) if len(flow) else None,
         "fluid_max_speed": float(flow[-1, 2]) if len(flow) else None,
         "fluid_max_speed_in_window": peak,
         "spurious_flow_limit": limit, "spurious_flow": bool(peak is not None and peak > limit),
         "settings": s.to_dict(),
     })
-    return SphResult(cf, avg, tank.bins, series, header, summary, flow)
+    return SphResult(cf, avg, tank.bins, series, header, summary, flow,
+                     loads.probes if loads else None, pmean, loads.factor if loads else 1.0)
 
 
 def run_tank(panel: Panel, hw: float, settings: SphSettings | None = None, rho0: float = 1000.0, g: float = 9.81,
@@ -287,6 +314,12 @@ def run_tank(panel: Panel, hw: float, settings: SphSettings | None = None, rho0:
         return np.asarray(cell_mat @ tank.bins.shield_force(fb))
 
     acc = _Accum(tank.bins.size, ncell, s)
+    loads = None
+    if s.loads == "pressure":
+        from hyparshield.fluid.sph.probes import shield_probes
+
+        where = (s.x0[0], s.x0[1], s.x0[2] + tank.panel_shift)  # the shield in the particles' frame
+        loads = _Loads(shield_probes(panel, where, 0.5 * s.dp), s.t_avg_start, s.probe_every, s.coefh, s.hs)
     meta = _meta(s, tank.parts.n, panel, hw)
     wall_before = 0.0
     steps_before = 0
@@ -296,6 +329,8 @@ def run_tank(panel: Panel, hw: float, settings: SphSettings | None = None, rho0:
         _check_resume_window(old, float(state["t"]), s)
         solver.set_state(state)
         acc.load(a)
+        if loads is not None and "p_sum" in a:
+            loads.average.load(a)
         wall_before, steps_before = float(old.get("wall", 0.0)), int(state["nstep"])
     ckpt = (out / CHECKPOINT_NAME) if out is not None else None
     if out is not None and resume is None:
@@ -306,7 +341,8 @@ def run_tank(panel: Panel, hw: float, settings: SphSettings | None = None, rho0:
 
     def checkpoint(wall: float) -> None:
         if ckpt is not None:
-            save_checkpoint(ckpt, solver.get_state(), acc.state(), {**meta, "wall": wall, "t_end": s.t_end,
+            extra = loads.average.state() if loads is not None else {}
+            save_checkpoint(ckpt, solver.get_state(), {**acc.state(), **extra}, {**meta, "wall": wall, "t_end": s.t_end,
                                                                    "t_avg_start": s.t_avg_start})
 
     t0 = time.perf_counter()
@@ -330,6 +366,8 @@ def run_tank(panel: Panel, hw: float, settings: SphSettings | None = None, rho0:
                 if acc.check(solver.t, to_cells):
                     status = "converged"
                     break
+            if loads is not None:
+                loads.sample(solver.t, solver.fluid_state)
             if solver.t >= vtk_next and out is not None:
                 _vtk(out, solver, round(vtk_next / s.vtk_every))
                 vtk_next += s.vtk_every
@@ -344,8 +382,10 @@ def run_tank(panel: Panel, hw: float, settings: SphSettings | None = None, rho0:
                 where = f"; resume with --resume {out}" if out is not None else ""
                 raise SphInterrupted(f"SPH run stopped at step {solver.nstep} (t = {solver.t:.4g} s), "
                                      f"checkpoint written{where}")
+    if loads is not None:
+        loads.sample(solver.t, solver.fluid_state, force=True)  # the window's end
     wall = time.perf_counter() - t0
-    result = _result(tank, solver, acc, s, cfg, panel, hw, status, wall, wall_before, steps_before)
+    result = _result(tank, solver, acc, s, cfg, panel, hw, status, wall, wall_before, steps_before, loads)
     if out is not None:
         write_outputs(out, result)
         checkpoint(wall_before + wall)
@@ -368,7 +408,7 @@ def spurious_flow_warning(summary: dict[str, Any]) -> str | None:
 
 #: the files a finished run leaves in its folder (summary.json, written last, says it finished)
 RUN_OUTPUTS = ("summary.json", "cell_forces.csv", "cell_forces.meta.json", "forces_timeseries.csv",
-               "fluid_timeseries.csv", "panel_bins.npz")
+               "fluid_timeseries.csv", "panel_bins.npz", "shield_pressure.npz")
 
 
 def clear_previous_run(out: str | Path) -> None:
@@ -398,20 +438,29 @@ def write_outputs(out: str | Path, r: SphResult) -> None:
     write_text_atomic(out / "fluid_timeseries.csv", "\n".join(lines) + "\n")
     with atomic_path(out / "panel_bins.npz") as tmp, open(tmp, "wb") as fh:
         np.savez(fh, **r.bins.arrays(), force=r.bin_force)
+    if r.probes is not None and r.probe_pressure is not None:
+        with atomic_path(out / "shield_pressure.npz") as tmp, open(tmp, "wb") as fh:
+            np.savez(fh, **r.probes.arrays(r.probe_pressure, r.traction_factor))
     write_text_atomic(out / "summary.json", json.dumps(r.summary.to_dict(), indent=1))
 
 
 def cell_forces_from_run(out: str | Path, panel: Panel, n: int) -> CellForces:
-    """CellForces for any n from a finished run folder (its panel_bins.npz and cell_forces.csv)."""
+    """CellForces for any n from a finished run folder (its cell_forces.csv, and shield_pressure.npz where the run's
+    loads were "pressure", else panel_bins.npz)."""
     from hyparshield.cells import load_cell_forces
 
     out = Path(out)
     base = load_cell_forces(out / "cell_forces.csv")
     base.check_panel(panel)
+    keep = {k: v for k, v in base.settings.items() if k != "cells"}
+    if base.settings.get("loads", "particles") == "pressure":
+        with np.load(out / "shield_pressure.npz") as z:
+            pts = ShieldProbes(z["pos"], z["area"], BinMap.from_arrays(z))
+            return cell_forces(pts.bins, pts.forces(z["pressure"], float(z["factor"])), panel, n, base.x0, keep)
     with np.load(out / "panel_bins.npz") as z:
         bins = BinMap.from_arrays(z)
         force = z["force"]
-    return cell_forces(bins, force, panel, n, base.x0, {k: v for k, v in base.settings.items() if k != "cells"})
+    return cell_forces(bins, force, panel, n, base.x0, keep)
 
 
 def _vtk(out: Path, solver: Any, k: int) -> None:

@@ -3,13 +3,19 @@
 Every default follows DualSPHysics or the paper — dp = 0.1 m, coefsound = 20 (c0 = coefsound·sqrt(g·hswl),
 hswl the still water's depth), CFL = 0.2, Monaghan viscosity α = 0.01 (×fvb for fluid–boundary pairs), δΦ = 0
 (delta-SPH off), t_end = 15 s averaged over the last 7.5 s, the tank 6 × 8 × 10 m with the panel at
-x0 = (0.5, 0, 0), no tensile correction — but three, each measured in benchmarks/RESULTS.md (issue 15):
+x0 = (0.5, 0, 0), no tensile correction — but four, each measured in benchmarks/RESULTS.md (issue 15):
 
 1. a **laminar viscosity** between fluid particles on top of the artificial one, ``nu`` = :data:`NU_COEF`·dp·
    sqrt(g·hswl) with NU_COEF = 0.12 (0.10 m²/s in the validation tank at dp = 0.1 m; DualSPHysics ran the
    paper with the artificial viscosity alone);
 2. hs = coefh·sqrt(3 dp²) with coefh = **0.8** (hs = 1.386 dp), not DualSPHysics' 0.866025 (1.5 dp);
-3. the Verlet scheme's full Euler step every **200** steps, not DualSPHysics' 40.
+3. the Verlet scheme's full Euler step every **200** steps, not DualSPHysics' 40;
+4. the cells' loads (``loads``) are the water's **pressure** integrated over the shield's true surface
+   (:mod:`~hyparshield.fluid.sph.probes`, sampled every ``probe_every`` = 0.05 s of the window), not METHOD
+   §4.2's sums of mb·dv/dt over the panel's boundary particles (``loads = "particles"``, the paper's way, kept
+   and always written to panel_bins.npz). The particle sums put the load where the pair forces land: at
+   dp = 0.25 m the side walls' particles take the shield's edge strip and the reactions are 1.3 % out; the
+   pressure integral puts it where the water presses, within 0.3 % at dp = 0.25 m and dp = 0.1 m.
 
 Nothing here imports Taichi.
 
@@ -65,6 +71,7 @@ ARCHES = ("cpu", "cuda", "auto")
 PRECISIONS = ("f32", "f64")
 SCHEMES = ("verlet", "symplectic")
 DDTS = ("molteni", "fourtakas")  # δ-SPH's forms: DualSPHysics' DDT 1 and DDT 2
+LOADS = ("pressure", "particles")  # the cells' loads: the pressure integral or the boundary particles' sums
 NU_COEF = 0.12  # the default laminar viscosity ν = NU_COEF·dp·sqrt(g·hswl) (dimensionless; see above)
 
 
@@ -74,7 +81,9 @@ class SphSettings:
 
     ``box`` is (length x, width y, height z) in m; a width of ``None`` means 2c
     (the panel spans the full width). ``cells`` is n for the main CellForces
-    output (n × n per quadrant). ``force_every`` is k: the cell forces are
+    output (n × n per quadrant). ``loads``: "pressure" (the default) integrates the water's pressure over the
+    shield, sampled every ``probe_every`` s in the window; "particles" sums the panel particles' forces
+    (METHOD §4.2). ``force_every`` is k: the particle forces are
     sampled every k steps. ``threads``: CPU threads of the solver (None: every
     core; Taichi fixes it for the process at the first run). ``settle_time`` (s) applies a velocity-damping ramp
     of initial rate ``settle_damping`` (1/s) falling linearly to zero; 0 turns
@@ -105,6 +114,8 @@ class SphSettings:
     box: tuple[float, float | None, float] = (6.0, None, 10.0)
     x0: tuple[float, float, float] = (0.5, 0.0, 0.0)
     cells: int = 6
+    loads: str = "pressure"
+    probe_every: float = 0.05
     force_every: int = 1
     series_every: float = 0.02
     settle_time: float = 0.0
@@ -155,6 +166,9 @@ class SphSettings:
         if len(self.x0) != 3:
             raise InputError(f"[sph] x0 = {self.x0!r} must be three coordinates in m")
         check_int("[sph] cells", self.cells, lo=1, hi=50)
+        if self.loads not in LOADS:
+            raise InputError(f"[sph] loads = {self.loads!r} is unknown; allowed: {', '.join(LOADS)}")
+        check_range("[sph] probe_every", self.probe_every, lo=0.0, lo_inclusive=False, hi=10.0, unit="s")
         check_int("[sph] force_every", self.force_every, lo=1, hi=100_000)
         check_range("[sph] series_every", self.series_every, lo=0.0, lo_inclusive=False, unit="s")
         check_range("[sph] settle_time", self.settle_time, lo=0.0, unit="s")

@@ -551,6 +551,12 @@ class Solver:
         v = self.flow_buf.to_numpy()
         return 0.5 * self.phys.mass * float(v[0]), math.sqrt(max(float(v[1]), 0.0))
 
+    def fluid_state(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The live fluid particles now: positions (N, 3) m, pressures (N,) Pa and volumes m/ρ (N,) m³, float64."""
+        s = self.get_state()
+        fl = s["code"] == FLUID
+        return s["posd"][fl], s["posp"][fl, 3].astype(float), self.phys.mass / s["velrho"][fl, 3].astype(float)
+
     def particles(self) -> dict[str, np.ndarray]:
         """Live particles as numpy (float64): pos, vel, rho, press, code, idp, and acerho of the last step."""
         s = self.get_state()
