@@ -40,15 +40,23 @@ def run(dp: float, out: Path, case: Path = CASE) -> float:
     return time.perf_counter() - t
 
 
-def reactions(out: Path, case: Path = CASE) -> dict[str, float]:
-    """Relative errors of the FEM reactions on the run's 6 × 6 cell forces against the closed form."""
+def reactions(out: Path, case: Path = CASE, particles: bool = False) -> dict[str, float]:
+    """Relative errors of the FEM reactions on the run's 6 × 6 cell forces against the closed form: the run's
+    loads (cell_forces.csv), or with ``particles`` the boundary particles' sums of its panel_bins.npz."""
+    import numpy as np
+
     from hyparshield.analytic import reactions as closed_form
     from hyparshield.cells import load_cell_forces
     from hyparshield.config import load_case
+    from hyparshield.fluid.sph.forces import BinMap, cell_forces
     from hyparshield.structure.fem import run_fem
 
     c = load_case(case)
     loads = load_cell_forces(out / "cell_forces.csv")
+    if particles:
+        with np.load(out / "panel_bins.npz") as z:
+            loads = cell_forces(BinMap.from_arrays(z), z["force"], c.panel, loads.n, loads.x0,
+                                {k: v for k, v in loads.settings.items() if k != "cells"})
     r = run_fem(c.panel, loads, c.material, cells=loads.n, layers=1, base="pin", rho_g=c.material.rho * c.water.g,
                 load_point="pressure")
     return r.forces.relative_to(closed_form(c.panel, c.hw, c.water.rho, c.material.rho, c.water.g))
@@ -65,11 +73,18 @@ def main() -> None:
           f"({sm['status']}); wall {sm['wall_time']:.0f} s in all ({wall:.0f} s this sitting), "
           f"{sm['particle_steps_per_s'] / 1e6:.2f} M particle-steps/s in the last sitting")
     print(f"  fluid at 15 s: kinetic energy {sm['fluid_kinetic_energy']:.3g} J, largest speed "
-          f"{sm['fluid_max_speed']:.3f} m/s; largest in the window {sm['fluid_max_speed_in_window']:.3f} m/s; "
+          f"{sm['fluid_max_speed']:.3g} m/s; largest in the window {sm['fluid_max_speed_in_window']:.3g} m/s; "
           f"spurious flow: {sm['spurious_flow']} (limit {sm['spurious_flow_limit']:.2f} m/s)")
+    loads = sm.get("loads", "particles")
+    print(f"  loads: {loads} ({sm.get('probe_points', 0)} points, {sm.get('probe_samples', 0)} samples, "
+          f"M = {sm.get('traction_factor', 1.0):.4f})")
     rel = reactions(out, case)
-    print("  FEM reactions at 36 cells per quadrant against the closed form: "
+    print(f"  FEM reactions at 36 cells per quadrant against the closed form ({loads}): "
           + ", ".join(f"{k} {100 * v:+.2f} %" for k, v in rel.items()))
+    if loads == "pressure":
+        rel = reactions(out, case, particles=True)
+        print("  the same from the boundary particles' sums (METHOD §4.2): "
+              + ", ".join(f"{k} {100 * v:+.2f} %" for k, v in rel.items()))
 
 
 if __name__ == "__main__":
