@@ -108,43 +108,49 @@ def shield_probes(panel: Panel, x0: Any, spacing: float) -> ShieldProbes:
     return ShieldProbes(cat(pos), cat(area), BinMap(cat(q).astype(np.int64), cat(l1s), cat(l2s), cat(h1), cat(h2)))
 
 
-def mls_pressure(points: np.ndarray, pos: np.ndarray, press: np.ndarray, vol: np.ndarray, hs: float) -> np.ndarray:
+def mls_pressure(points: np.ndarray, pos: np.ndarray, press: np.ndarray, vol: np.ndarray, hs: float,
+                 chunk: int = 4096) -> np.ndarray:
     """Pressure (Pa) at ``points`` (K, 3) m from fluid particles at ``pos`` (N, 3) m with pressures (N,) Pa and
     volumes (N,) m³: the linear moving-least-squares fit weighted by Vj W within 2 hs (m), the Shepard
     average where fewer than :data:`MIN_FIT` particles are in reach, 0 where the kernel sum is below
-    :data:`DRY`; never below 0 (module docstring)."""
+    :data:`DRY`; never below 0 (module docstring). ``chunk`` points at a time bound the memory."""
     from scipy.spatial import cKDTree
 
     points = np.atleast_2d(np.asarray(points, float))
     out = np.zeros(len(points))
     if not len(pos) or not len(points):
         return out
-    reach = 2.0 * hs
     tree = cKDTree(pos)
-    k = min(len(pos), math.ceil(4.0 / 3.0 * math.pi * reach**3 / float(np.median(vol))) + 8)  # a full sphere
-    dist, idx = tree.query(points, k=k, distance_upper_bound=reach)
-    dist, idx = np.atleast_2d(dist), np.atleast_2d(idx)
+    k = min(len(pos), math.ceil(4.0 / 3.0 * math.pi * (2.0 * hs) ** 3 / float(np.median(vol))) + 8)  # a sphere
+    for lo in range(0, len(points), chunk):
+        out[lo:lo + chunk] = _fit(points[lo:lo + chunk], tree, k, pos, press, vol, hs)
+    return np.clip(out, 0.0, None)
+
+
+def _fit(points: np.ndarray, tree: Any, k: int, pos: np.ndarray, press: np.ndarray, vol: np.ndarray,
+         hs: float) -> np.ndarray:
+    """:func:`mls_pressure` at a block of points, given the particles' k-d tree and k neighbours to ask for."""
+    dist, idx = tree.query(points, k=k, distance_upper_bound=2.0 * hs)
+    dist, idx = dist.reshape(len(points), -1), idx.reshape(len(points), -1)
     near = np.isfinite(dist)
     j = np.where(near, idx, 0)
-    w = np.where(near, w_numpy(np.where(near, dist, reach), hs) * vol[j], 0.0)  # (K, k)
+    w = np.where(near, w_numpy(np.where(near, dist, 2.0 * hs), hs) * vol[j], 0.0)  # (K, k)
     wsum = w.sum(axis=1)
     wet = wsum >= DRY
     pj = press[j]
-    shepard = np.where(wet, (w * pj).sum(axis=1) / np.maximum(wsum, 1e-300), 0.0)
-    r = (pos[j] - points[:, None, :]) / hs  # scaled offsets, (K, k, 3)
-    basis = np.concatenate([np.ones((*r.shape[:2], 1)), r], axis=2)  # (K, k, 4)
+    out = np.where(wet, (w * pj).sum(axis=1) / np.maximum(wsum, 1e-300), 0.0)  # Shepard
+    fit = np.flatnonzero(wet & (near.sum(axis=1) >= MIN_FIT))
+    if not fit.size:
+        return out
+    w, pj = w[fit], pj[fit]
+    r = (pos[j[fit]] - points[fit, None, :]) / hs  # scaled offsets, (F, k, 3)
+    basis = np.concatenate([np.ones((*r.shape[:2], 1)), r], axis=2)  # (F, k, 4)
     gram = np.einsum("pk,pka,pkb->pab", w, basis, basis)
-    rhs = np.einsum("pk,pka->pa", w, basis * pj[..., None])
-    fit = wet & (near.sum(axis=1) >= MIN_FIT)
-    det = np.linalg.det(gram[fit]) if fit.any() else np.zeros(0)
-    ok = np.zeros(len(points), dtype=bool)
-    ok[np.flatnonzero(fit)[np.abs(det) > 1e-12 * np.maximum(gram[fit, 0, 0], 1e-300) ** 4]] = True
-    out = shepard
-    if ok.any():
-        coef = np.linalg.solve(gram[ok], rhs[ok][..., None])[..., 0]
-        out = out.copy()
-        out[ok] = coef[:, 0]
-    return np.clip(out, 0.0, None)
+    rhs = np.einsum("pk,pka->pa", w * pj, basis)
+    good = np.abs(np.linalg.det(gram)) > 1e-12 * np.maximum(gram[:, 0, 0], 1e-300) ** 4
+    if good.any():
+        out[fit[good]] = np.linalg.solve(gram[good], rhs[good][..., None])[:, 0, 0]
+    return out
 
 
 class ProbeAverage:
