@@ -23,7 +23,10 @@ gradient (1 for a perfect kernel sum; :func:`lattice_moment`), so at rest the SP
 The force the particles exert across any face is M times their pressure (the same sums, so the floor
 carries the water's weight exactly), and each point's force is therefore M·p·A. With coefh = 0.8
 (hs = 1.386 dp) M = 0.9893, and the measured pressure in the tank's interior is 1.4 to 1.8 % above ρg·depth;
-with coefh = 0.866 M = 1.0006 (RESULTS, issue 15).
+with coefh = 0.866 M = 1.0006 (RESULTS, issue 15). M is the start lattice's, and the tank at rest keeps that
+lattice: at the end of the 15 s recipe the moment measured on the fluid particles with a whole kernel of fluid
+was 0.9877 (dp = 0.25 m) and 0.9881 (dp = 0.1 m). Particles that lose the lattice (a flow, a wave) take the
+moment toward 1, the kernel's integral, and this factor would then overstate the correction by up to 1 %.
 
 The points are bins of a :class:`~hyparshield.fluid.sph.forces.BinMap` whose share is their own grid
 square, so any n × n cells are made from them exactly as from the particle bins.
