@@ -179,3 +179,20 @@ def test_a_settled_tank_loads_the_shield_within_a_percent_by_pressure(ti_cfg, tm
     np.testing.assert_allclose(q.cell_forces.force, q.bins.to_cells(q.bin_force, 2))
     assert not (tmp_path / "q" / "shield_pressure.npz").exists() and q.summary.probe_points == 0
     np.testing.assert_allclose(cell_forces_from_run(tmp_path / "q", SMALL, 2).force, q.cell_forces.force)
+
+
+def test_a_run_resumed_inside_the_window_gives_the_same_pressure_loads(ti_cfg, tmp_path):
+    """Cut three quarters of the way through (the window half over, pressure samples on both sides of the cut),
+    resumed from the checkpoint: the same samples and, on the CPU, bitwise the same cell forces."""
+    from hyparshield.fluid.sph.run import SphInterrupted, run_tank
+
+    s = _small_settings(probe_every=0.0005)
+    full = run_tank(SMALL, 0.6, s, out=tmp_path / "full", quiet=True)
+    with pytest.raises(SphInterrupted):
+        run_tank(SMALL, 0.6, s, out=tmp_path / "cut", quiet=True, stop_after_steps=3 * full.summary.steps // 4)
+    resumed = run_tank(SMALL, 0.6, s, out=tmp_path / "cut", quiet=True, resume=tmp_path / "cut")
+    assert full.summary.probe_samples >= 8 and resumed.summary.probe_samples == full.summary.probe_samples
+    if s.arch == "cpu":
+        np.testing.assert_array_equal(resumed.cell_forces.force, full.cell_forces.force)
+    else:
+        np.testing.assert_allclose(resumed.cell_forces.force, full.cell_forces.force, rtol=1e-4)
