@@ -75,11 +75,15 @@ def plot_errors(result: StudyResult, ax: Axes | None = None, reference: str = "c
             y = [max(abs(r[prefix + k]) * 100, 1e-6) for r in rows]
             ax.plot(x, y, styles[i % 4], marker=_MARKERS[k], label=f"{LABELS[k]} ({fluid})")
     ax.axhline(5.0, color="0.5", lw=0.8)
+    ax.annotate("5 %", (1.0, 5.0), xycoords=("axes fraction", "data"), xytext=(-4, 3), textcoords="offset points",
+                ha="right", va="bottom", fontsize="x-small", color="0.4")
     ax.set_yscale("log")
+    ax.set_ylim(top=max(ax.get_ylim()[1], 12.0))  # the 5 % line and its label inside the axes
     ax.set_xlabel("cells per quadrant")
     ax.set_ylabel(f"|error| vs {'closed form' if reference == 'closed' else 'exact integration'} (%)")
     ax.set_title("Reactions: FEM fed by cell forces")
-    ax.legend(fontsize="x-small", ncol=2)
+    # below the axes: inside, the legend covered the lines near the top
+    ax.legend(fontsize="x-small", ncol=2, loc="upper center", bbox_to_anchor=(0.5, -0.15))
     ax.grid(True, which="both", alpha=0.3)
     return ax
 
