@@ -39,6 +39,8 @@ CASES = {
     "sph_dp": VAL + "\n[sph]\ndp = 0.0\n",
     "sph_ddt": VAL + "\n[sph]\ndelta = 0.1\nddt = \"antuono\"\n",
     "sph_shift": VAL + "\n[sph]\nshifting = -2.0\n",
+    "sph_loads": VAL + "\n[sph]\nloads = \"bins\"\n",
+    "sph_probe": VAL + "\n[sph]\nprobe_every = -0.05\n",
     # the wave flume (issue 18): the water 2 m deep in the flume, [sph] dp 0.1 m
     "waves_breaking": VAL + "\n[waves]\nH = 1.7\nT = 10.0\ndepth = 2.0\n",
     "waves_short": VAL + "\n[waves]\nH = 0.5\nT = 10.0\ndepth = 2.0\nlength = 20.0\n",
@@ -76,6 +78,9 @@ HOSTILE = [
     ("dp = 0 in [sph]", ["sph", "{case:sph_dp}", "--out", "{out}"], "dp"),
     ("unknown density diffusion in [sph]", ["sph", "{case:sph_ddt}", "--out", "{out}"], "molteni, fourtakas"),
     ("negative shifting in [sph]", ["sph", "{case:sph_shift}", "--out", "{out}"], "[sph] shifting"),
+    ("unknown loads in [sph]", ["sph", "{case:sph_loads}", "--out", "{out}"], "allowed: pressure, particles"),
+    ("negative probe interval in [sph]", ["sph", "{case:sph_probe}", "--out", "{out}"], "[sph] probe_every"),
+    ("sph: unknown --loads", ["sph", POC, "--out", "{out}", "--loads", "bins"], "loads"),
     ("missing case file", ["geometry", "{tmp}/nope.toml"], "nope.toml"),
     ("binary case file", ["geometry", "{binary}"], "binary.toml"),
     # --- options ---------------------------------------------------------------------------------------

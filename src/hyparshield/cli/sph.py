@@ -25,10 +25,13 @@ def sph(case: Annotated[Path, typer.Argument(help="case file (TOML); its [sph] s
             "--until-converged", help="stop once the running average changes by less than TOL")] = None,
         vtk_every: Annotated[float | None, typer.Option("--vtk-every", help="VTK snapshot interval (s)")] = None,
         threads: Annotated[int | None, typer.Option("--threads", help="CPU threads (default: every core)")] = None,
+        loads: Annotated[str | None, typer.Option(
+            "--loads", help="the cells' loads: pressure (on the shield, the default) or particles (the panel "
+                            "particles' sums, METHOD §4.2)")] = None,
         quiet: Annotated[bool, typer.Option("--quiet", help="no progress output")] = False,
         ) -> None:
-    """Run the SPH tank and write cell_forces.csv, forces_timeseries.csv, fluid_timeseries.csv and summary.json
-    to OUT."""
+    """Run the SPH tank and write cell_forces.csv, forces_timeseries.csv, fluid_timeseries.csv, panel_bins.npz,
+    shield_pressure.npz and summary.json to OUT."""
     from hyparshield.config import load_case
     from hyparshield.fluid.sph.settings import SphSettings
 
@@ -38,7 +41,7 @@ def sph(case: Annotated[Path, typer.Argument(help="case file (TOML); its [sph] s
         s: SphSettings = c.sections.get("sph") or SphSettings()
         changes = {k: v for k, v in (("dp", dp), ("t_end", t_end), ("window", window), ("cells", cells),
                                      ("arch", arch), ("settle_time", settle), ("until_converged", until_converged),
-                                     ("vtk_every", vtk_every), ("threads", threads))
+                                     ("vtk_every", vtk_every), ("threads", threads), ("loads", loads))
                    if v is not None}
         s = s.with_(**changes)
         from hyparshield.fluid.sph.run import run_tank
