@@ -12,8 +12,8 @@ apart in each quadrant (the midpoints of an m1 × m2 grid in (λ1, λ2)), each w
 ∂Π/∂λ1 × ∂Π/∂λ2 / (m1 m2) (m², into the panel). The pressure at a point is the moving-least-squares
 fit p(x) ≈ a + b·(xj − x) to the fluid particles within 2 hs, weighted by Vj W (Vj = m/ρj): it
 reproduces a linear field exactly, so the hydrostatic pressure on the face is found although the
-kernel holds water on one side only (a Shepard average there gives the pressure half a kernel into
-the water: the reactions 0.9 % low at dp = 0.25 m). A point where the fluid's kernel sum ΣVjW is below
+kernel holds water on one side only (a Shepard average there gives the pressure about a quarter of hs
+into the water: the reactions 0.9 % low at dp = 0.25 m). A point where the fluid's kernel sum ΣVjW is below
 ``DRY`` is dry (p = 0), and the pressure is not allowed below 0: the water at rest pushes, and a fit
 reaching across the free surface would otherwise pull on the shield's dry strip above it.
 
