@@ -77,7 +77,7 @@ def main() -> None:
           f"spurious flow: {sm['spurious_flow']} (limit {sm['spurious_flow_limit']:.2f} m/s)")
     loads = sm.get("loads", "particles")
     print(f"  loads: {loads} ({sm.get('probe_points', 0)} points, {sm.get('probe_samples', 0)} samples, "
-          f"M = {sm.get('traction_factor', 1.0):.4f})")
+          f"M = {sm.get('traction_factor', 1.0):.4f}; the fluid's moment at the end {sm.get('fluid_moment')})")
     rel = reactions(out, case)
     print(f"  FEM reactions at 36 cells per quadrant against the closed form ({loads}): "
           + ", ".join(f"{k} {100 * v:+.2f} %" for k, v in rel.items()))

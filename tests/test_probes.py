@@ -12,7 +12,7 @@ import pytest
 from hyparshield.errors import InputError
 from hyparshield.fluid.exact import exact_cell_forces
 from hyparshield.fluid.sph.forces import cell_forces
-from hyparshield.fluid.sph.probes import ProbeAverage, lattice_moment, mls_pressure, shield_probes
+from hyparshield.fluid.sph.probes import ProbeAverage, fluid_moment, lattice_moment, mls_pressure, shield_probes
 from hyparshield.fluid.sph.settings import SphSettings
 from hyparshield.geometry import Panel
 from test_sph import SMALL, _small_settings  # the small tank (pytest puts tests/ on the path)
@@ -39,6 +39,23 @@ def test_lattice_moment_is_the_kernel_gradients_first_moment():
     dw = (w_numpy(r + e, hs) - w_numpy(np.clip(r - e, 0, None), hs)) / (2 * e)
     m = r > 0
     assert -(g[m, 0] ** 2 / r[m] * dw[m]).sum() == pytest.approx(m08, rel=1e-6)
+
+
+def test_the_fluid_moment_is_the_lattices_and_stays_so_when_jittered():
+    """fluid_moment on the core of a 24³ block (its outer 2hs given as boundary) is lattice_moment exactly; with
+    the particles moved by random offsets of 0.02 to 0.3 dp it stays within 0.5 % of it (measured −0.05 to
+    +0.49 %; not toward 1)."""
+    dp, hs = 0.1, 0.8 * math.sqrt(3.0) * 0.1
+    pos = _block(dp, 24)
+    vol = np.full(len(pos), dp**3)
+    core = np.all((pos > 2 * hs + 0.05) & (pos < 2.4 - 2 * hs - 0.05), axis=1)
+    m = lattice_moment(0.8)
+    assert fluid_moment(pos, vol, pos[~core], hs) == pytest.approx(m, rel=1e-9)
+    rng = np.random.default_rng(1)
+    for a in (0.02, 0.1, 0.3):
+        p = pos + rng.normal(0.0, a * dp, pos.shape)
+        assert fluid_moment(p, vol, p[~core], hs) == pytest.approx(m, rel=6e-3)
+    assert math.isnan(fluid_moment(pos[:0], vol[:0], pos, hs))
 
 
 @pytest.mark.parametrize("n", [1, 2, 3, 5])
@@ -169,6 +186,7 @@ def test_a_settled_tank_loads_the_shield_within_a_percent_by_pressure(ti_cfg, tm
     np.testing.assert_allclose(tot[[0, 2]], ex[[0, 2]], rtol=1e-2)
     assert abs(part[2] / ex[2] - 1.0) > 0.04  # the sums: 8 % low in z
     assert r.summary.probe_samples == 21 and r.summary.traction_factor == pytest.approx(lattice_moment(0.8))
+    assert r.summary.fluid_moment == pytest.approx(lattice_moment(0.8), rel=5e-3)  # the tank kept its lattice
     sm = json.loads((tmp_path / "p" / "summary.json").read_text())
     assert sm["loads"] == "pressure" and sm["probe_points"] > 0
     for n in (2, 3):

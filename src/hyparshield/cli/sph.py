@@ -61,8 +61,10 @@ def sph(case: Annotated[Path, typer.Argument(help="case file (TOML); its [sph] s
                f"({kn(tot[0])}, {kn(tot[1])}, {kn(tot[2])}) kN")
     if sm.loads == "pressure":
         tp = sm.total_force_particles
-        typer.echo(f"loads: the pressure on the shield at {sm.probe_points} points, {sm.probe_samples} samples "
-                   f"(the boundary particles' sums: ({kn(tp[0])}, {kn(tp[1])}, {kn(tp[2])}) kN)")
+        moment = f", the fluid's at the end {sm.fluid_moment:.4f}" if sm.fluid_moment is not None else ""
+        typer.echo(f"loads: the pressure on the shield at {sm.probe_points} points, {sm.probe_samples} samples, "
+                   f"M = {sm.traction_factor:.4f}{moment} (the boundary particles' sums: ({kn(tp[0])}, {kn(tp[1])}, "
+                   f"{kn(tp[2])}) kN)")
     if sm.fluid_max_speed is not None:
         typer.echo(f"fluid at the end: kinetic energy {sm.fluid_kinetic_energy:.4g} J, largest speed "
                    f"{sm.fluid_max_speed:.3g} m/s (the tank starts at rest: motion there is spurious)")

@@ -25,8 +25,10 @@ carries the water's weight exactly), and each point's force is therefore M·p·A
 (hs = 1.386 dp) M = 0.9893, and the measured pressure in the tank's interior is 1.4 to 1.8 % above ρg·depth;
 with coefh = 0.866 M = 1.0006 (RESULTS, issue 15). M is the start lattice's, and the tank at rest keeps that
 lattice: at the end of the 15 s recipe the moment measured on the fluid particles with a whole kernel of fluid
-was 0.9877 (dp = 0.25 m) and 0.9881 (dp = 0.1 m). Particles that lose the lattice (a flow, a wave) take the
-moment toward 1, the kernel's integral, and this factor would then overstate the correction by up to 1 %.
+(:func:`fluid_moment`) was 0.9884 at dp = 0.25 m and at dp = 0.1 m, and the lattice jittered by random offsets
+of 0.02 to 0.3 dp keeps it within 0.5 % (−0.05 to +0.49 %; tests/test_probes.py), not toward the kernel's
+integral, 1. A run records the moment its fluid particles have at the end (``fluid_moment`` in summary.json)
+beside the M it used.
 
 The points are bins of a :class:`~hyparshield.fluid.sph.forces.BinMap` whose share is their own grid
 square, so any n × n cells are made from them exactly as from the particle bins.
@@ -47,6 +49,9 @@ from hyparshield.geometry import Panel, bilinear_patch, shield_points
 
 #: A point whose fluid kernel sum ΣVjW is below this is dry (on a wall's face under water the sum is about 0.5).
 DRY = 0.05
+#: A fluid particle whose fluid kernel sum ΣVjW is at least this has a whole kernel of fluid (the cubic lattice's sum
+#: is 1.0018 to 1.0050 for coefh 1 to 0.8; a particle 2 hs below the free surface, just inside it, has less).
+WHOLE = 0.999
 #: Fewer fluid particles than this within 2 hs: the point takes the Shepard average instead of the linear fit.
 MIN_FIT = 8
 
@@ -64,6 +69,36 @@ def lattice_moment(coefh: float, dim: int = 3) -> float:
     q = r[m] / hs
     dwdr = -5.0 * alpha_d(hs, dim) * q * (1.0 - 0.5 * q) ** 3 / hs
     return float(-(grid[m, 0] ** 2 / r[m] * dwdr).sum())
+
+
+def fluid_moment(pos: np.ndarray, vol: np.ndarray, boundary: np.ndarray, hs: float, most: int = 4000) -> float:
+    """The first moment of the kernel gradient as the particles now stand (dimensionless): the mean over up to
+    ``most`` fluid particles (positions (N, 3) m, volumes (N,) m³) of trace(−Σj Vj F rj ⊗ rj)/3 over their fluid
+    neighbours, taking only particles with a whole kernel of fluid (no ``boundary`` particle (B, 3) m within
+    2 hs, fluid kernel sum ≥ :data:`WHOLE`). On the start lattice it is :func:`lattice_moment`. NaN where no particle
+    qualifies."""
+    from scipy.spatial import cKDTree
+
+    if len(pos) == 0:
+        return math.nan
+    reach = 2.0 * hs
+    pick = np.arange(0, len(pos), max(1, len(pos) // most))
+    if len(boundary):
+        gap = cKDTree(boundary).query(pos[pick], k=1, distance_upper_bound=reach)[0]
+        pick = pick[~np.isfinite(gap)]  # no boundary particle within 2 hs
+    if not len(pick):
+        return math.nan
+    k = min(len(pos), math.ceil(4.0 / 3.0 * math.pi * reach**3 / float(np.median(vol))) + 8)
+    dist, idx = cKDTree(pos).query(pos[pick], k=k, distance_upper_bound=reach)
+    near = np.isfinite(dist) & (dist > 0)
+    j = np.where(near, idx, 0)
+    d = np.where(near, dist, reach)
+    q = d / hs
+    f = np.where(near, -5.0 * alpha_d(hs) * (1.0 - 0.5 * q) ** 3 / hs**2, 0.0)  # F = (dW/dr)/r
+    ksum = (np.where(near, w_numpy(d, hs), 0.0) * vol[j]).sum(axis=1) + vol[pick] * float(w_numpy(np.zeros(1), hs)[0])
+    tr = -(vol[j] * f * d**2).sum(axis=1) / 3.0  # trace of −Σ V F r⊗r is −Σ V F r²
+    whole = ksum >= WHOLE
+    return float(tr[whole].mean()) if whole.any() else math.nan
 
 
 @dataclass(frozen=True)

@@ -69,6 +69,7 @@ class SphSummary:
     probe_points: int  # points on the shield where the pressure is sampled (0 with "particles")
     probe_samples: int  # samples of the pressure in the window
     traction_factor: float  # M: the force per point is M·p·A (probes.lattice_moment; 1 with "particles")
+    fluid_moment: float | None  # the same moment on the fluid particles at the end (probes.fluid_moment)
     steps: int
     steps_this_run: int
     physical_time: float  # s
@@ -247,8 +248,14 @@ def _result(tank: Any, solver: Any, acc: _Accum, s: SphSettings, cfg: Any, panel
     cf_particles = cell_forces(tank.bins, avg, panel, n_main, s.x0, cf_settings)
     cf = cf_particles
     pmean = None
+    moment = None
     if loads is not None:
+        from hyparshield.fluid.sph.probes import fluid_moment
+
         pmean = loads.average.mean()
+        fpos, _, fvol = solver.fluid_state()
+        moment = fluid_moment(fpos, fvol, solver.boundary_positions(), tank.phys.hs)
+        moment = moment if math.isfinite(moment) else None
         cf = cell_forces(loads.probes.bins, loads.probes.forces(pmean, loads.factor), panel, n_main, s.x0,
                          cf_settings)
     series = np.array(acc.rows) if acc.rows else np.zeros((0, 4 + 3 * ncell))
@@ -263,6 +270,7 @@ def _result(tank: Any, solver: Any, acc: _Accum, s: SphSettings, cfg: Any, panel
         "wall": tank.n_wall, "panel": tank.n_panel, "panel_layers": tank.panel_layers, "bins": tank.bins.size,
         "floor_bins": tank.n_floor_bins, "loads": s.loads, "probe_points": loads.probes.size if loads else 0,
         "probe_samples": loads.average.samples if loads else 0, "traction_factor": loads.factor if loads else 1.0,
+        "fluid_moment": moment,
         "steps": solver.nstep, "steps_this_run": steps,
         "physical_time": solver.t,
         "wall_time": wall_before + wall, "wall_time_this_run": wall,

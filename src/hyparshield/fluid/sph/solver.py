@@ -557,6 +557,11 @@ class Solver:
         fl = s["code"] == FLUID
         return s["posd"][fl], s["posp"][fl, 3].astype(float), self.phys.mass / s["velrho"][fl, 3].astype(float)
 
+    def boundary_positions(self) -> np.ndarray:
+        """Positions (B, 3) m of the live boundary particles (walls, panel, paddle) now, float64."""
+        s = self.get_state()
+        return s["posd"][(s["code"] != FLUID) & (s["code"] != DEAD)]
+
     def particles(self) -> dict[str, np.ndarray]:
         """Live particles as numpy (float64): pos, vel, rho, press, code, idp, and acerho of the last step."""
         s = self.get_state()
