@@ -42,8 +42,8 @@ from typing import Any
 
 import numpy as np
 
-from hyparshield.cells import QUADRANTS
-from hyparshield.fluid.sph.forces import BinMap
+from hyparshield.cells import QUADRANTS, CellForces
+from hyparshield.fluid.sph.forces import BinMap, cell_forces
 from hyparshield.fluid.sph.kernels import alpha_d, w_numpy
 from hyparshield.geometry import Panel, bilinear_patch, shield_points
 
@@ -56,6 +56,18 @@ WHOLE = 0.999
 MIN_FIT = 8
 
 
+def _grad_over_r(r: np.ndarray, hs: float, dim: int = 3) -> np.ndarray:
+    """F = (dW/dr)/r of the Wendland kernel (1/m⁵ in 3-D) at distances r < 2 hs (m): −5 αD (1 − q/2)³ / hs²."""
+    q = np.asarray(r, float) / hs
+    return -5.0 * alpha_d(hs, dim) * (1.0 - 0.5 * q) ** 3 / hs**2
+
+
+def _neighbours(hs: float, vol: np.ndarray, n: int) -> int:
+    """How many neighbours to ask a k-d tree for: the particles of median volume (m³) in a sphere of radius 2 hs
+    (m), plus 8, at most the n there are."""
+    return min(n, math.ceil(4.0 / 3.0 * math.pi * (2.0 * hs) ** 3 / float(np.median(vol))) + 8)
+
+
 def lattice_moment(coefh: float, dim: int = 3) -> float:
     """M = −Σj Vj xj² F(rj) over the cubic lattice of spacing dp around a particle, hs = coefh·sqrt(dim)·dp
     (dimensionless; independent of dp). F = (dW/dr)/r of the Wendland kernel; Vj = dp^dim. A perfect
@@ -66,9 +78,7 @@ def lattice_moment(coefh: float, dim: int = 3) -> float:
     grid = np.stack(np.meshgrid(*([axis] * dim), indexing="ij"), axis=-1).reshape(-1, dim)
     r = np.linalg.norm(grid, axis=1)
     m = (r > 0) & (r < 2.0 * hs)
-    q = r[m] / hs
-    dwdr = -5.0 * alpha_d(hs, dim) * q * (1.0 - 0.5 * q) ** 3 / hs
-    return float(-(grid[m, 0] ** 2 / r[m] * dwdr).sum())
+    return float(-(grid[m, 0] ** 2 * _grad_over_r(r[m], hs, dim)).sum())
 
 
 def fluid_moment(pos: np.ndarray, vol: np.ndarray, boundary: np.ndarray, hs: float, most: int = 4000) -> float:
@@ -88,13 +98,11 @@ def fluid_moment(pos: np.ndarray, vol: np.ndarray, boundary: np.ndarray, hs: flo
         pick = pick[~np.isfinite(gap)]  # no boundary particle within 2 hs
     if not len(pick):
         return math.nan
-    k = min(len(pos), math.ceil(4.0 / 3.0 * math.pi * reach**3 / float(np.median(vol))) + 8)
-    dist, idx = cKDTree(pos).query(pos[pick], k=k, distance_upper_bound=reach)
+    dist, idx = cKDTree(pos).query(pos[pick], k=_neighbours(hs, vol, len(pos)), distance_upper_bound=reach)
     near = np.isfinite(dist) & (dist > 0)
     j = np.where(near, idx, 0)
     d = np.where(near, dist, reach)
-    q = d / hs
-    f = np.where(near, -5.0 * alpha_d(hs) * (1.0 - 0.5 * q) ** 3 / hs**2, 0.0)  # F = (dW/dr)/r
+    f = np.where(near, _grad_over_r(d, hs), 0.0)
     ksum = (np.where(near, w_numpy(d, hs), 0.0) * vol[j]).sum(axis=1) + vol[pick] * float(w_numpy(np.zeros(1), hs)[0])
     tr = -(vol[j] * f * d**2).sum(axis=1) / 3.0  # trace of −Σ V F r⊗r is −Σ V F r²
     whole = ksum >= WHOLE
@@ -123,6 +131,12 @@ class ShieldProbes:
     def forces(self, pressure: np.ndarray, factor: float) -> np.ndarray:
         """Force (K, 3) N of the pressures (K,) Pa at the points: factor·p·A (``factor``: :func:`lattice_moment`)."""
         return float(factor) * np.asarray(pressure, float)[:, None] * self.area
+
+    def cell_forces(self, pressure: np.ndarray, factor: float, panel: Panel, n: int, x0: Any,
+                    settings: dict[str, Any]) -> CellForces:
+        """CellForces (N) for n × n cells per quadrant from the points' pressures (Pa) and the factor M
+        (:func:`hyparshield.fluid.sph.forces.cell_forces` on the points' bins)."""
+        return cell_forces(self.bins, self.forces(pressure, factor), panel, n, x0, settings)
 
 
 def shield_probes(panel: Panel, x0: Any, spacing: float) -> ShieldProbes:
@@ -159,7 +173,7 @@ def mls_pressure(points: np.ndarray, pos: np.ndarray, press: np.ndarray, vol: np
     if not len(pos) or not len(points):
         return out
     tree = cKDTree(pos)
-    k = min(len(pos), math.ceil(4.0 / 3.0 * math.pi * (2.0 * hs) ** 3 / float(np.median(vol))) + 8)  # a sphere
+    k = _neighbours(hs, vol, len(pos))
     for lo in range(0, len(points), chunk):
         out[lo:lo + chunk] = _fit(points[lo:lo + chunk], tree, k, pos, press, vol, hs)
     return np.clip(out, 0.0, None)

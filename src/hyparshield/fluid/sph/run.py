@@ -36,7 +36,7 @@ from hyparshield.fluid.sph.checkpoint import CHECKPOINT_NAME, load_checkpoint, s
 from hyparshield.fluid.sph.forces import BinMap, cell_forces
 from hyparshield.fluid.sph.loop import progress, signals
 from hyparshield.fluid.sph.probes import PressureLoads as _Loads
-from hyparshield.fluid.sph.probes import ShieldProbes
+from hyparshield.fluid.sph.probes import ShieldProbes, fluid_moment, shield_probes
 from hyparshield.fluid.sph.settings import SphSettings
 from hyparshield.geometry import Panel
 
@@ -127,8 +127,7 @@ class SphResult:
         cf = self.cell_forces
         keep = {k: v for k, v in cf.settings.items() if k != "cells"}
         if self.probes is not None and self.probe_pressure is not None:
-            return cell_forces(self.probes.bins, self.probes.forces(self.probe_pressure, self.traction_factor),
-                               panel, n, cf.x0, keep)
+            return self.probes.cell_forces(self.probe_pressure, self.traction_factor, panel, n, cf.x0, keep)
         return cell_forces(self.bins, self.bin_force, panel, n, cf.x0, keep)
 
 
@@ -250,14 +249,11 @@ def _result(tank: Any, solver: Any, acc: _Accum, s: SphSettings, cfg: Any, panel
     pmean = None
     moment = None
     if loads is not None:
-        from hyparshield.fluid.sph.probes import fluid_moment
-
         pmean = loads.average.mean()
         fpos, _, fvol = solver.fluid_state()
         moment = fluid_moment(fpos, fvol, solver.boundary_positions(), tank.phys.hs)
         moment = moment if math.isfinite(moment) else None
-        cf = cell_forces(loads.probes.bins, loads.probes.forces(pmean, loads.factor), panel, n_main, s.x0,
-                         cf_settings)
+        cf = loads.probes.cell_forces(pmean, loads.factor, panel, n_main, s.x0, cf_settings)
     series = np.array(acc.rows) if acc.rows else np.zeros((0, 4 + 3 * ncell))
     header = ["t", "fx", "fy", "fz"] + [f"c{i}_{a}" for i in range(ncell) for a in ("fx", "fy", "fz")]
     steps = solver.nstep - steps_before
@@ -324,8 +320,6 @@ def run_tank(panel: Panel, hw: float, settings: SphSettings | None = None, rho0:
     acc = _Accum(tank.bins.size, ncell, s)
     loads = None
     if s.loads == "pressure":
-        from hyparshield.fluid.sph.probes import shield_probes
-
         where = (s.x0[0], s.x0[1], s.x0[2] + tank.panel_shift)  # the shield in the particles' frame
         loads = _Loads(shield_probes(panel, where, 0.5 * s.dp), s.t_avg_start, s.probe_every, s.coefh, s.hs)
     meta = _meta(s, tank.parts.n, panel, hw)
@@ -464,7 +458,7 @@ def cell_forces_from_run(out: str | Path, panel: Panel, n: int) -> CellForces:
     if base.settings.get("loads", "particles") == "pressure":
         with np.load(out / "shield_pressure.npz") as z:
             pts = ShieldProbes(z["pos"], z["area"], BinMap.from_arrays(z))
-            return cell_forces(pts.bins, pts.forces(z["pressure"], float(z["factor"])), panel, n, base.x0, keep)
+            return pts.cell_forces(z["pressure"], float(z["factor"]), panel, n, base.x0, keep)
     with np.load(out / "panel_bins.npz") as z:
         bins = BinMap.from_arrays(z)
         force = z["force"]

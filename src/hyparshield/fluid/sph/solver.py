@@ -285,7 +285,7 @@ class Solver:
     # ---- state ---------------------------------------------------------------
     def get_state(self) -> dict[str, np.ndarray | float | int]:
         """Everything needed to continue the run exactly (numpy arrays and counters)."""
-        out: dict = {k: arr.to_numpy() for k, arr in zip(PARTICLE_BUFFERS, self.a, strict=True)}
+        out: dict = self._host(*PARTICLE_BUFFERS)
         out.update(t=self.t, nstep=self.nstep, verlet_count=self.verlet_count, runaway=self.runaway,
                    dt_pre=self.dt_pre, shift_dt=self.shift_dt, lam_dt=self.lam_dt)
         return out
@@ -551,15 +551,19 @@ class Solver:
         v = self.flow_buf.to_numpy()
         return 0.5 * self.phys.mass * float(v[0]), math.sqrt(max(float(v[1]), 0.0))
 
+    def _host(self, *names: str) -> dict[str, np.ndarray]:
+        """Some of the particle buffers (:data:`PARTICLE_BUFFERS` names) copied to numpy."""
+        return {k: arr.to_numpy() for k, arr in zip(PARTICLE_BUFFERS, self.a, strict=True) if k in names}
+
     def fluid_state(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """The live fluid particles now: positions (N, 3) m, pressures (N,) Pa and volumes m/ρ (N,) m³, float64."""
-        s = self.get_state()
+        s = self._host("posp", "velrho", "code", "posd")
         fl = s["code"] == FLUID
         return s["posd"][fl], s["posp"][fl, 3].astype(float), self.phys.mass / s["velrho"][fl, 3].astype(float)
 
     def boundary_positions(self) -> np.ndarray:
         """Positions (B, 3) m of the live boundary particles (walls, panel, paddle) now, float64."""
-        s = self.get_state()
+        s = self._host("code", "posd")
         return s["posd"][(s["code"] != FLUID) & (s["code"] != DEAD)]
 
     def particles(self) -> dict[str, np.ndarray]:
