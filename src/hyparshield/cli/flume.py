@@ -83,11 +83,21 @@ def flume(case: Annotated[Path, typer.Argument(help="case file (TOML) with a [wa
         t0, t1 = sm["steady_window"]
         typer.echo(f"no load case for the FEM: the steady window at the panel runs from {t0:.2f} to {t1:.2f} s and "
                    f"this run ended at {sm['physical_time']:.3f} s (run longer, or --resume with a later --t-end)")
+    if sm.get("loads") == "pressure":
+        fm = sm.get("fluid_moment")
+        typer.echo(f"shield loads: the water's pressure at {sm['probe_points']:,} points on the shield, "
+                   f"M = {sm['traction_factor']:.4f}" + (f" (the fluid's at the end: {fm:.4f})" if fm else ""))
+    elif sm.get("loads") == "particles":
+        typer.echo("shield loads: the panel's boundary particles' sums (METHOD §4.2)")
     for name, lc in sm.get("load_cases", {}).items():
         when = f"at t = {lc['t']:.3f} s" if lc.get("t") is not None else "time average of the steady window"
         fx, _, fz = lc["total_force"]
         typer.echo(f"load case {name} ({when}): shield force ({fx / 1e3:,.2f}, {fz / 1e3:,.2f}) kN; "
                    f"cell_forces_{name}.csv for fem --loads and design")
+    if sm.get("mean_force_particles"):
+        fx, _, fz = sm["mean_force_particles"]
+        typer.echo(f"  (the panel particles' sums over the window, for comparison: ({fx / 1e3:,.2f}, "
+                   f"{fz / 1e3:,.2f}) kN)")
 
 
 def register(app: typer.Typer, plot_app: typer.Typer) -> None:

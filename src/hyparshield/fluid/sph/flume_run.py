@@ -105,7 +105,8 @@ def run_flume(flume: Flume, s: SphSettings, t_end: float, gauges: tuple[float, .
                                                                              "arch")},
             "wave": [wave.H, wave.T, wave.h], "length": flume.length, "width": flume.width, "end": flume.end,
             "dim": flume.dim, "damping": flume.damping, "particles": flume.parts.n, "gauges": gx.tolist(),
-            "ramp": ramp, "probes": px.tolist()}
+            "ramp": ramp, "probes": px.tolist(),
+            "panel_loads": [recorder.loads.kind, recorder.loads.bins.size] if recorder is not None else None}
     if resume is not None:
         state, acc, old = load_checkpoint(resume, meta)
         solver.set_state(state)
@@ -145,7 +146,13 @@ def run_flume(flume: Flume, s: SphSettings, t_end: float, gauges: tuple[float, .
             if solver.t >= next_sample:
                 fb = solver.panel_forces()
                 eta = reading() - still
-                rec = recorder.sample(solver.t, fb) if recorder is not None else fb.ravel()
+                if recorder is None:
+                    rec = fb.ravel()
+                elif recorder.loads.probes is None:
+                    rec = recorder.sample(solver.t, fb)
+                else:  # the pressure on the shield, and the panel particles' total beside it
+                    rec = recorder.sample(solver.t, recorder.loads.pressure_forces(solver.fluid_state()),
+                                          particles=fb.sum(axis=0))
                 rows.append(np.concatenate([[solver.t, x_now], eta, rec]))
                 if len(px):
                     prows.append(solver.probe_pressures(px))
@@ -181,6 +188,7 @@ def run_flume(flume: Flume, s: SphSettings, t_end: float, gauges: tuple[float, .
         summary["steady_window"] = list(recorder.window)
         summary["panel"] = recorder.loads.panel.to_dict()
         summary["hw"] = recorder.loads.hw
+        summary.update(_panel_loads_summary(recorder, solver))
         summary["load_cases"] = {k: {"t": v.settings.get("t"), "value": v.settings.get("value"),
                                      "total_force": v.total().tolist()} for k, v in extra["load_cases"].items()}
     summary["probes"] = px.tolist()
@@ -193,6 +201,24 @@ def run_flume(flume: Flume, s: SphSettings, t_end: float, gauges: tuple[float, .
         write_flume_outputs(out, result, flume)
         checkpoint(wall_before + wall)
     return result
+
+
+def _panel_loads_summary(recorder: Any, solver: Any) -> dict[str, Any]:
+    """What the panel's loads were: "pressure" or "particles", the points, the traction factor M, the fluid's own
+    moment at the end (:func:`~hyparshield.fluid.sph.probes.fluid_moment`) and the panel particles' mean total
+    force over the window beside the loads' (N)."""
+    from hyparshield.fluid.sph.probes import fluid_moment
+
+    loads = recorder.loads
+    out: dict[str, Any] = {"loads": loads.kind, "probe_points": loads.probes.size if loads.probes is not None else 0,
+                           "traction_factor": loads.factor, "fluid_moment": None}
+    if loads.probes is not None:
+        fpos, _, fvol = solver.fluid_state()
+        m = fluid_moment(fpos, fvol, solver.boundary_positions(), solver.phys.hs)
+        out["fluid_moment"] = m if math.isfinite(m) else None
+        mp = recorder.mean_particles
+        out["mean_force_particles"] = mp.tolist() if mp is not None else None
+    return out
 
 
 def _analyse(data: np.ndarray, gx: np.ndarray, flume: Flume, ramp: float, t_end: float) -> list[dict[str, Any]]:

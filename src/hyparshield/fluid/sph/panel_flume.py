@@ -28,6 +28,7 @@ from hyparshield.errors import InputError
 from hyparshield.fluid.sph.flume import Flume, check_flume
 from hyparshield.fluid.sph.forces import BinMap, cell_forces
 from hyparshield.fluid.sph.neighbours import MOVING, WALL
+from hyparshield.fluid.sph.probes import ShieldProbes, lattice_moment, mls_pressure, shield_probes
 from hyparshield.fluid.sph.settings import SphSettings
 from hyparshield.fluid.sph.solver import ParticleSet
 from hyparshield.fluid.sph.tank import WALL_LAYERS, build_tank, shield_corners, width_lattice
@@ -38,7 +39,9 @@ from hyparshield.geometry import Panel, shield_points
 @dataclass(frozen=True)
 class PanelLoads:
     """Bin forces → the shield's loads: the bins, the panel, its offset x0 (m), the cells per quadrant, and
-    each bin's lever about the base hinge line (m; the moment is Σ (lz fx − lx fz))."""
+    each bin's lever about the base hinge line (m; the moment is Σ (lz fx − lx fz)). With pressure loads
+    the bins are the ``probes``' points, whose force is ``factor``·p·A (M, :func:`~hyparshield.fluid.sph.probes.
+    lattice_moment`) with p fitted to the fluid within 2 ``hs`` (m)."""
 
     bins: BinMap
     panel: Panel
@@ -47,6 +50,21 @@ class PanelLoads:
     lever_x: np.ndarray
     lever_z: np.ndarray
     hw: float = math.nan  # the still water above the shield base (m)
+    probes: ShieldProbes | None = None  # the pressure loads' points (None: the panel particles' sums)
+    factor: float = 1.0
+    hs: float = math.nan
+
+    @property
+    def kind(self) -> str:
+        """ "pressure" or "particles": what the bins' forces are."""
+        return "particles" if self.probes is None else "pressure"
+
+    def pressure_forces(self, fluid: tuple[np.ndarray, np.ndarray, np.ndarray]) -> np.ndarray:
+        """The points' forces (K, 3) N from the fluid's (positions m, pressures Pa, volumes m³), as
+        ``Solver.fluid_state`` gives them (pressure loads only)."""
+        if self.probes is None:
+            raise ValueError("these panel loads are the particles' sums: they have no pressure points")
+        return self.probes.forces(mls_pressure(self.probes.pos, *fluid, self.hs), self.factor)
 
     def moment(self, bin_force: np.ndarray) -> float:
         """The water's tipping moment about the base hinge line (N·m, positive toward +x)."""
@@ -120,7 +138,11 @@ def build_panel_flume(panel: Panel, wave: RegularWave, s: SphSettings, length: f
     x0 = (length, 0.0, ts.x0[2] + tank.panel_shift)
     fl = Flume(parts, tank.phys, wave, depth, length, w, ny * dp, "panel", 0.0, tank.n_fluid,
                int(paddle.sum()), tank.bins.size, np.zeros(0))
-    return fl, panel_loads(tank.bins, panel, x0, s.cells, hw)
+    if s.loads == "particles":
+        return fl, panel_loads(tank.bins, panel, x0, s.cells, hw)
+    probes = shield_probes(panel, x0, 0.5 * dp)
+    return fl, replace(panel_loads(probes.bins, panel, x0, s.cells, hw), probes=probes,
+                       factor=lattice_moment(s.coefh), hs=tank.phys.hs)
 
 
 class PanelRecorder:
@@ -134,6 +156,7 @@ class PanelRecorder:
         nb = loads.bins.size
         self.sum_f = np.zeros((nb, 3))
         self.sum_w = 0.0
+        self.sum_particles = np.zeros(3)  # time integral over the window of the panel particles' total force (N·s)
         self.t_last = 0.0
         self.best = {"moment": (-math.inf, math.nan, np.zeros((nb, 3))),
                      "uplift": (math.inf, math.nan, np.zeros((nb, 3)))}
@@ -143,8 +166,9 @@ class PanelRecorder:
         """Columns per sample: the cells' forces (4n² × 3), then the moment and the base reaction."""
         return 12 * self.loads.cells**2 + 2
 
-    def sample(self, t: float, bin_force: np.ndarray) -> np.ndarray:
-        """Record the bin forces (B, 3) N at time t (s); returns the sample's columns."""
+    def sample(self, t: float, bin_force: np.ndarray, particles: np.ndarray | None = None) -> np.ndarray:
+        """Record the bin forces (B, 3) N at time t (s), and with pressure loads the panel particles' total force
+        ``particles`` (3,) N for comparison; returns the sample's columns."""
         m = self.loads.moment(bin_force)
         bz = self.loads.base_z_water(bin_force)
         t0, t1 = self.window
@@ -152,6 +176,8 @@ class PanelRecorder:
         if w > 0:
             self.sum_f += w * bin_force
             self.sum_w += w
+            if particles is not None:
+                self.sum_particles += w * np.asarray(particles, float)
         if t0 <= t <= t1:
             if m > self.best["moment"][0]:
                 self.best["moment"] = (m, t, np.array(bin_force, float))
@@ -164,6 +190,7 @@ class PanelRecorder:
     def state(self) -> dict[str, np.ndarray]:
         """The accumulators as arrays (for a checkpoint)."""
         return {"rec_sum_f": self.sum_f, "rec_sum_w": np.array(self.sum_w), "rec_t_last": np.array(self.t_last),
+                "rec_sum_particles": self.sum_particles,
                 **{f"rec_{k}_v": np.array(v[0]) for k, v in self.best.items()},
                 **{f"rec_{k}_t": np.array(v[1]) for k, v in self.best.items()},
                 **{f"rec_{k}_f": v[2] for k, v in self.best.items()}}
@@ -172,8 +199,14 @@ class PanelRecorder:
         """Restore :meth:`state`."""
         self.sum_f, self.sum_w = np.array(a["rec_sum_f"], float), float(a["rec_sum_w"])
         self.t_last = float(a["rec_t_last"])
+        self.sum_particles = np.array(a["rec_sum_particles"], float)
         for k in self.best:
             self.best[k] = (float(a[f"rec_{k}_v"]), float(a[f"rec_{k}_t"]), np.array(a[f"rec_{k}_f"], float))
+
+    @property
+    def mean_particles(self) -> np.ndarray | None:
+        """The panel particles' total force (3,) N averaged over the window so far (None before it)."""
+        return self.sum_particles / self.sum_w if self.sum_w > 0 else None
 
     def load_cases(self, settings: dict) -> dict[str, CellForces]:
         """The FEM's load cases: "mean" (the window's time average) and the instants "max_moment" and
@@ -192,7 +225,8 @@ class PanelRecorder:
         """Write the bins and the bin forces of each load case reached (``panel_bins.npz``), so that the load
         cases can be made again for any cell count (:func:`flume_load_cases`)."""
         arrays: dict[str, np.ndarray] = {**self.loads.bins.arrays(), "x0": np.array(self.loads.x0),
-                                         "window": np.array(self.window)}
+                                         "window": np.array(self.window), "loads": np.array(self.loads.kind),
+                                         "factor": np.array(self.loads.factor)}
         if self.sum_w > 0:
             arrays["force_mean"] = self.sum_f / self.sum_w
         for key, name in (("moment", "max_moment"), ("uplift", "max_uplift")):
@@ -234,12 +268,14 @@ def flume_load_cases(folder: str | Path, panel: Panel, cells: int, hw: float | N
     with np.load(npz, allow_pickle=False) as z:
         bins = BinMap.from_arrays(z)
         x0 = tuple(float(v) for v in z["x0"])
+        kind = str(z["loads"]) if "loads" in z.files else "particles"
         for name in LOAD_CASES:
             if f"force_{name}" in z.files:
                 extra = {"t": float(z[f"t_{name}"]), "value": float(z[f"value_{name}"])} if name != "mean" else {
                     "window": z["window"].tolist()}
                 out[name] = cell_forces(bins, z[f"force_{name}"], panel, cells, x0,
-                                        {"flume": str(folder), "wave": sm.get("wave"), "load_case": name, **extra})
+                                        {"flume": str(folder), "wave": sm.get("wave"), "load_case": name,
+                                         "loads": kind, **extra})
     if not out:
         raise InputError(f"the flume run in {str(folder)!r} ended before its steady window: it holds no load case "
                          "(resume it with a later --t-end)")

@@ -170,6 +170,9 @@ def mls_pressure(points: np.ndarray, pos: np.ndarray, press: np.ndarray, vol: np
 
     points = np.atleast_2d(np.asarray(points, float))
     out = np.zeros(len(points))
+    if len(pos) and len(points):  # only the particles within 2 hs of the points' box can reach them
+        near = np.all((pos >= points.min(axis=0) - 2.0 * hs) & (pos <= points.max(axis=0) + 2.0 * hs), axis=1)
+        pos, press, vol = pos[near], press[near], vol[near]
     if not len(pos) or not len(points):
         return out
     tree = cKDTree(pos)
