@@ -321,6 +321,21 @@ def endtoend(args: argparse.Namespace) -> None:
     print(f"| H {H:g} m, T {T:g} s | {H / args.per_h:.3g} | {summ['particles']} | {summ['steps']} | "
           f"{stages[0][1]:.0f} | {summ['particle_steps_per_s'] / 1e6:.2f} | {stages[1][1]:.0f} | "
           f"{stages[0][1] + stages[1][1]:.0f} |")
+    mean = summ.get("load_cases", {}).get("mean")
+    if mean is not None:
+        from hyparshield.config import load_case
+        from hyparshield.fluid.exact import exact_cell_forces
+
+        c = load_case(case)
+        still = exact_cell_forces(c.panel, c.hw, 2).total()
+        rows = [(f"the loads ({summ.get('loads', 'particles')})", np.array(mean["total_force"]))]
+        if summ.get("mean_force_particles"):
+            rows.append(("the panel particles' sums, same run", np.array(summ["mean_force_particles"])))
+        print("| mean shield force over the window | Fx (kN) | Fz (kN) | Fx / still water's |")
+        print("|---|---|---|---|")
+        print(f"| still water (closed form) | {still[0] / 1e3:,.1f} | {still[2] / 1e3:,.1f} | 1 |")
+        for label, f in rows:
+            print(f"| {label} | {f[0] / 1e3:,.1f} | {f[2] / 1e3:,.1f} | {f[0] / still[0]:.3f} |")
 
 
 def main() -> None:
