@@ -149,13 +149,13 @@ def test_a_resumed_flume_run_gives_the_same_records(tmp_path):
     np.testing.assert_array_equal(whole.wall_rows, again.wall_rows)
 
 
-@pytest.mark.parametrize("loads, moment_tol, force_tol", [("pressure", 0.08, 0.05), ("particles", 0.10, 0.15)])
-def test_panel_flume_records_the_cells_the_moment_and_the_load_cases(tmp_path, loads, moment_tol, force_tol):
+def test_panel_flume_records_the_cells_the_moment_and_the_load_cases(tmp_path):
     """The umbrella at the end of the flume (the validation panel at 1:20, Froude-scaled waves of 2 m, 10 s in
-    0.75 h*), run for 0.1 s from rest at dp = 0.04 m (7 layers of water, hs = 2 dp: coarse). Against the exact
-    hydrostatic tipping moment and horizontal force, measured in session 15: by pressure (the default) +4.3 % and
-    +1.9 %, by the panel particles' sums −3.8 % and −9.9 %. The load cases are CellForces that the FEM's loader
-    reads back for the same panel; with pressure loads the summary keeps the particles' mean beside them."""
+    0.75 h*), run for 0.1 s from rest at dp = 0.04 m (7 layers of water: coarse), once with each
+    kind of loads. Against the exact hydrostatic tipping moment and horizontal force, measured in session 15: by
+    pressure (the default) +4.3 % and +1.9 %, by the panel particles' sums −3.8 % and −9.9 %. The load cases are
+    CellForces that the FEM's loader reads back for the same panel; the pressure run's summary keeps the
+    particles' mean beside its loads, and it is the particles run's mean (the loads do not touch the water)."""
     from hyparshield.cells import load_cell_forces
     from hyparshield.fluid.exact import exact_cell_forces, exact_reactions
     from hyparshield.fluid.sph.flume_run import run_flume
@@ -165,34 +165,34 @@ def test_panel_flume_records_the_cells_the_moment_and_the_load_cases(tmp_path, l
     p = Panel(b1=0.2, b2=0.2, c=0.2, r=0.096, h=0.15, tpv=0.00445, tpe=0.00445)
     hw = 0.75 * p.h_star
     w = RegularWave(0.1, 10.0 / math.sqrt(20.0), hw)
-    s = SphSettings(dp=0.04, cells=2, arch="cpu", loads=loads)
-    fl, panel_loads = build_panel_flume(p, w, s, 1.05 * w.wavelength)
-    assert fl.n_paddle > 0 and fl.parts.pos[fl.parts.code == MOVING, 0].max() < 0.0
-    assert panel_loads.x0[0] == pytest.approx(fl.length) and panel_loads.kind == loads
-    rec = PanelRecorder(panel_loads, (0.0, 0.1))
-    r = run_flume(fl, s, 0.1, gauges=(1.0,), ramp=2 * w.T, sample_every=0.005, quiet=True, recorder=rec,
-                  out=tmp_path)
     exact = exact_reactions(p, hw)
-    assert np.mean(r.moment) == pytest.approx(exact.hydrostatic.vertex_z * p.db, rel=moment_tol)
     fx = exact_cell_forces(p, hw, 2).total()[0]
-    assert np.mean(r.wall_force) == pytest.approx(fx, rel=force_tol)
-    assert r.summary["loads"] == loads
-    if loads == "pressure":
-        assert r.summary["probe_points"] == panel_loads.probes.size > 0
-        assert r.summary["traction_factor"] == pytest.approx(lattice_moment(s.coefh))
-        assert r.summary["fluid_moment"] == pytest.approx(r.summary["traction_factor"], rel=0.01)
-        assert r.summary["mean_force_particles"][0] == pytest.approx(fx, rel=0.15)  # the particles' −10 %
-    else:
-        assert "mean_force_particles" not in r.summary
-    assert set(r.load_cases) == {"mean", "max_moment", "max_uplift"}
-    for name, cf in r.load_cases.items():
-        back = load_cell_forces(tmp_path / f"cell_forces_{name}.csv")
-        back.check_panel(p)
-        np.testing.assert_allclose(back.force, cf.force)
-        assert cf.settings["loads"] == loads
-    i = int(np.argmax(r.moment))
-    assert r.load_cases["max_moment"].settings["t"] == pytest.approx(r.t[i])
-    np.testing.assert_allclose(r.load_cases["max_moment"].total(), r.wall_rows[i].sum(axis=0), rtol=1e-9)
+    runs = {}
+    for loads, moment_tol, force_tol in (("pressure", 0.08, 0.05), ("particles", 0.10, 0.15)):
+        s = SphSettings(dp=0.04, cells=2, arch="cpu", loads=loads)
+        fl, panel_loads = build_panel_flume(p, w, s, 1.05 * w.wavelength)
+        assert fl.n_paddle > 0 and fl.parts.pos[fl.parts.code == MOVING, 0].max() < 0.0
+        assert panel_loads.x0[0] == pytest.approx(fl.length) and panel_loads.kind == loads
+        out = tmp_path / loads
+        r = runs[loads] = run_flume(fl, s, 0.1, gauges=(1.0,), ramp=2 * w.T, sample_every=0.005, quiet=True,
+                                    recorder=PanelRecorder(panel_loads, (0.0, 0.1)), out=out)
+        assert np.mean(r.moment) == pytest.approx(exact.hydrostatic.vertex_z * p.db, rel=moment_tol), loads
+        assert np.mean(r.wall_force) == pytest.approx(fx, rel=force_tol), loads
+        assert r.summary["loads"] == loads
+        assert set(r.load_cases) == {"mean", "max_moment", "max_uplift"}
+        for name, cf in r.load_cases.items():
+            back = load_cell_forces(out / f"cell_forces_{name}.csv")
+            back.check_panel(p)
+            np.testing.assert_allclose(back.force, cf.force)
+            assert cf.settings["loads"] == loads
+        i = int(np.argmax(r.moment))
+        assert r.load_cases["max_moment"].settings["t"] == pytest.approx(r.t[i])
+        np.testing.assert_allclose(r.load_cases["max_moment"].total(), r.wall_rows[i].sum(axis=0), rtol=1e-9)
+    sm = runs["pressure"].summary
+    assert sm["probe_points"] > 0 and sm["traction_factor"] == pytest.approx(lattice_moment(s.coefh))
+    assert sm["fluid_moment"] == pytest.approx(sm["traction_factor"], rel=0.01)
+    np.testing.assert_allclose(sm["mean_force_particles"], runs["particles"].load_cases["mean"].total(), rtol=1e-6)
+    assert "mean_force_particles" not in runs["particles"].summary
 
 
 def test_a_resumed_panel_flume_with_pressure_loads_gives_the_same_records(tmp_path):

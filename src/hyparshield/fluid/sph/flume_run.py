@@ -152,7 +152,7 @@ def run_flume(flume: Flume, s: SphSettings, t_end: float, gauges: tuple[float, .
                     rec = recorder.sample(solver.t, fb)
                 else:  # the pressure on the shield, and the panel particles' total beside it
                     rec = recorder.sample(solver.t, recorder.loads.pressure_forces(solver.fluid_state()),
-                                          particles=fb.sum(axis=0))
+                                          particles=recorder.loads.particle_total(fb))
                 rows.append(np.concatenate([[solver.t, x_now], eta, rec]))
                 if len(px):
                     prows.append(solver.probe_pressures(px))

@@ -53,6 +53,7 @@ class PanelLoads:
     probes: ShieldProbes | None = None  # the pressure loads' points (None: the panel particles' sums)
     factor: float = 1.0
     hs: float = math.nan
+    particle_bins: BinMap | None = None  # with pressure loads, the panel particles' bins (for comparison)
 
     @property
     def kind(self) -> str:
@@ -65,6 +66,12 @@ class PanelLoads:
         if self.probes is None:
             raise ValueError("these panel loads are the particles' sums: they have no pressure points")
         return self.probes.forces(mls_pressure(self.probes.pos, *fluid, self.hs), self.factor)
+
+    def particle_total(self, particle_force: np.ndarray) -> np.ndarray:
+        """The shield's part of the panel particles' bin forces (B, 3) N, summed: (3,) N (floor bins give only
+        their x force, :meth:`~hyparshield.fluid.sph.forces.BinMap.shield_force`)."""
+        bins = self.particle_bins if self.particle_bins is not None else self.bins
+        return bins.shield_force(particle_force).sum(axis=0)
 
     def moment(self, bin_force: np.ndarray) -> float:
         """The water's tipping moment about the base hinge line (N·m, positive toward +x)."""
@@ -142,7 +149,7 @@ def build_panel_flume(panel: Panel, wave: RegularWave, s: SphSettings, length: f
         return fl, panel_loads(tank.bins, panel, x0, s.cells, hw)
     probes = shield_probes(panel, x0, 0.5 * dp)
     return fl, replace(panel_loads(probes.bins, panel, x0, s.cells, hw), probes=probes,
-                       factor=lattice_moment(s.coefh), hs=tank.phys.hs)
+                       factor=lattice_moment(s.coefh), hs=tank.phys.hs, particle_bins=tank.bins)
 
 
 class PanelRecorder:
