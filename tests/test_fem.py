@@ -176,3 +176,22 @@ def test_proof_of_concept_moments_and_demands(poc_panel):
     d = r.to_dict()
     assert d["max_mv"] == r.max_mv and d["nc"] == r.nc and d["layers"] == 10
     assert "P5_u" in d and "Mu" not in d
+
+
+def test_loads_whose_halves_differ_are_named_with_their_difference(panel):
+    """The half model takes the y ≥ 0 half: loads whose halves differ by more than 1 % warn, naming the load case
+    and by how much (the exact still-water loads, symmetric, do not)."""
+    import warnings
+    from dataclasses import replace
+
+    from hyparshield.structure.fem.loads import check_loads
+
+    cf = exact_cell_forces(panel, 7.4, 2)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        check_loads(cf, panel, 2)
+    f = cf.force.copy()
+    f[cf.grid.side == 1] *= 1.03
+    lopsided = replace(cf, force=f, settings={**cf.settings, "load_case": "max_moment"})
+    with pytest.warns(UserWarning, match=r"load case 'max_moment'\) are not symmetric .* differ by 2\.9 %"):
+        check_loads(lopsided, panel, 2)

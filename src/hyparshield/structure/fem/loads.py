@@ -34,9 +34,12 @@ def check_loads(loads: CellForces | None, panel: Panel, cells: int) -> None:
     plus, minus = loads.half_total(1), loads.half_total(-1)
     mirror = minus * np.array([1.0, -1.0, 1.0])
     scale = max(float(np.abs(plus).max()), float(np.abs(minus).max()), 1e-300)
-    if np.abs(plus - mirror).max() > 0.01 * scale:
-        warnings.warn("cell forces are not symmetric about y = 0 (halves differ by more than 1 %); the half "
-                      "model uses the y ≥ 0 half only", stacklevel=3)
+    diff = float(np.abs(plus - mirror).max()) / scale
+    if diff > 0.01:
+        case = loads.settings.get("load_case") if isinstance(loads.settings, dict) else None
+        name = f" (load case {case!r})" if case else ""
+        warnings.warn(f"cell forces{name} are not symmetric about y = 0 (halves differ by {100 * diff:.1f} %, more "
+                      "than 1 %); the half model uses the y ≥ 0 half only", stacklevel=3)
 
 
 LOAD_POINTS = ("centre", "pressure")
