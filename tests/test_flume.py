@@ -277,6 +277,9 @@ def test_design_checks_the_load_cases_of_a_panel_flume_run(tmp_path):
     assert res.passes == (res.hydrostatic.passes and all(lc.passes for lc in res.sph_waves))
     html = (write_report(res, tmp_path / "report")["report"]).read_text()
     assert "SPH wave loads (flume)" in html and "SPH waves, max uplift" in html
+    # where the loads came from, in the summary: the run, the wave, the spacing, how the loads were measured
+    assert (f"SPH wave loads from the flume run {tmp_path}: H = 1 m, T = 4 s, dp = 0.4 m (2.5 particles per H); "
+            "loads by the water&#x27;s pressure on the shield; steady window 0.00–0.05 s.") in html
     with pytest.raises(InputError, match="hw = 5"):
         flume_load_cases(tmp_path, case.panel, 6, 5.0)
     with pytest.raises(InputError, match="not a finished panel flume run"):

@@ -478,13 +478,13 @@ def run_design(case: Case, surge: str | Path | None = None, waves: tuple[float, 
     record = read_surge_csv(surge) if surge is not None else None
     sph_loads = {}
     if waves_from is not None:  # (the flume's module brings Taichi in: only when asked for)
-        from hyparshield.fluid.sph.panel_flume import flume_load_cases
+        from hyparshield.fluid.sph.panel_flume import flume_load_cases, flume_provenance
 
         sph_loads = flume_load_cases(waves_from, p, s.cells, hw)
     goda_res = goda_for_panel(p, hw, *waves, w.rho, w.g) if waves is not None else None
     column = ColumnSpring(E=case.material.E, width=s.column_size, depth=s.column_size, height=s.column_height)
     stages: dict[str, float] = {}
-    notes: list[str] = []
+    notes: list[str] = [flume_provenance(sph_loads)] if sph_loads else []
 
     def stage(name: str, t0: float) -> None:
         stages[name] = time.perf_counter() - t0

@@ -282,8 +282,25 @@ def flume_load_cases(folder: str | Path, panel: Panel, cells: int, hw: float | N
                     "window": z["window"].tolist()}
                 out[name] = cell_forces(bins, z[f"force_{name}"], panel, cells, x0,
                                         {"flume": str(folder), "wave": sm.get("wave"), "load_case": name,
-                                         "loads": kind, **extra})
+                                         "loads": kind, "dp": sm.get("settings", {}).get("dp"), **extra})
     if not out:
         raise InputError(f"the flume run in {str(folder)!r} ended before its steady window: it holds no load case "
                          "(resume it with a later --t-end)")
     return out
+
+
+def flume_provenance(cases: dict[str, CellForces]) -> str:
+    """One line saying where a design's SPH wave load cases (:func:`flume_load_cases`) came from: the run, the
+    wave, the spacing and the particles per wave height, how the shield's loads were measured, the window."""
+    if not cases:
+        return ""
+    st = next(iter(cases.values())).settings
+    wave, dp = st.get("wave") or {}, st.get("dp")
+    h, period = wave.get("H"), wave.get("T")
+    what = ("the water's pressure on the shield" if st.get("loads") == "pressure"
+            else "the panel particles' force sums (METHOD §4.2)")
+    res = f", dp = {dp:g} m ({h / dp:.1f} particles per H)" if dp and h else ""
+    win = cases["mean"].settings.get("window") if "mean" in cases else None
+    when = f"; steady window {win[0]:.2f}–{win[1]:.2f} s" if win else ""
+    wv = f"H = {h:g} m, T = {period:g} s" if h and period else "waves"
+    return f"SPH wave loads from the flume run {st.get('flume')}: {wv}{res}; loads by {what}{when}."
