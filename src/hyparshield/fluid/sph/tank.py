@@ -212,17 +212,24 @@ def _nearest(samples: dict[str, np.ndarray], pts: np.ndarray) -> _Foot:
     return _Foot(idx, d, np.linalg.norm(off - d[:, None] * nrm, axis=1))
 
 
+#: Points more than this many dp behind the shield (by the coarse sample) keep the coarse sample's distance: the
+#: thickest use of the distance is the panel's layers, ceil(2 hs/dp) + 1 dp (5 dp at hs = 2 dp).
+FAR_BEHIND = 8.0
+
+
 def _shield_foot(panel: Panel, s: SphSettings, pts: np.ndarray) -> tuple[dict[str, np.ndarray], _Foot]:
     """Signed distance of points from the shield and their feet on it.
 
-    A coarse sample (4 dp apart) gives the side of far points in front; points within 3 dp of the
-    shield, or behind it, are measured again against a sample dp/6 apart, whose index the result
-    holds (0 for the far points in front, which are water whatever their foot).
+    A coarse sample (4 dp apart) gives the side of far points; points from 3 dp in front of the shield to
+    ``FAR_BEHIND`` dp behind it are measured again against a sample dp/6 apart, whose index the result
+    holds (0 for the far points, which are water in front, or nothing behind, whatever their foot). A
+    nearest-neighbour query against the fine sample costs about a millisecond per point far from the shield
+    (77 s for the validation tank's lattice at dp = 0.1 m when every point behind was measured again).
     """
     coarse = _shield_samples(panel, s, max(4.0 * s.dp, 0.2))
     fine = _shield_samples(panel, s, s.dp / 6.0)
     f0 = _nearest(coarse, pts)
-    near = f0.d > -3.0 * s.dp
+    near = (f0.d > -3.0 * s.dp) & (f0.d < FAR_BEHIND * s.dp)
     f1 = _nearest(fine, pts[near])
     idx = np.zeros(len(pts), dtype=np.int64)
     d, tang = f0.d.copy(), f0.tang.copy()
