@@ -207,15 +207,13 @@ def _panel_loads_summary(recorder: Any, solver: Any) -> dict[str, Any]:
     """What the panel's loads were: "pressure" or "particles", the points, the traction factor M, the fluid's own
     moment at the end (:func:`~hyparshield.fluid.sph.probes.fluid_moment`) and the panel particles' mean total
     force over the window beside the loads' (N)."""
-    from hyparshield.fluid.sph.probes import fluid_moment
+    from hyparshield.fluid.sph.probes import fluid_moment_now
 
     loads = recorder.loads
     out: dict[str, Any] = {"loads": loads.kind, "probe_points": loads.probes.size if loads.probes is not None else 0,
                            "traction_factor": loads.factor, "fluid_moment": None}
     if loads.probes is not None:
-        fpos, _, fvol = solver.fluid_state()
-        m = fluid_moment(fpos, fvol, solver.boundary_positions(), solver.phys.hs)
-        out["fluid_moment"] = m if math.isfinite(m) else None
+        out["fluid_moment"] = fluid_moment_now(solver)
         mp = recorder.mean_particles
         out["mean_force_particles"] = mp.tolist() if mp is not None else None
     return out

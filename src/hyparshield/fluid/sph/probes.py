@@ -109,6 +109,14 @@ def fluid_moment(pos: np.ndarray, vol: np.ndarray, boundary: np.ndarray, hs: flo
     return float(tr[whole].mean()) if whole.any() else math.nan
 
 
+def fluid_moment_now(solver: Any) -> float | None:
+    """:func:`fluid_moment` of a solver's particles as they stand (its ``fluid_state``, ``boundary_positions``
+    and ``phys.hs``); None where no particle qualifies. What a run records at its end beside the M it used."""
+    pos, _, vol = solver.fluid_state()
+    m = fluid_moment(pos, vol, solver.boundary_positions(), solver.phys.hs)
+    return m if math.isfinite(m) else None
+
+
 @dataclass(frozen=True)
 class ShieldProbes:
     """Sample points on the shield: positions (K, 3) m in the particles' frame, area vectors (K, 3) m² into

@@ -36,7 +36,7 @@ from hyparshield.fluid.sph.checkpoint import CHECKPOINT_NAME, load_checkpoint, s
 from hyparshield.fluid.sph.forces import BinMap, cell_forces
 from hyparshield.fluid.sph.loop import progress, signals
 from hyparshield.fluid.sph.probes import PressureLoads as _Loads
-from hyparshield.fluid.sph.probes import ShieldProbes, fluid_moment, shield_probes
+from hyparshield.fluid.sph.probes import ShieldProbes, fluid_moment_now, shield_probes
 from hyparshield.fluid.sph.settings import SphSettings
 from hyparshield.geometry import Panel
 
@@ -250,9 +250,7 @@ def _result(tank: Any, solver: Any, acc: _Accum, s: SphSettings, cfg: Any, panel
     moment = None
     if loads is not None:
         pmean = loads.average.mean()
-        fpos, _, fvol = solver.fluid_state()
-        moment = fluid_moment(fpos, fvol, solver.boundary_positions(), tank.phys.hs)
-        moment = moment if math.isfinite(moment) else None
+        moment = fluid_moment_now(solver)
         cf = loads.probes.cell_forces(pmean, loads.factor, panel, n_main, s.x0, cf_settings)
     series = np.array(acc.rows) if acc.rows else np.zeros((0, 4 + 3 * ncell))
     header = ["t", "fx", "fy", "fz"] + [f"c{i}_{a}" for i in range(ncell) for a in ("fx", "fy", "fz")]
