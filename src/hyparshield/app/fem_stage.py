@@ -1,6 +1,8 @@
-"""The FEM stage of the main job (``hyparshield run``): exact cell loads on the brick model.
+"""The FEM stage of the main job (``hyparshield run``): the reactions' validation against the closed form.
 
-Runs the brick model under each base support model: the hinge plate
+The closed form (METHOD §2) carries the vertex on a roller and hinges the base, so this route keeps the
+supports that comparison needs, whatever the case's ``[fem]`` model: the vertex on the soffit vertex node
+(``vertex = "point"``) with no column spring, under each base support model: the hinge plate
 (``base="plate"``, 1 layer: the design's support, a hinge on the section's
 centre line whose plate keeps the base section plane), the line hinge on the
 mid-thickness line (``base="hinge"``, 2 layers), the soffit line
@@ -20,7 +22,7 @@ from typing import TYPE_CHECKING, Any
 
 from hyparshield._io import write_text_atomic
 from hyparshield.cells import CellForces
-from hyparshield.reactions import COMPONENTS, LABELS
+from hyparshield.reactions import COMPONENTS
 from hyparshield.structure.fem.run import run_fem
 from hyparshield.structure.fem.vtk import write_vtk
 
@@ -31,6 +33,12 @@ if TYPE_CHECKING:
 
 #: the base models the main job compares, with their layer counts (the hinge needs an even count)
 BASE_LAYERS = (("plate", 1), ("hinge", 2), ("pin", 1), ("all", 1))
+#: the reaction components' column headings (the table fits 80 columns)
+SHORT = {"base_x": "Base-X", "base_z": "Base-Z", "vertex_z": "Vertex-Z", "half_y": "Half-Y"}
+#: what the table's rows mean and why they differ
+CAPTION = ("the FEM rows: value/closed form − 1 in %. pin is the closed form's hinge line (the soffit) and "
+           "converges to it; plate and hinge turn about the mid-thickness line, t/2 from it; all clamps the "
+           "base edge (the paper's words), which takes part of the overturning moment.")
 
 
 @dataclass(frozen=True)
@@ -71,12 +79,13 @@ def fem_stage(case: Case, loads: CellForces, out: str | Path, closed: Reactions,
                                 "both > 0")
     out = Path(out)
     ref = closed.to_dict()
-    t = Table(title=f"{case.name}: FEM ({loads.n} × {loads.n} cells per quadrant) vs closed form (kN)")
-    t.add_column("component", justify="right")
-    t.add_column("closed form", justify="right")
-    for base, layers in BASE_LAYERS:
-        t.add_column(f"FEM {base} ({layers} layer{'s' if layers > 1 else ''}), diff", justify="right")
-    rows = {k: [LABELS[k], f"{ref[k] / 1e3:,.2f}"] for k in COMPONENTS}
+    t = Table(title=f"{case.name}: FEM reactions against the closed form, {loads.n} × {loads.n} cells/quadrant, "
+                    "vertex on the soffit node without a column (the closed form's roller)",
+              caption=CAPTION, title_justify="left", caption_justify="left")
+    t.add_column("model", justify="left")
+    for k in COMPONENTS:
+        t.add_column(SHORT[k], justify="right")
+    rows = {"closed form": ["closed form (kN)"] + [f"{ref[k] / 1e3:,.1f}" for k in COMPONENTS]}
     results: dict[str, FemResult] = {}
     rels: dict[str, dict[str, float]] = {}
     for base, layers in BASE_LAYERS:
@@ -86,8 +95,8 @@ def fem_stage(case: Case, loads: CellForces, out: str | Path, closed: Reactions,
         if base == "pin":
             write_vtk(r, out / "fem_pin.vtu")
         results[base], rels[base] = r, r.forces.relative_to(ref)
-        for k in COMPONENTS:
-            rows[k].append(f"{getattr(r.forces, k) / 1e3:,.1f} ({100 * rels[base][k]:+.2f} %)")
+        rows[base] = [f"{base}, {layers} layer{'s' if layers > 1 else ''} (%)"] + [
+            f"{100 * rels[base][k]:+.2f}" for k in COMPONENTS]
     for row in rows.values():
         t.add_row(*row)
     Console(quiet=quiet).print(t)

@@ -1,15 +1,17 @@
-"""The main job: run every stage of the chain that is available for a case.
+"""The main job: the paper's two studies, each on its bundled case.
 
-Stages: geometry → closed-form reactions → exact integration (third route)
-and its cell forces → FEM fed by those cell forces → member checks and the
-HTML report; outputs go to one folder, each file written atomically.
+For every case: geometry → closed-form reactions → exact integration (third route) and its cell forces → the
+FEM fed by those cell forces under the closed form's roller at the vertex and each base model, against the
+closed form (the validation, METHOD §2.5, §4). A case with a ``[design]`` section (the proof of concept, METHOD
+§5), or any case with ``design=True``, then gets the member design by the structural model of ``[fem]`` and its
+HTML report. Outputs go to one folder per case, each file written atomically.
 """
 
 from __future__ import annotations
 
 import json
 import time
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -44,7 +46,8 @@ class DesignSummary:
     ``passes``: every check passes under every load case; ``uplift``: the closed
     form's Base-Z < 0 (the base needs a hold-down); ``demands``: Nc, Vc, Mc (N,
     N, N·m) and the panel moments (N·m/m) of the hydrostatic load case;
-    ``checks``: that load case's checks; ``report``: the HTML report.
+    ``checks``: that load case's checks; ``report``: the HTML report; ``model``: the structural model's
+    settings as run (:meth:`~hyparshield.structure.fem.settings.FemSettings.to_dict`, with its ``label``).
     """
 
     passes: bool
@@ -52,11 +55,12 @@ class DesignSummary:
     demands: dict[str, float]
     checks: tuple[Check, ...]
     report: Path
+    model: dict[str, Any] = field(default_factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
         """JSON-ready dict (SI units), the ``design`` entry of summary.json."""
         return {"passes": self.passes, "uplift": self.uplift, "demands": self.demands,
-                "checks": [c.to_dict() for c in self.checks], "report": str(self.report)}
+                "checks": [c.to_dict() for c in self.checks], "report": str(self.report), "model": self.model}
 
 
 @dataclass(frozen=True)
@@ -112,17 +116,24 @@ def _design_stage(case: Case, out: Path, quiet: bool, workers: int) -> DesignSum
 
     res = run_design(case, quiet=quiet, workers=workers)
     paths = write_report(res, out)
-    return DesignSummary(passes=res.passes, uplift=res.closed_form.uplift,
-                         demands=res.hydrostatic.demands, checks=res.hydrostatic.checks, report=paths["report"])
+    return DesignSummary(passes=res.passes, uplift=res.closed_form.uplift, demands=res.hydrostatic.demands,
+                         checks=res.hydrostatic.checks, report=paths["report"], model=res.model.to_dict())
 
 
-def run_case(case: Case, out: str | Path, quiet: bool = False, cells: int = 6, design: bool = True,
+def wants_design(case: Case, design: bool | None = None) -> bool:
+    """Whether the main job designs ``case``: ``design`` when given, else whether the case has a ``[design]``
+    section (the validation geometry has none: the paper never designed its 89 mm panel)."""
+    return ("design" in case.sections) if design is None else bool(design)
+
+
+def run_case(case: Case, out: str | Path, quiet: bool = False, cells: int = 6, design: bool | None = None,
              workers: int = 1) -> ChainSummary:
     """Run the chain on ``case`` and write its outputs to ``out``; returns its :class:`ChainSummary`.
 
     geometry → closed-form reactions → exact integration and its cell forces →
-    FEM (every base support model, fem.stage.BASE_LAYERS) → member checks and the HTML report
-    (``design=False`` skips the last stage). ``workers``: processes for the design's independent FEM models.
+    FEM (the closed form's vertex support under every base model, fem_stage.BASE_LAYERS) → member checks and
+    the HTML report when :func:`wants_design` (``design``: True or False forces it either way).
+    ``workers``: processes for the design's independent FEM models.
     """
     from rich.console import Console
     from rich.table import Table
@@ -131,6 +142,7 @@ def run_case(case: Case, out: str | Path, quiet: bool = False, cells: int = 6, d
     out = Path(out)
     check_out_folder(out)
     check_int("threads", workers, lo=1, hi=1024)
+    design = wants_design(case, design)
     if design and case.panel.tpv > 0.0 and case.panel.tpe > 0.0:
         from hyparshield.checks.design import check_design
 
@@ -142,7 +154,7 @@ def run_case(case: Case, out: str | Path, quiet: bool = False, cells: int = 6, d
 
     def stage(name: str, start: float) -> None:
         stages[name] = time.perf_counter() - start
-        console.print(f"{name}: {stages[name] * 1e3:.1f} ms", highlight=False)
+        console.print(f"{name}: {stages[name]:.2f} s", highlight=False)
 
     s = time.perf_counter()
     geo = p.derived()
@@ -179,8 +191,10 @@ def run_case(case: Case, out: str | Path, quiet: bool = False, cells: int = 6, d
         checked = _design_stage(case, out / "design", quiet, workers)
         stage("design checks and report", s)
         checks = ", ".join(f"{c.name} {c.ratio:.2f}" for c in checked.checks)
+        Console(quiet=quiet).print(f"member design by the model {checked.model['label']}", highlight=False)
         Console(quiet=quiet).print(f"member checks (demand/capacity): {checks} → "
-                                   f"{'PASS' if checked.passes else 'FAIL'}; report: {checked.report}")
+                                   f"{'PASS' if checked.passes else 'FAIL'}; report: {checked.report}",
+                                   highlight=False)
     summary = replace(summary, stages_s=dict(stages), wall_s=time.perf_counter() - t0, fem=fem, design=checked)
     write_text_atomic(out / "summary.json", json.dumps(summary.to_dict(), indent=2))
     return summary

@@ -33,7 +33,7 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -50,9 +50,8 @@ if TYPE_CHECKING:  # the types of the results this module assembles (imported la
     from hyparshield.geometry import Panel
     from hyparshield.reactions import Reactions
     from hyparshield.structure.fem.result import FemResult
+    from hyparshield.structure.fem.settings import FemSettings
     from hyparshield.structure.fem.shell import ShellResult
-    from hyparshield.structure.fem.supports import ColumnSpring
-    from hyparshield.structure.fem.zones import SupportZones
     from hyparshield.structure.section import ColumnSection, Concrete, MomentCurvature, Steel, StripSection
 
 DEFAULT_DESIGN_HEIGHTS = (0.5, 0.75, 1.0)
@@ -63,12 +62,6 @@ class DesignSettings:
     """The ``[design]`` section, SI units (m, Pa). Bars by metric designation ("H8" … "H40", the nominal
     diameter in mm), ASTM designation ("#3" … "#11", the paper's) or explicit area (m²)."""
 
-    cells: int = 6
-    layers: int = 10
-    base: str = "plate"
-    vertex: str = "head"
-    base_zone: float = 0.3
-    vertex_zone: float | None = None
     capacity: str = "yield"
     fc: float = 40e6
     ultimate_strain: float = 0.0035
@@ -78,8 +71,6 @@ class DesignSettings:
     Es: float = 200e9
     esh: float = 0.0074
     eu: float = 0.0954
-    column_size: float = 0.5
-    column_height: float | None = None
     column_bars: int = 8
     column_bar: str = "#7"
     column_bar_area: float | None = None
@@ -100,11 +91,7 @@ class DesignSettings:
     wave_period: float | None = None
 
     def __post_init__(self) -> None:
-        check_int("[design] cells", self.cells, lo=1, hi=60)
-        check_int("[design] layers", self.layers, lo=2, hi=40)
-        from hyparshield.structure.fem.supports import BASES, VERTICES
-
-        for key, allowed in (("base", BASES), ("vertex", VERTICES), ("capacity", ("yield", "peak")),
+        for key, allowed in (("capacity", ("yield", "peak")),
                              ("tension", ("brittle", "stiffening", "none")),
                              ("surge_distribution", ("gumbel", "gev"))):
             if getattr(self, key) not in allowed:
@@ -114,8 +101,7 @@ class DesignSettings:
         for key in ("column_bar", "tie_bar", "strip_bar"):
             if getattr(self, key) not in ALL_BARS:
                 raise InputError(f"[design] {key} = {getattr(self, key)!r}: allowed bars are {', '.join(ALL_BARS)}")
-        for key in ("column_bar_area", "strip_bar_area", "strip_thickness", "column_height", "strip_depth",
-                    "surge_period_years"):
+        for key in ("column_bar_area", "strip_bar_area", "strip_thickness", "strip_depth", "surge_period_years"):
             v = getattr(self, key)
             if v is not None:
                 check_range(f"[design] {key}", v, lo=0.0, lo_inclusive=False)
@@ -123,28 +109,9 @@ class DesignSettings:
             check_range("[design] design_heights", v, lo=0.0, lo_inclusive=False, hi=10.0)
         for v in self.return_periods:
             check_range("[design] return_periods", v, lo=1.0, lo_inclusive=False, unit="years")
-        if self.base == "hinge" and self.layers % 2:
-            raise InputError(f"[design] layers = {self.layers}: base = 'hinge' needs an even number of layers "
-                             "(the hinge is the mid-thickness node line)")
-        check_range("[design] base_zone", self.base_zone, lo=0.0, hi=5.0, unit="m")
-        if self.vertex_zone is not None:
-            check_range("[design] vertex_zone", self.vertex_zone, lo=self.column_size, hi=10.0, unit="m")
         if (self.wave_height is None) != (self.wave_period is None):
             raise InputError("[design] give both wave_height (m) and wave_period (s), or neither")
         self.materials()  # validates the material values with their own messages
-
-    def zones(self) -> SupportZones:
-        """The support zones left out of the design moment (:class:`~hyparshield.structure.fem.zones.SupportZones`, m).
-
-        ``base_zone`` (default 0.3 m, about three panel thicknesses: a line reaction
-        spreads over one to three thicknesses) along the base support line, and a
-        square of side ``vertex_zone`` (default twice the column size: the head's
-        footprint and half its size again on every side) around the vertex hinge.
-        """
-        from hyparshield.structure.fem.zones import SupportZones
-
-        side = self.vertex_zone if self.vertex_zone is not None else 2.0 * self.column_size
-        return SupportZones(base=self.base_zone, vertex=side)
 
     def materials(self) -> tuple[Concrete, Steel]:
         """(Concrete, Steel) of :mod:`hyparshield.structure.section`."""
@@ -153,15 +120,16 @@ class DesignSettings:
         return (Concrete(fc=self.fc, ultimate_strain=self.ultimate_strain, tension=self.tension),
                 Steel(fy=self.fy, fu=self.fu, Es=self.Es, esh=self.esh, eu=self.eu))
 
-    def column_section(self) -> ColumnSection:
-        """The column :class:`~hyparshield.structure.section.ColumnSection`."""
+    def column_section(self, size: float) -> ColumnSection:
+        """The column :class:`~hyparshield.structure.section.ColumnSection` of side ``size`` (m: the structural
+        model's ``column_size``, :class:`~hyparshield.structure.fem.settings.FemSettings`)."""
         from hyparshield.structure.section import ColumnSection, bar
 
         conc, steel = self.materials()
         d, a = bar(self.column_bar)
         if self.column_bar_area is not None:
             a, d = self.column_bar_area, math.sqrt(4 * self.column_bar_area / math.pi)
-        return ColumnSection(b=self.column_size, h=self.column_size, n_bars=self.column_bars, bar_diameter=d,
+        return ColumnSection(b=size, h=size, n_bars=self.column_bars, bar_diameter=d,
                              bar_area=a, tie_diameter=bar(self.tie_bar)[0], tie_spacing=self.tie_spacing,
                              cover=self.cover, concrete=conc, steel=steel)
 
@@ -185,10 +153,21 @@ def _spec() -> dict[str, tuple[type, Any]]:
     return spec_of(DesignSettings)
 
 
+#: the structural model's keys that [design] had before version 0.13, and their [fem] names
+MOVED_TO_FEM = {k: k for k in ("cells", "layers", "base", "vertex", "base_zone", "vertex_zone", "column_size",
+                                "column_height")}
+
+
 def parse_design_section(raw: dict[str, Any], section: str = "design") -> DesignSettings:
     """Parse the ``[design]`` table (registered in ``config.SECTION_PARSERS``)."""
     from hyparshield.config import take
 
+    if isinstance(raw, dict):
+        moved = sorted(set(raw) & set(MOVED_TO_FEM))
+        if moved:
+            key = moved[0]
+            raise InputError(f"[{section}] {key}: the structural model is set in [fem] (one model behind fem, plot "
+                             f"and design); move it there as [fem] {MOVED_TO_FEM[key]} = {raw[key]!r}")
     v = take(section, raw, _spec())
     for key in ("design_heights", "return_periods"):
         if not v[key] or not all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in v[key]):
@@ -289,6 +268,7 @@ class DesignResult:
     variants: tuple[LoadCase, ...] = ()  # the hydrostatic case under the other support models
     shell: ShellResult | None = None  # the shell model's check of the hydrostatic demands
     sph_waves: tuple[LoadCase, ...] = ()  # the SPH flume's load cases (design --waves-from)
+    model: FemSettings = field(default_factory=lambda: _default_model())  # the structural model every FEM ran
 
     @property
     def passes(self) -> bool:
@@ -361,10 +341,11 @@ class DesignResult:
                        "uplift": self.closed_form.uplift, "force_polygon": self.polygon.to_dict(),
                        "query": self.query.to_dict()},
             "reactions_closed_form": self.closed_form.to_dict(),
+            "model": self.model.to_dict(),
             "stages_s": self.stages_s, "notes": list(self.notes), "verdict": self.verdict,
             "hold_down": self.hold_down(), "support_models": {
                 "default": {"base": self.hydrostatic.fem.base, "vertex": self.hydrostatic.fem.vertex},
-                "zones": self.settings.zones().to_dict(),
+                "zones": self.model.zones().to_dict(),
                 "variants": [{"base": v.fem.base, "vertex": v.fem.vertex, "passes": v.passes,
                               "demands": v.demands, "checks": [c.to_dict() for c in v.checks]}
                              for v in self.variants],
@@ -412,36 +393,44 @@ def _checks(fem: FemResult, column_mc: MomentCurvature, strip_mc: MomentCurvatur
             Check("panel bending (1 m strip)", max(fem.max_mu, fem.max_mv), cap(strip_mc), "N·m/m", key="strip"))
 
 
-def _load_case(name: str, case: Case, s: DesignSettings, loads: CellForces, strip_mc: MomentCurvature,
-               column: ColumnSpring, column_section: ColumnSection, base: str | None = None,
-               vertex: str | None = None) -> LoadCase:
-    from hyparshield.structure.fem import run_fem
+def _default_model() -> FemSettings:
+    from hyparshield.structure.fem.settings import FemSettings
+
+    return FemSettings()
+
+
+def _load_case(name: str, case: Case, s: DesignSettings, model: FemSettings, loads: CellForces,
+               strip_mc: MomentCurvature, column_section: ColumnSection) -> LoadCase:
+    """The FEM under ``loads`` by the structural ``model`` (brick), the column's moment–curvature under its Nc
+    and the checks."""
+    from hyparshield.structure.fem.settings import run_model
     from hyparshield.structure.section import moment_curvature
 
-    fem = run_fem(case.panel, loads, case.material, cells=s.cells, layers=s.layers, base=base or s.base,
-                  vertex=vertex or s.vertex, head_size=s.column_size, zones=s.zones(), column=column,
-                  rho_g=case.material.rho * case.water.g)
-    nc = float(fem.nc)
-    col_mc = moment_curvature(column_section, nc, label="column")
+    fem = run_model(case.panel, loads, case.material, replace(model, model="brick"),
+                    rho_g=case.material.rho * case.water.g)
+    col_mc = moment_curvature(column_section, float(fem.nc), label="column")
     return LoadCase(name, fem, col_mc, _checks(fem, col_mc, strip_mc, s.capacity))
 
 
-def check_design(case: Case) -> DesignSettings:
-    """The case's design settings after checking what the design needs of the case (hw > 0, a meshable panel,
-    valid sections); raises ``ValueError`` naming the field, before any computation."""
+def check_design(case: Case) -> tuple[DesignSettings, FemSettings]:
+    """The case's design settings and structural model (its ``[fem]`` section) after checking what the design
+    needs of the case (hw > 0, a meshable panel, valid sections, a mesh fine enough for the support zones);
+    raises ``ValueError`` naming the field, before any computation."""
+    from hyparshield.structure.fem.settings import case_fem_settings
+
     s = case.sections.get("design") or DesignSettings()
+    model = case_fem_settings(case)
     if case.hw <= 0:
         raise InputError(f"water height hw = {case.hw:g} m: the design needs water on the shield (hw > 0)")
     p = case.panel
     if p.tpv <= 0.0 or p.tpe <= 0.0:
         raise InputError(f"panel thickness tpv = {p.tpv:g} m, tpe = {p.tpe:g} m: the design's FEM needs both > 0")
-    s.column_section()
+    if model.layers < 2:
+        raise InputError(f"[fem] layers = {model.layers}: the design's moments need at least 2 brick layers")
+    s.column_section(model.column_size)
     s.strip_section(p)
-    from hyparshield.structure.fem.mesh import build_mesh
-    from hyparshield.structure.fem.zones import check_resolution
-
-    check_resolution(build_mesh(p, s.cells, 2, head=s.column_size if s.vertex == "head" else None), s.zones())
-    return s
+    model.check(p)
+    return s, model
 
 
 def run_design(case: Case, surge: str | Path | None = None, waves: tuple[float, float] | None = None,
@@ -449,12 +438,14 @@ def run_design(case: Case, surge: str | Path | None = None, waves: tuple[float, 
                waves_from: str | Path | None = None) -> DesignResult:
     """Run the member design of ``case`` (see the module docstring); ``surge`` a CSV path, ``waves`` (H m, T s).
 
-    Every input (case, surge file, wave values, sections, the column's axial
-    load against its squash load) is checked before the long steps. With
-    ``variants`` the hydrostatic case is also run under every other support
-    model (:attr:`DesignResult.variants`); the optimiser leaves them out. ``workers`` processes run those
-    independent models side by side (:func:`hyparshield._parallel.map_processes`; the same results).
-    ``waves_from``: a panel flume run's folder, whose load cases (hydrostatic and waves) are checked too.
+    The FEM is the case's structural model (``[fem]``, :class:`~hyparshield.structure.fem.settings.FemSettings`:
+    the same model that ``hyparshield fem`` and ``plot moments`` run), in bricks. Every input (case, surge
+    file, wave values, sections, the column's axial load against its squash load) is checked before the long
+    steps. With ``variants`` the hydrostatic case is also run under every other support model
+    (:attr:`DesignResult.variants`) and checked by the shell model; the optimiser leaves them out. ``workers``
+    processes run those independent models side by side (:func:`hyparshield._parallel.map_processes`; the same
+    results). ``waves_from``: a panel flume run's folder, whose load cases (hydrostatic and waves) are checked
+    too.
     """
     from rich.console import Console
 
@@ -465,24 +456,23 @@ def run_design(case: Case, surge: str | Path | None = None, waves: tuple[float, 
     from hyparshield.checks.uplift.query import design_query
     from hyparshield.fluid.goda import goda_for_panel, goda_reactions
     from hyparshield.fluid.models import Exact, Goda
-    from hyparshield.structure.fem import ColumnSpring
+    from hyparshield.structure.fem.settings import run_model
     from hyparshield.structure.section import moment_curvature, squash_load
 
     console = Console(stderr=True, quiet=quiet)
-    s = check_design(case)
+    s, model = check_design(case)
     check_int("threads", workers, lo=1, hi=1024)
     if waves is None and s.wave_height is not None:
         waves = (s.wave_height, s.wave_period)
     p, hw, w = case.panel, case.hw, case.water
-    column_section, strip_section = s.column_section(), s.strip_section(p)
+    column_section, strip_section = s.column_section(model.column_size), s.strip_section(p)
     record = read_surge_csv(surge) if surge is not None else None
     sph_loads = {}
     if waves_from is not None:  # (the flume's module brings Taichi in: only when asked for)
         from hyparshield.fluid.sph.panel_flume import flume_load_cases, flume_provenance
 
-        sph_loads = flume_load_cases(waves_from, p, s.cells, hw)
+        sph_loads = flume_load_cases(waves_from, p, model.cells, hw)
     goda_res = goda_for_panel(p, hw, *waves, w.rho, w.g) if waves is not None else None
-    column = ColumnSpring(E=case.material.E, width=s.column_size, depth=s.column_size, height=s.column_height)
     stages: dict[str, float] = {}
     notes: list[str] = [flume_provenance(sph_loads)] if sph_loads else []
 
@@ -499,25 +489,22 @@ def run_design(case: Case, surge: str | Path | None = None, waves: tuple[float, 
     strip_mc = moment_curvature(strip_section, 0.0, label="panel strip")
     stage("panel strip moment–curvature", t)
     t = time.perf_counter()
-    hydro_loads = Exact().cell_forces(p, w, s.cells)
+    hydro_loads = Exact().cell_forces(p, w, model.cells)
     n0, _ = squash_load(column_section)
-    hydro = _load_case("hydrostatic", case, s, hydro_loads, strip_mc, column, column_section)
+    hydro = _load_case("hydrostatic", case, s, model, hydro_loads, strip_mc, column_section)
     stage("FEM + column moment–curvature (hydrostatic)", t)
     if hydro.fem.nc > 0.5 * n0:
         notes.append(f"column axial load Nc = {hydro.fem.nc / 1e3:,.0f} kN exceeds half the squash load "
                      f"({n0 / 1e3:,.0f} kN)")
     t = time.perf_counter()
-    others = tuple(map_processes(_load_case, [(f"hydrostatic, base = {b}, vertex = {v}", case, s, hydro_loads,
-                                               strip_mc, column, column_section, b, v)
-                                              for b, v in (_variants(s) if variants else ())], workers))
+    others = tuple(map_processes(_load_case, [(f"hydrostatic, base = {m.base}, vertex = {m.vertex}", case, s, m,
+                                               hydro_loads, strip_mc, column_section)
+                                              for m in (_variants(model) if variants else ())], workers))
     stage(f"FEM under the other support models ({len(others)})", t)
     shell = None
     if variants:
-        from hyparshield.structure.fem.shell import run_shell
-
         t = time.perf_counter()
-        shell = run_shell(p, hydro_loads, case.material, cells=s.cells, base=s.base, vertex=s.vertex, column=column,
-                          head_size=s.column_size, rho_g=case.material.rho * w.g, zones=s.zones())
+        shell = run_model(p, hydro_loads, case.material, replace(model, model="shell"), rho_g=case.material.rho * w.g)
         stage("shell model check", t)
     fit = None
     if record is not None:
@@ -528,17 +515,19 @@ def run_design(case: Case, surge: str | Path | None = None, waves: tuple[float, 
     if goda_res is not None:
         t = time.perf_counter()
         goda_r = goda_reactions(p, hw, *waves, w.rho, case.material.rho, w.g)
-        loads = Goda(*waves, include_hydrostatic=True).cell_forces(p, w, s.cells)
-        wave_case = _load_case(f"hydrostatic + Goda waves (H = {waves[0]:g} m, T = {waves[1]:g} s)", case, s,
-                               loads, strip_mc, column, column_section)
+        loads = Goda(*waves, include_hydrostatic=True).cell_forces(p, w, model.cells)
+        wave_case = _load_case(f"hydrostatic + Goda waves (H = {waves[0]:g} m, T = {waves[1]:g} s)", case, s, model,
+                               loads, strip_mc, column_section)
         stage("Goda wave loads + FEM", t)
     t = time.perf_counter()
-    sph = tuple(map_processes(_load_case, [(f"SPH waves, {k.replace('_', ' ')}", case, s, cf, strip_mc, column,
+    sph = tuple(map_processes(_load_case, [(f"SPH waves, {k.replace('_', ' ')}", case, s, model, cf, strip_mc,
                                             column_section) for k, cf in sph_loads.items()], workers))
     if sph:
         stage(f"SPH wave load cases + FEM ({len(sph)})", t)
-    return DesignResult(case.name, p, hw, s, hydro, strip_mc, ana, poly, query, record, fit, goda_res, goda_r,
-                        wave_case, stages, tuple(notes), others, shell, sph)
+    return DesignResult(case=case.name, panel=p, hw=hw, settings=s, hydrostatic=hydro, strip_mc=strip_mc,
+                        closed_form=ana, polygon=poly, query=query, surge=record, surge_fit=fit, goda=goda_res,
+                        goda_reactions=goda_r, waves=wave_case, stages_s=stages, notes=tuple(notes), variants=others,
+                        shell=shell, sph_waves=sph, model=model)
 
 
 def _surge_fit(record: SurgeRecord, s: DesignSettings, notes: list[str]) -> SurgeFit | None:
@@ -557,13 +546,14 @@ def _surge_fit(record: SurgeRecord, s: DesignSettings, notes: list[str]) -> Surg
         return None
 
 
-def _variants(s: DesignSettings) -> list[tuple[str, str]]:
-    """(base, vertex) of the other support models: every other base with the design's vertex, then the other
-    vertex with the design's base (a hinge needs an even layer count)."""
+def _variants(model: FemSettings) -> list[FemSettings]:
+    """The structural model under the other support models: every other base with the model's vertex, then the
+    other vertex with the model's base (a hinge needs an even layer count)."""
     from hyparshield.structure.fem.supports import BASES, VERTICES
 
-    out = [(b, s.vertex) for b in BASES if b != s.base and not (b == "hinge" and s.layers % 2)]
-    return out + [(s.base, v) for v in VERTICES if v != s.vertex]
+    out = [model.with_supports(b, model.vertex) for b in BASES
+           if b != model.base and not (b == "hinge" and model.layers % 2)]
+    return out + [model.with_supports(model.base, v) for v in VERTICES if v != model.vertex]
 
 
 def summary_rows(result: DesignResult) -> list[tuple[str, str, str]]:

@@ -89,24 +89,39 @@ def cells(case: Annotated[Path, typer.Argument(help="case file (TOML)")],
     typer.echo(f"wrote {out}: {cf.grid.size} cells, total force ({kn(tot[0])}, {kn(tot[1])}, {kn(tot[2])}) kN")
 
 
-def run(case: Annotated[Path, typer.Argument(help="case file (TOML)")],
-        out: Annotated[Path, typer.Option("--out", help="output folder")] = Path("results"),
+def run(cases: Annotated[list[Path], typer.Argument(help="case files (TOML); one output folder each")],
+        out: Annotated[Path, typer.Option("--out", help="output folder (with several cases, one sub-folder per "
+                                          "case, named by the case)")] = Path("results"),
+        design: Annotated[bool | None, typer.Option("--design/--no-design", help="the member design and its "
+                                                    "report (default: for a case with a [design] section)")]
+        = None,
         quiet: Annotated[bool, typer.Option("--quiet", help="no progress output")] = False,
         json_out: Annotated[bool, typer.Option("--json", help="print the summary as JSON")] = False,
         threads: Annotated[int | None, typer.Option("--threads", help="processes for the design's independent FEM "
                                                      "models (default: every core)")] = None,
         ) -> None:
-    """The main job: every stage of the chain available for CASE, with a report in OUT."""
+    """The main job: the validation of the reactions (closed form, exact, FEM) for every case and the member
+    design with its report for a case with a [design] section, outputs in OUT."""
     from hyparshield.app.pipeline import run_case
     from hyparshield.config import load_case
 
     with guard():
         check_out_folder(out)
         workers = check_threads(threads)
-        c = load_case(case)
-        summary = run_case(c, out, quiet=quiet or json_out, workers=workers)
+        loaded = [load_case(c) for c in cases]  # every case checked before the first runs
+        outs = [out] if len(loaded) == 1 else [out / c.name for c in loaded]
+        if len(set(outs)) < len(outs):
+            raise InputError("the cases' [case] names must differ: each names its output folder under --out")
+        for o in outs:
+            check_out_folder(o)
+        summaries = [run_case(c, o, quiet=quiet or json_out, design=design, workers=workers)
+                     for c, o in zip(loaded, outs, strict=True)]
     if json_out:
-        print_json(summary.to_dict())
+        print_json(summaries[0].to_dict() if len(summaries) == 1 else {s.case: s.to_dict() for s in summaries})
+        return
+    for s, o in zip(summaries, outs, strict=True):
+        verdict = "" if s.design is None else f"; design {'PASS' if s.design.passes else 'FAIL'}"
+        typer.echo(f"{s.case}: outputs in {o}/ ({s.wall_s:.1f} s{verdict})")
 
 
 def register(app: typer.Typer, plot_app: typer.Typer) -> None:

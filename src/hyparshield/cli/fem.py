@@ -11,35 +11,36 @@ from hyparshield.cli._common import FIGURE_SUFFIXES, check_out_file, guard, prin
 from hyparshield.errors import InputError
 
 
-def _settings(case: Any, cells: int | None, layers: int | None, base: str | None,
-              column: bool | None, vertex: str | None = None, model: str | None = None,
-              zones: str | None = None) -> dict[str, Any]:
-    """Command-line options over the case's [fem] section over the defaults."""
-    from hyparshield.structure.fem import FemSettings
-    from hyparshield.structure.fem.settings import MODELS
-    from hyparshield.structure.fem.supports import VERTICES
+def model_settings(case: Any, cells: int | None = None, layers: int | None = None, supports: str | None = None,
+                   base: str | None = None, vertex: str | None = None, column: bool | None = None,
+                   model: str | None = None, zones: str | None = None) -> Any:
+    """The structural model: the command line's options over the case's ``[fem]`` section over the defaults
+    (the design's model), applied with ``dataclasses.replace`` so that :class:`FemSettings` checks them once."""
+    from dataclasses import replace
 
-    s = case.sections.get("fem") or FemSettings()
-    out = {"cells": s.cells if cells is None else cells, "layers": s.layers if layers is None else layers,
-           "base": s.base if base is None else base, "column": s.column if column is None else column,
-           "column_size": s.column_size, "vertex": s.vertex if vertex is None else vertex,
-           "model": s.model if model is None else model, "zones": s.zones()}
-    if out["model"] not in MODELS:
-        raise InputError(f"--model = {out['model']!r}: allowed values are {', '.join(MODELS)}")
-    if out["vertex"] not in VERTICES:
-        raise InputError(f"--vertex = {out['vertex']!r}: allowed values are {', '.join(VERTICES)}")
-    if out["model"] == "shell" and layers is not None:
+    from hyparshield.structure.fem.settings import case_fem_settings
+
+    s = case_fem_settings(case)
+    if model == "shell" and layers is not None:
         raise InputError(f"--layers = {layers}: the shell model has no layers through the thickness (the brick "
                          "model has); leave --layers out with --model shell")
+    over: dict[str, Any] = {k: v for k, v in (("cells", cells), ("layers", layers), ("model", model))
+                            if v is not None}
+    if supports is not None:  # a named set: its base, vertex and column unless given too
+        over.update(supports=supports, base=base, vertex=vertex, column=column)
+    else:
+        over.update({k: v for k, v in (("base", base), ("vertex", vertex), ("column", column)) if v is not None})
     if zones is not None:
-        out["zones"] = parse_zones(zones)
-    return out
+        b, v = parse_zones(zones)
+        over.update(base_zone=b, vertex_zone=v)
+    try:
+        return replace(s, **over)
+    except InputError as exc:  # name the option rather than the case file's key
+        raise InputError(str(exc).replace("[fem] ", "--")) from None
 
 
-def parse_zones(text: str) -> Any:
-    """``"B,V"`` → SupportZones(base = B m, vertex = V m)."""
-    from hyparshield.structure.fem.zones import SupportZones
-
+def parse_zones(text: str) -> tuple[float, float]:
+    """``"B,V"`` → (base zone width m, vertex zone side m)."""
     parts = [p.strip() for p in str(text).split(",")]
     try:
         if len(parts) != 2:
@@ -47,7 +48,7 @@ def parse_zones(text: str) -> Any:
         b, v = float(parts[0]), float(parts[1])
     except ValueError:
         raise InputError(f"--zones {text!r} must be BASE,VERTEX in metres, e.g. 0.3,1.0") from None
-    return SupportZones(base=b, vertex=v)
+    return b, v
 
 
 def _loads(case: Any, spec: str, cells: int) -> Any:
@@ -58,63 +59,72 @@ def _loads(case: Any, spec: str, cells: int) -> Any:
     return None
 
 
-def _run(case_path: Path, cells: int | None, layers: int | None, base: str | None, column: bool | None,
-         loads: str, quiet: bool, load_point: str = "centre", vertex: str | None = None, model: str | None = None,
-         zones: str | None = None) -> Any:
-    """Load the case, resolve the settings, check everything, run the FEM (with a spinner on a TTY)."""
+def _run(case_path: Path, opts: dict[str, Any], loads: str, quiet: bool, load_point: str = "centre") -> Any:
+    """Load the case, resolve the model, check everything, run it (with a spinner on a TTY)."""
     import contextlib
+    from dataclasses import replace
 
     from rich.console import Console
 
     from hyparshield.cells import load_cell_forces
     from hyparshield.config import load_case
-    from hyparshield.structure.fem import ColumnSpring, check_loads, run_fem
+    from hyparshield.structure.fem import check_loads
     from hyparshield.structure.fem.loads import LOAD_POINTS
+    from hyparshield.structure.fem.settings import run_model
 
     if load_point not in LOAD_POINTS:
         raise InputError(f"--load-point = {load_point!r}: allowed values are {', '.join(LOAD_POINTS)}")
     c = load_case(case_path)
-    s = _settings(c, cells, layers, base, column, vertex, model, zones)
+    s = model_settings(c, **opts)
     if loads not in ("exact", "none"):
         lf = load_cell_forces(loads)
-        if cells is None:  # a loads file sets the mesh unless --cells says otherwise
-            s["cells"] = lf.n
+        if opts.get("cells") is None and lf.n != s.cells:  # a loads file sets the mesh unless --cells says otherwise
+            s = replace(s, cells=lf.n)
     else:
-        lf = _loads(c, loads, s["cells"])
-    check_loads(lf, c.panel, s["cells"])  # clear errors before any long work
-    col = ColumnSpring.default(c.material.E, s["column_size"]) if s["column"] else None
+        lf = _loads(c, loads, s.cells)
+    check_loads(lf, c.panel, s.cells)  # clear errors before any long work
+    s.check(c.panel)
     console = Console(stderr=True, quiet=quiet or not stderr_is_tty())
-    status = console.status(f"FEM ({s['model']}): {s['cells']} cells, base {s['base']}, vertex {s['vertex']} …") \
-        if not console.quiet else contextlib.nullcontext()
-    common = {"cells": s["cells"], "base": s["base"], "vertex": s["vertex"], "column": col,
-              "head_size": s["column_size"], "zones": s["zones"], "rho_g": c.material.rho * c.water.g}
+    status = console.status(f"FEM: {s.label()} …") if not console.quiet else contextlib.nullcontext()
     with status:
-        if s["model"] == "shell":
-            from hyparshield.structure.fem.shell import run_shell
+        return c, run_model(c.panel, lf, c.material, s, rho_g=c.material.rho * c.water.g, load_point=load_point)
 
-            return c, run_shell(c.panel, lf, c.material, **common)
-        return c, run_fem(c.panel, lf, c.material, layers=s["layers"], load_point=load_point, **common)
+
+#: the model options that fem, plot moments and plot deformed share (help texts)
+_HELP = {
+    "cells": "cells per side per quadrant (default: [fem] cells or 6; a --loads file's own)",
+    "layers": "brick layers through the thickness (default: [fem] layers or 10)",
+    "supports": "a named support set: design (hinge plate, column head, column spring: the default), paper "
+                "(clamped base edge, point vertex, column spring) or closed-form (soffit base line, point "
+                "vertex as a roller, no column: the closed form's)",
+    "base": "plate (a hinge plate: the base section held plane, turning about its mid-thickness line), hinge "
+            "(the mid-thickness node line alone, even layers), pin (soffit base line) or all (every base-edge "
+            "node fixed: a clamp, the paper's words); overrides --supports",
+    "vertex": "head (the column head over its footprint) or point (the soffit vertex node, the paper's); "
+              "overrides --supports",
+    "model": "brick (SSPbrick solid) or shell (the mid-surface in shell elements, the independent check)",
+    "zones": "support zones left out of the peak moments, BASE,VERTEX in m (default 0.3 and twice the column "
+             "size; 0,0: none)",
+    "column": "vertex spring for the column (kv = 3 E Ic / H³); overrides --supports",
+}
+
+
+Cells = Annotated[int | None, typer.Option("--cells", help=_HELP["cells"])]
+Layers = Annotated[int | None, typer.Option("--layers", help=_HELP["layers"])]
+SupportsOpt = Annotated[str | None, typer.Option("--supports", help=_HELP["supports"])]
+Base = Annotated[str | None, typer.Option("--base", help=_HELP["base"])]
+Vertex = Annotated[str | None, typer.Option("--vertex", help=_HELP["vertex"])]
+ModelOpt = Annotated[str | None, typer.Option("--model", help=_HELP["model"])]
+Zones = Annotated[str | None, typer.Option("--zones", help=_HELP["zones"])]
+Column = Annotated[bool | None, typer.Option("--column/--no-column", help=_HELP["column"])]
+Loads = Annotated[str, typer.Option("--loads", help="'exact' (exact hydrostatic cells at the case's hw), 'none' "
+                                    "(self-weight only) or a CellForces file (.csv/.json)")]
 
 
 def fem(case: Annotated[Path, typer.Argument(help="case file (TOML)")],
-        cells: Annotated[int | None, typer.Option("--cells", help="cells per side per quadrant (default: [fem] or 6)")]
-        = None,
-        layers: Annotated[int | None, typer.Option("--layers", help="brick layers through the thickness")] = None,
-        loads: Annotated[str, typer.Option("--loads", help="'exact' (exact hydrostatic cells at the case's hw), "
-                                           "'none' (self-weight only) or a CellForces file (.csv/.json)")] = "exact",
-        base: Annotated[str | None, typer.Option("--base", help="plate (a hinge plate: the base section held "
-                                                 "plane, turning about its mid-thickness line), hinge (the "
-                                                 "mid-thickness node line alone, even layers), pin (soffit base "
-                                                 "line) or all (every base-edge node fixed: a clamp, the paper's "
-                                                 "words)")] = None,
-        vertex: Annotated[str | None, typer.Option("--vertex", help="point (the soffit vertex node, the paper) or "
-                                                   "head (the column head over its footprint)")] = None,
-        model: Annotated[str | None, typer.Option("--model", help="brick (SSPbrick solid) or shell (the "
-                                                  "mid-surface in shell elements, the independent check)")] = None,
-        zones: Annotated[str | None, typer.Option("--zones", help="support zones left out of the peak moments, "
-                                                  "BASE,VERTEX in m (e.g. 0.3,1.0)")] = None,
-        column: Annotated[bool | None, typer.Option("--column/--no-column", help="vertex spring for the column "
-                                                    "(kv = 3 E Ic / h³)")] = None,
+        cells: Cells = None, layers: Layers = None, loads: Loads = "exact", supports: SupportsOpt = None,
+        base: Base = None, vertex: Vertex = None, model: ModelOpt = None, zones: Zones = None,
+        column: Column = None,
         json_out: Annotated[bool, typer.Option("--json", help="print the scalar results as JSON (N, m, N·m/m)")]
         = False,
         vtk: Annotated[Path | None, typer.Option("--vtk", help="write the mesh with displacements and stresses "
@@ -123,10 +133,16 @@ def fem(case: Annotated[Path, typer.Argument(help="case file (TOML)")],
                                                 "node, the paper) or pressure (at its centre of pressure)")]
         = "centre",
         ) -> None:
-    """OpenSees brick model of the panel under cell forces: reactions, displacements, moments, column demands."""
+    """The structural model of the panel under cell forces: reactions, displacements, moments, column demands.
+
+    The model is the case's [fem] section over the defaults, the design's (10 brick layers, hinge plate,
+    column head and spring, zones 0.3 m and twice the column size): the same model that design and plot
+    moments run. --supports paper or closed-form gives the paper's or the closed form's supports."""
     from hyparshield.analytic import reactions as closed_form
     from hyparshield.structure.fem import write_vtk
 
+    opts = {"cells": cells, "layers": layers, "supports": supports, "base": base, "vertex": vertex,
+            "column": column, "model": model, "zones": zones}
     with guard():
         if vtk is not None and model == "shell":
             raise InputError("--vtk writes the brick model's mesh; leave it out with --model shell")
@@ -134,8 +150,7 @@ def fem(case: Annotated[Path, typer.Argument(help="case file (TOML)")],
             check_out_file(vtk, "--vtk")
         if vtk is not None and vtk.suffix.lower() != ".vtu":
             raise InputError(f"--vtk {str(vtk)!r}: the extension must be .vtu")
-        c, r = _run(case, cells, layers, base, column, loads, quiet=json_out, load_point=load_point, vertex=vertex,
-                    model=model, zones=zones)
+        c, r = _run(case, opts, loads, quiet=json_out, load_point=load_point)
         if vtk is not None:
             if getattr(r, "model", "brick") == "shell":
                 raise InputError("--vtk writes the brick model's mesh; leave it out with --model shell")
@@ -144,63 +159,96 @@ def fem(case: Annotated[Path, typer.Argument(help="case file (TOML)")],
         print_json(r.to_dict())
         return
     typer.echo(r.table())
+    typer.echo(_glossary(r))
     if loads == "exact":
         ana = closed_form(c.panel, c.hw, c.water.rho, c.material.rho, c.water.g)
-        rel = r.forces.relative_to(ana)
-        typer.echo("difference from the closed form: " + ", ".join(
-            f"{k} {100 * rel[k]:+.2f} %" for k in ("base_x", "base_z", "vertex_z")))
+        typer.echo(closed_form_lines(r, ana))
     if vtk is not None:
         typer.echo(f"wrote {vtk}")
 
 
+def _glossary(r: Any) -> str:
+    """The symbols the table printed, each defined in one wrapped line."""
+    import textwrap
+
+    from hyparshield.structure.fem.result import GLOSSARY
+
+    keys = ["γc", "P1–P5", "Nc, Vc, Mc"] + (["Mu, Mv"] if r.moments is not None else [])
+    return "\n".join(textwrap.fill(f"{k}: {GLOSSARY[k]}", _width(), subsequent_indent="    ") for k in keys)
+
+
+def _width() -> int:
+    """The console's width for prose (at most 100 characters)."""
+    import shutil
+
+    return max(40, min(shutil.get_terminal_size((100, 24)).columns, 100))
+
+
+def closed_form_lines(r: Any, closed: Any) -> str:
+    """The FEM's reactions against the closed form's (value/reference − 1), with the modelling differences that
+    explain them (:func:`~hyparshield.structure.fem.result.comparison_notes`) as numbered footnotes."""
+    import textwrap
+
+    from hyparshield.reactions import COMPONENTS, LABELS
+    from hyparshield.structure.fem.result import comparison_notes
+
+    rel = r.forces.relative_to(closed)
+    notes = comparison_notes(r)
+    refs = "".join(f"[{i + 1}]" for i in range(len(notes)))
+    head = ("difference from the closed form (hinge on the soffit base line, roller at the vertex): "
+            + ", ".join(f"{LABELS[k]} {100 * rel[k]:+.2f} %" for k in COMPONENTS) + f" {refs}")
+    lines = textwrap.wrap(head, _width())
+    for i, n in enumerate(notes):
+        lines += textwrap.wrap(f"[{i + 1}] {n}", _width(), subsequent_indent="    ")
+    return "\n".join(lines)
+
+
 def plot_moments_cmd(case: Annotated[Path, typer.Argument(help="case file (TOML)")],
                      out: Annotated[Path, typer.Option("--out", help="image file")] = Path("moments.png"),
-                     cells: Annotated[int | None, typer.Option("--cells", help="cells per side per quadrant")] = None,
-                     layers: Annotated[int, typer.Option("--layers", help="brick layers (≥ 2)")] = 10,
-                     base: Annotated[str | None, typer.Option("--base", help="plate, hinge, pin or all")] = None,
-                     column: Annotated[bool, typer.Option("--column/--no-column", help="vertex column spring")] = True,
-                     loads: Annotated[str, typer.Option("--loads", help="exact, none or a CellForces file")] = "exact",
-                     vertex: Annotated[str | None, typer.Option("--vertex", help="point or head")] = None,
-                     model: Annotated[str | None, typer.Option("--model", help="brick or shell")] = None,
-                     zones: Annotated[str | None, typer.Option("--zones", help="support zones BASE,VERTEX (m)")]
-                     = None,
+                     cells: Cells = None, layers: Layers = None, loads: Loads = "exact",
+                     supports: SupportsOpt = None, base: Base = None, vertex: Vertex = None, model: ModelOpt = None,
+                     zones: Zones = None, column: Column = None,
                      ) -> None:
-    """Mu and Mv maps (kN·m/m) over the panel, like the paper's Fig. 12(c)."""
+    """Mu and Mv maps (kN·m/m) over the panel, like the paper's Fig. 12(c), by the same model as fem and design."""
     import matplotlib.pyplot as plt
 
     from hyparshield.plotting import save_figure, use_headless_backend
     from hyparshield.structure.fem import plot_moments
 
+    opts = {"cells": cells, "layers": layers, "supports": supports, "base": base, "vertex": vertex,
+            "column": column, "model": model, "zones": zones}
     with guard():
         check_out_file(out, "--out", FIGURE_SUFFIXES)
-        if layers < 2:
+        if layers is not None and layers < 2:
             raise InputError(f"--layers = {layers}: moment maps need at least 2 layers")
         use_headless_backend()
-        _, r = _run(case, cells, None if model == "shell" else layers, base, column, loads, quiet=False,
-                    vertex=vertex, model=model, zones=zones)
+        _, r = _run(case, opts, loads, quiet=False)
+        if r.moments is None:
+            raise InputError(f"[fem] layers = {r.layers}: moment maps need at least 2 layers (--layers)")
         fig, axes = plt.subplots(1, 2, figsize=(11, 5.5), layout="constrained")
         plot_moments(r, "mu", ax=axes[0])
         plot_moments(r, "mv", ax=axes[1])
         save_figure(fig, out)
-    typer.echo(f"wrote {out}")
+    typer.echo(f"wrote {out}: {r.table().splitlines()[0]}")
+    typer.echo(f"largest 1 m-averaged |Mu| {r.max_mu / 1e3:.2f} kN·m/m, |Mv| {r.max_mv / 1e3:.2f} kN·m/m")
 
 
 def plot_deformed_cmd(case: Annotated[Path, typer.Argument(help="case file (TOML)")],
                       out: Annotated[Path, typer.Option("--out", help="image file")] = Path("deformed.png"),
-                      cells: Annotated[int | None, typer.Option("--cells", help="cells per side per quadrant")] = None,
-                      layers: Annotated[int | None, typer.Option("--layers", help="brick layers")] = None,
-                      base: Annotated[str | None, typer.Option("--base", help="all or pin")] = None,
-                      column: Annotated[bool | None, typer.Option("--column/--no-column", help="column spring")] = None,
-                      loads: Annotated[str, typer.Option("--loads", help="exact, none or a CellForces file")] = "exact",
+                      cells: Cells = None, layers: Layers = None, loads: Loads = "exact",
+                      supports: SupportsOpt = None, base: Base = None, vertex: Vertex = None, zones: Zones = None,
+                      column: Column = None,
                       ) -> None:
-    """The deformed shield (magnified), coloured by the displacement magnitude."""
+    """The deformed shield (magnified), coloured by the displacement magnitude, by the same model as fem."""
     from hyparshield.plotting import save_figure, use_headless_backend
     from hyparshield.structure.fem import plot_deformed
 
+    opts = {"cells": cells, "layers": layers, "supports": supports, "base": base, "vertex": vertex,
+            "column": column, "model": "brick", "zones": zones}
     with guard():
         check_out_file(out, "--out", FIGURE_SUFFIXES)
         use_headless_backend()
-        _, r = _run(case, cells, layers, base, column, loads, quiet=False)
+        _, r = _run(case, opts, loads, quiet=False)
         ax = plot_deformed(r)
         save_figure(ax.figure, out)
     typer.echo(f"wrote {out}")

@@ -119,8 +119,7 @@ class FemResult(ResultProperties):
 
     def table(self) -> str:
         """A readable table (kN, mm, kN·m/m)."""
-        return "\n".join(result_lines(self, f"FEM: {self.cells} × {self.cells} cells per quadrant, {self.layers} "
-                                             f"layer(s), {support_label(self)}, {len(self.mesh.bricks)} bricks "
+        return "\n".join(result_lines(self, f"FEM model: {model_label(self)}; {len(self.mesh.bricks):,} bricks "
                                              f"(half model), {self.runtime_s:.2f} s"))
 
     def __str__(self) -> str:
@@ -130,7 +129,7 @@ class FemResult(ResultProperties):
 def result_dict(r: Any) -> dict[str, Any]:
     """The scalar results shared by the brick and the shell models (SI units): supports, reactions, applied
     loads, volumes, monitor displacements, peak moments and column demands."""
-    d: dict[str, Any] = {"base": r.base, "vertex": r.vertex, "head_size": r.head_size,
+    d: dict[str, Any] = {"label": model_label(r), "base": r.base, "vertex": r.vertex, "head_size": r.head_size,
                          "zones": r.zones.to_dict() if r.zones is not None else None,
                          "column": r.column.to_dict() if r.column else None,
                          "spring_k": r.spring_k, "self_weight": r.self_weight,
@@ -150,7 +149,9 @@ def result_dict(r: Any) -> dict[str, Any]:
 
 def result_lines(r: Any, title: str) -> list[str]:
     """The readable table (kN, mm, kN·m/m) shared by the brick and the shell models, under ``title``."""
-    lines = [title, f"{'quantity':<26}{'value':>16}"]
+    import textwrap
+
+    lines = [*textwrap.wrap(title, 78, subsequent_indent="  "), f"{'quantity':<26}{'value':>16}"]
     for k in _REACTIONS:
         lines.append(f"{_LABELS[k] + ' (kN)':<26}{r.reaction(k) / 1e3:>16,.2f}")
     lines.append(f"{'uplift (Base-Z < 0)':<26}{'YES' if r.uplift else 'no':>16}")
@@ -167,8 +168,56 @@ def result_lines(r: Any, title: str) -> list[str]:
     return lines
 
 
-def support_label(r: Any) -> str:
-    """"base = …, vertex = … [head], column = …" for a table title."""
-    col = "none" if r.column is None else f"{r.column.width * 1e3:.0f} × {r.column.depth * 1e3:.0f} mm"
-    head = f" {r.head_size * 1e3:.0f} mm" if r.head_size is not None else ""
-    return f"base = {r.base}, vertex = {r.vertex}{head}, column = {col}"
+#: every symbol the FEM tables print, defined once
+GLOSSARY: dict[str, str] = {
+    "γc": "the self-weight's volume correction Vp / (2 Σ ci): the panel's true volume over the sum of the bricks' "
+          "sector volumes (METHOD §4.4, P11)",
+    "P1–P5": "monitor points on the upper quadrant's shield face at (λ1, λ2): P1 (0, 1) top edge on the spine, "
+             "P2 (1, 1) top outer corner, P3 (1, ½) middle of the side edge, P4 (0, ½) middle of the spine, "
+             "P5 (½, ½) centre of the quadrant",
+    "Mu, Mv": "bending moments per metre (P12, P13) about the panel's two ruling directions, averaged over 1 m, "
+              "largest outside the support zones; positive: tension on the shield",
+    "Nc, Vc, Mc": "the column's axial force, shear and moment: Nc = Vertex-Z, Vc = the column spring's force "
+                  "(Vertex-X), Mc = Vc·H with H the column's height (the panel's h unless column_height is set)",
+}
+
+
+def comparison_notes(r: Any) -> list[str]:
+    """Why the model's reactions differ from the closed form's, one sentence per modelling difference.
+
+    The closed form (METHOD §2) hinges the base on the soffit line and carries the vertex on a roller
+    (no horizontal force); every difference of ``r``'s supports from those is named with its size where it
+    has one (N, m). With the closed form's own supports the remainder is discretisation.
+    """
+    notes = []
+    if r.column is not None and abs(r.vertex_x) > 0.0:
+        notes.append(f"the column spring carries Vc = {abs(r.vertex_x) / 1e3:,.1f} kN of the water's push at the "
+                     "vertex, where the closed form's roller carries none: Base-X is smaller by Vc, and the "
+                     "moment of Vc about the base lowers the uplift (Base-Z) and Vertex-Z")
+    if r.base == "all":
+        notes.append("the base is clamped (every base-edge node fixed): it takes part of the overturning moment "
+                     "that the closed form's hinge leaves to the vertex")
+    elif r.base in ("plate", "hinge"):
+        m = r.mesh
+        t = float(np.linalg.norm(m.nodes[m.node(0, 0, m.nk - 1)] - m.nodes[m.node(0, 0, 0)]))
+        notes.append(f"the base hinge turns about the section's mid-thickness line, {t / 2 * 1e3:.0f} mm from the "
+                     "closed form's hinge on the soffit line")
+    if r.vertex == "head" and r.head_size is not None:
+        notes.append(f"the vertex reaction spreads over the column head ({r.head_size:.2f} × {r.head_size:.2f} m)")
+    if not notes or (r.base == "pin" and r.vertex == "point" and r.column is None):
+        notes.append("the supports are the closed form's: the difference is the mesh's and shrinks as it refines")
+    return notes
+
+
+def model_label(r: Any) -> str:
+    """The structural model that produced ``r`` in one line, for every table, figure title and file:
+    the element model (brick with its layers, or shell), the mesh, the base and vertex supports, the column
+    spring and the support zones, e.g. "brick 10 layers, 6 × 6 cells/quadrant; base plate, vertex head
+    0.50 m, column 0.50 × 0.50 m; zones: base 0.30 m, vertex 1.00 m"."""
+    kind = getattr(r, "model", "brick")
+    elem = f"brick {r.layers} layer{'s' if r.layers != 1 else ''}" if kind == "brick" else "shell"
+    head = f" {r.head_size:.2f} m" if r.vertex == "head" and r.head_size is not None else ""
+    col = "no column spring" if r.column is None else f"column {r.column.width:.2f} × {r.column.depth:.2f} m"
+    z = r.zones
+    zones = "zones: none" if z is None else f"zones: base {z.base:.2f} m, vertex {z.vertex:.2f} m"
+    return f"{elem}, {r.cells} × {r.cells} cells/quadrant; base {r.base}, vertex {r.vertex}{head}, {col}; {zones}"

@@ -1,70 +1,168 @@
-"""The optional ``[fem]`` section of a case file.
+"""The structural model: the optional ``[fem]`` section of a case file, one model behind every command.
 
-Keys (all optional): ``cells`` (per side per quadrant, default 6), ``layers``
-(bricks through the thickness, default 1), ``base`` ("plate" | "hinge" | "pin" | "all",
-default "all", the paper's; "hinge" needs an even layer count), ``vertex``
-("point" | "head", default "point", the paper's), ``column`` (true: a vertex
-spring for the column, default false), ``column_size`` (side of the square
-column and of its head in m, default 0.5), ``base_zone`` and ``vertex_zone``
-(m: the support zones left out of the peak moments; both absent: only the
-stacks touching the vertex node). ``model`` ("brick" | "shell", default
-"brick").
+``hyparshield fem``, ``plot moments``, ``plot deformed`` and ``design`` all run the model these
+settings describe (:func:`run_model`), so that one case gives one answer whichever command draws it.
+The defaults are the design's model (METHOD §5 with the supports of the structure as built):
+
+- ``cells`` = 6 per side per quadrant (36 cells, METHOD §5), ``layers`` = 10 bricks through the thickness;
+- ``supports`` = ``"design"``: the base on the hinge plate (``base = "plate"``, a hinge on the section's
+  centre line whose plate keeps the base section plane) and the vertex on the column head
+  (``vertex = "head"``, a stiff block of the column's size), with the column as a vertex spring
+  (``column = true``, kv = 3 E Ic / H³, H = ``column_height`` or the panel's h);
+- the support zones left out of the design moments: a band ``base_zone`` = 0.3 m along the base and a
+  square of side ``vertex_zone`` = twice ``column_size`` (1.0 m for the 0.5 m column) around the vertex.
+
+Two other named support sets are one key (or ``--supports``) away:
+
+- ``"paper"``: the paper's supports (METHOD §4.4): every base-edge node fixed (``base = "all"``, a clamp)
+  and the soffit vertex node alone (``vertex = "point"``);
+- ``"closed-form"``: the closed form's supports (METHOD §2): the soffit base line as the hinge
+  (``base = "pin"``), the soffit vertex node as a roller (``vertex = "point"``) and no column spring; the
+  route that checks the reactions against the closed form.
+
+``base`` and ``vertex`` given explicitly override the set's. ``model`` = ``"shell"`` runs the independent
+shell model of the mid-surface instead of the bricks (it has no layers).
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from typing import Any
+from dataclasses import dataclass, replace
+from typing import TYPE_CHECKING, Any
 
 from hyparshield._validate import check_int, check_range
 from hyparshield.errors import InputError
 from hyparshield.structure.fem.supports import BASES, VERTICES, ColumnSpring
 from hyparshield.structure.fem.zones import SupportZones
 
-#: the structural models: the SSPbrick solid (METHOD §4.4) or the shell of the mid-surface (the independent check)
-MODELS = ("brick", "shell")
+if TYPE_CHECKING:
+    from hyparshield.cells import CellForces
+    from hyparshield.geometry import Panel
+    from hyparshield.structure.fem.result import FemResult
+    from hyparshield.structure.fem.shell import ShellResult
+
+#: the element models: the SSPbrick solid (METHOD §4.4) or the shell of the mid-surface (the independent check)
+ELEMENT_MODELS = ("brick", "shell")
+#: the named support sets: (base, vertex, column spring) and what each one is
+SUPPORT_SETS: dict[str, tuple[str, str, bool, str]] = {
+    "design": ("plate", "head", True, "the structure as built: hinge plate at the base, column head and column "
+               "spring at the vertex"),
+    "paper": ("all", "point", True, "the paper's (METHOD §4.4): every base-edge node fixed (a clamp), the soffit "
+              "vertex node alone, column spring"),
+    "closed-form": ("pin", "point", False, "the closed form's: the soffit base line as the hinge, the soffit vertex "
+                    "node as a roller, no column spring"),
+}
 
 
 @dataclass(frozen=True)
 class FemSettings:
-    """Validated ``[fem]`` settings (lengths in m)."""
+    """The structural model (lengths in m); see the module docstring for the defaults and the support sets.
+
+    ``base``, ``vertex`` and ``column`` left as None take the support set's values; after construction they
+    are always set. ``vertex_zone`` None is twice ``column_size``; a zone of 0 m leaves nothing out but the
+    stacks that touch the vertex node.
+    """
 
     cells: int = 6
-    layers: int = 1
-    base: str = "all"
-    vertex: str = "point"
-    column: bool = False
+    layers: int = 10
+    supports: str = "design"
+    base: str | None = None
+    vertex: str | None = None
+    column: bool | None = None
     column_size: float = 0.5
-    base_zone: float | None = None
+    column_height: float | None = None
+    base_zone: float = 0.3
     vertex_zone: float | None = None
     model: str = "brick"
 
     def __post_init__(self) -> None:
+        if self.supports not in SUPPORT_SETS:
+            raise InputError(f"[fem] supports = {self.supports!r}: allowed values are {', '.join(SUPPORT_SETS)}")
+        base, vertex, column, _ = SUPPORT_SETS[self.supports]
+        for key, default in (("base", base), ("vertex", vertex), ("column", column)):
+            if getattr(self, key) is None:
+                object.__setattr__(self, key, default)
         check_int("[fem] cells", self.cells, lo=1, hi=100)
         check_int("[fem] layers", self.layers, lo=1, hi=100)
         if self.base not in BASES:
             raise InputError(f"[fem] base = {self.base!r}: allowed values are {', '.join(BASES)}")
         if self.vertex not in VERTICES:
             raise InputError(f"[fem] vertex = {self.vertex!r}: allowed values are {', '.join(VERTICES)}")
-        if self.model not in MODELS:
-            raise InputError(f"[fem] model = {self.model!r}: allowed values are {', '.join(MODELS)}")
+        if self.model not in ELEMENT_MODELS:
+            raise InputError(f"[fem] model = {self.model!r}: allowed values are {', '.join(ELEMENT_MODELS)}")
+        if self.model == "brick" and self.base == "hinge" and self.layers % 2:
+            raise InputError(f"[fem] layers = {self.layers}: base = 'hinge' needs an even number of layers (the "
+                             "hinge is the mid-thickness node line)")
         check_range("[fem] column_size", self.column_size, lo=0.0, lo_inclusive=False, hi=10.0, unit="m")
-        for key in ("base_zone", "vertex_zone"):
-            v = getattr(self, key)
-            if v is not None:
-                check_range(f"[fem] {key}", v, lo=0.0, hi=10.0, unit="m")
+        if self.column_height is not None:
+            check_range("[fem] column_height", self.column_height, lo=0.01, hi=100.0, unit="m")
+        check_range("[fem] base_zone", self.base_zone, lo=0.0, hi=5.0, unit="m")
+        if self.vertex_zone is not None:
+            check_range("[fem] vertex_zone", self.vertex_zone, lo=0.0, hi=10.0, unit="m")
 
-    def zones(self) -> SupportZones | None:
-        """The support zones (m), or None when neither size is given."""
-        if self.base_zone is None and self.vertex_zone is None:
-            return None
-        return SupportZones(base=self.base_zone or 0.0, vertex=self.vertex_zone or 0.0)
+    def zones(self) -> SupportZones:
+        """The support zones left out of the design moments (m).
+
+        ``base_zone`` (default 0.3 m, about three panel thicknesses: a line reaction spreads over one to three
+        thicknesses) along the base support line, and a square of side ``vertex_zone`` (default twice the
+        column size: the head's footprint and half its size again on every side) around the vertex hinge.
+        """
+        side = self.vertex_zone if self.vertex_zone is not None else 2.0 * self.column_size
+        return SupportZones(base=self.base_zone, vertex=side)
 
     def column_spring(self, E: float) -> ColumnSpring | None:
         """The vertex spring for modulus E (Pa), or None when ``column`` is false."""
-        return ColumnSpring.default(E, self.column_size) if self.column else None
+        if not self.column:
+            return None
+        return ColumnSpring(E=float(E), width=self.column_size, depth=self.column_size, height=self.column_height)
+
+    def to_dict(self) -> dict[str, Any]:
+        """The settings as run (m), with the zones and a one-line label."""
+        return {"model": self.model, "cells": self.cells, "layers": self.layers if self.model == "brick" else None,
+                "supports": self.supports, "base": self.base, "vertex": self.vertex, "column": self.column,
+                "column_size": self.column_size, "column_height": self.column_height,
+                "zones": self.zones().to_dict(), "label": self.label()}
+
+    def label(self) -> str:
+        """The model in one line (see :func:`~.result.model_label`)."""
+        elem = f"brick {self.layers} layer{'s' if self.layers != 1 else ''}" if self.model == "brick" else "shell"
+        head = f" {self.column_size:.2f} m" if self.vertex == "head" else ""
+        col = f"column {self.column_size:.2f} × {self.column_size:.2f} m" if self.column else "no column spring"
+        z = self.zones()
+        return (f"{elem}, {self.cells} × {self.cells} cells/quadrant; base {self.base}, vertex {self.vertex}{head}, "
+                f"{col}; zones: base {z.base:.2f} m, vertex {z.vertex:.2f} m")
+
+    def with_supports(self, base: str, vertex: str) -> FemSettings:
+        """The same model under other base and vertex supports (the design's support study)."""
+        return replace(self, base=base, vertex=vertex)
+
+    def check(self, panel: Panel) -> None:
+        """Raise ``ValueError`` when the mesh is too coarse for the support zones, before any analysis."""
+        from hyparshield.structure.fem.mesh import build_mesh
+        from hyparshield.structure.fem.zones import check_resolution
+
+        head = self.column_size if self.vertex == "head" else None
+        check_resolution(build_mesh(panel, self.cells, 2, head=head), self.zones())
 
 
+def run_model(panel: Panel, loads: CellForces | None, material: Any, settings: FemSettings | None = None,
+              rho_g: float | None = None, load_point: str = "centre") -> FemResult | ShellResult:
+    """Run the structural model ``settings`` (default :class:`FemSettings`, the design's) under ``loads``.
+
+    ``panel`` the geometry (m), ``material`` E (Pa), nu, rho (kg/m³), ``rho_g`` the unit weight ρs g (N/m³),
+    ``load_point`` "centre" or "pressure" (brick model only). The one entry point that ``fem``, ``plot
+    moments``, ``plot deformed`` and ``design`` share. Returns a :class:`~.result.FemResult` (brick) or a
+    :class:`~.shell.ShellResult` (shell).
+    """
+    s = settings if settings is not None else FemSettings()
+    common = {"cells": s.cells, "base": s.base, "vertex": s.vertex, "column": s.column_spring(material.E),
+              "head_size": s.column_size, "zones": s.zones(), "rho_g": rho_g}
+    if s.model == "shell":
+        from hyparshield.structure.fem.shell import run_shell
+
+        return run_shell(panel, loads, material, **common)
+    from hyparshield.structure.fem.run import run_fem
+
+    return run_fem(panel, loads, material, layers=s.layers, load_point=load_point, **common)
 
 
 def parse_fem_section(raw: dict[str, Any], section: str = "fem") -> FemSettings:
@@ -72,3 +170,8 @@ def parse_fem_section(raw: dict[str, Any], section: str = "fem") -> FemSettings:
     from hyparshield.config import spec_of, take
 
     return FemSettings(**take(section, raw, spec_of(FemSettings)))  # keys, types and defaults: the fields
+
+
+def case_fem_settings(case: Any) -> FemSettings:
+    """The case's structural model: its ``[fem]`` section, or the defaults."""
+    return case.sections.get("fem") or FemSettings()

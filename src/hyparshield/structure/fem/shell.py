@@ -68,7 +68,7 @@ from hyparshield.geometry import Panel, panel_points
 from hyparshield.reactions import ForceSet
 from hyparshield.structure.fem.mesh import MONITOR_POINTS, BrickMesh, build_mesh, footprint_bounds, mesh_lines
 from hyparshield.structure.fem.moments import MomentField, averaged_field, stack_frames
-from hyparshield.structure.fem.result import ResultProperties, result_dict, result_lines, support_label
+from hyparshield.structure.fem.result import ResultProperties, model_label, result_dict, result_lines
 from hyparshield.structure.fem.run import check_material, check_model_inputs, head_size_of
 from hyparshield.structure.fem.shell_adapter import ELEMENT, SHELL_NUMBERERS, SHELL_SYSTEMS, ShellModel, solve_shell
 from hyparshield.structure.fem.supports import HEAD_STIFFNESS, ColumnSpring, check_base
@@ -377,9 +377,9 @@ class ShellResult(ResultProperties):
 
     def table(self) -> str:
         """A readable table (kN, mm, kN·m/m)."""
-        return "\n".join(result_lines(self, f"shell ({self.element}): {self.cells} × {self.cells} cells per "
-                                             f"quadrant, {support_label(self)}, {self.moments.mu.size} elements "
-                                             f"(half model), {self.runtime_s:.2f} s"))
+        return "\n".join(result_lines(self, f"FEM model: {model_label(self)} ({self.element}); "
+                                             f"{self.moments.mu.size:,} elements (half model), "
+                                             f"{self.runtime_s:.2f} s"))
 
     def __str__(self) -> str:
         return self.table()
