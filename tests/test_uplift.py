@@ -13,6 +13,7 @@ from typer.testing import CliRunner
 
 from hyparshield.analytic import reactions
 from hyparshield.checks.uplift.study import (
+    CANDELA_MIN_R_OVER_A,
     UpliftStudy,
     evaluate_grid,
     parse_uplift_section,
@@ -224,6 +225,113 @@ def test_plot_returns_axes(lines):
     plt.close(fig)
 
 
+def _status_runs(statuses: list[str], kind: str) -> list[tuple[int, int]]:
+    """(first, last) index of each run of consecutive points with status ``kind``."""
+    runs: list[tuple[int, int]] = []
+    for k, s in enumerate(statuses):
+        if s == kind and runs and runs[-1][1] == k - 1:
+            runs[-1] = (runs[-1][0], k)
+        elif s == kind:
+            runs.append((k, k))
+    return runs
+
+
+def _expected_notes(lines, ln) -> tuple[str, list[str]]:
+    """From the line's points alone: the b1/b2 where uplift can occur, and each run without a root."""
+    q = lines.study.b1_b2
+    st = [p.status for p in ln.points]
+    can = [k for k, s in enumerate(st) if s != "no uplift in range"]
+    where = "" if not can else f"{q[can[0]]:.3g}" if can[0] == can[-1] else f"{q[can[0]]:.3g}–{q[can[-1]]:.3g}"
+    runs = [f"b1/b2 {q[a]:.3g}{'' if a == b else f'–{q[b]:.3g}'}: no root, {words}"
+            for kind, words in (("no uplift in range", "no uplift at any r/A"),
+                                ("uplift in whole range", "uplift at every r/A"))
+            for a, b in _status_runs(st, kind)]
+    return where, runs
+
+
+@pytest.fixture(scope="module")
+def figure(lines):
+    """The figure of the paper's lines, drawn (legend labels, title and texts laid out)."""
+    import matplotlib.pyplot as plt
+
+    ax = plot_uplift_lines(lines)
+    ax.figure.canvas.draw()
+    yield ax
+    plt.close(ax.figure)
+
+
+def test_figure_says_why_a_line_is_a_dot_stops_or_is_missing(lines, figure):
+    """Issue 38: each line's legend entry gives where uplift can occur and why the line ends (no root)."""
+    st = lines.study
+    statuses = {(ln.theta_deg, ln.hw_ratio): [p.status for p in ln.points] for ln in lines.lines}
+    # the paper's grid has a dot (55°, 0.5 h*), a line that stops (65°, 1 h*) and lines with no root at all
+    assert any(s.count("root") == 1 for s in statuses.values())
+    assert any(0 < s.count("root") < len(s) and "uplift in whole range" in s for s in statuses.values())
+    assert any("root" not in s for s in statuses.values())
+    legend = figure.get_legend()
+    ra = st.r_over_area
+    assert f"r/A = {ra[0]:.3g}–{ra[-1]:.3g} 1/m" in legend.get_title().get_text()  # the r range studied
+    labels = [t.get_text() for t in legend.get_texts()]
+    for ln in lines.lines:
+        head = f"θ1* = {ln.theta_deg:g}°, hw = {ln.hw_ratio:g} h*"
+        (label,) = [t for t in labels if t.startswith(head)]
+        where, runs = _expected_notes(lines, ln)
+        body = label.splitlines()[1]
+        if where:
+            assert "uplift can occur" in body and where in body, (head, label)
+        else:
+            assert "no uplift at any b1/b2" in body
+        for run in runs:
+            assert run in label, (head, run, label)
+        n_roots = statuses[(ln.theta_deg, ln.hw_ratio)].count("root")
+        assert ("no root" in label) == (n_roots < len(ln.points)), label
+        assert ("(a dot)" in label) == (n_roots == 1), label
+        assert ("(no line)" in label.splitlines()[0]) == (n_roots == 0), label
+
+
+def test_figure_legend_explains_the_markers(lines, figure):
+    """Filled and hollow markers: the legend says which water heights each stands for."""
+    labels = [t.get_text() for t in figure.get_legend().get_texts()]
+    (filled,) = [t for t in labels if t.startswith("filled marker")]
+    (hollow,) = [t for t in labels if t.startswith("hollow marker")]
+    drawn = figure.get_lines()[:len(lines.lines)]
+    for ln, art in zip(lines.lines, drawn, strict=True):
+        is_hollow = art.get_markerfacecolor() in ("white", "w", (1.0, 1.0, 1.0, 1.0))
+        listed = (hollow if is_hollow else filled).split("hw = ")[1]
+        assert f"{ln.hw_ratio:g}" in listed.removesuffix(" h*").split(", "), (ln.hw_ratio, filled, hollow)
+    assert "shape: θ1*" in figure.get_legend().get_title().get_text()
+
+
+def test_figure_candela_label_overprints_nothing(lines, figure):
+    """Candela's label lies where no marker or line of the figure is, and the legend stands clear of the plot."""
+    import matplotlib.pyplot as plt
+
+    fig = figure.figure
+    renderer = fig.canvas.get_renderer()
+    labels = [t for t in figure.texts if "Candela" in t.get_text()]
+    assert len(labels) == 1
+    box = labels[0].get_window_extent(renderer)
+    r = 4.5 / 2 * fig.dpi / 72.0  # marker radius (px)
+    for art in figure.get_lines():
+        xy = np.asarray(art.get_xydata(), float)
+        if np.ptp(xy[:, 0]) == 0.0 and np.ptp(xy[:, 1]) > 0 and np.isclose(xy[0, 0], CANDELA_MIN_R_OVER_A):
+            continue  # Candela's own vertical line
+        t = np.linspace(0.0, 1.0, 50)[:, None, None]
+        pts = np.vstack([xy, (xy[None, :-1] * (1 - t) + xy[None, 1:] * t).reshape(-1, 2)])
+        px = figure.transData.transform(pts[np.isfinite(pts).all(axis=1)])
+        hit = ((px[:, 0] > box.x0 - r) & (px[:, 0] < box.x1 + r) & (px[:, 1] > box.y0 - r)
+               & (px[:, 1] < box.y1 + r))
+        assert not hit.any(), (art.get_label(), box)
+    assert box.x0 >= figure.bbox.x0 and box.x1 <= figure.bbox.x1  # inside the axes, not clipped
+    assert box.y0 >= figure.bbox.y0 and box.y1 <= figure.bbox.y1
+    legend = figure.get_legend().get_window_extent(renderer)
+    assert legend.x0 >= figure.bbox.x1  # outside the plot: covers no point
+    candela = f"Candela's minimum r/A = {CANDELA_MIN_R_OVER_A:g} 1/m"
+    assert any(candela in t.get_text() for t in figure.get_legend().get_texts())
+    assert "(1/m)" in figure.get_xlabel() and "b1/b2" in figure.get_ylabel()
+    plt.close("all")
+
+
 runner = CliRunner()
 
 
@@ -233,11 +341,24 @@ def test_cli_json_shape():
     d = json.loads(res.stdout)
     assert set(d) == {"lines"} and len(d["lines"]) == 9
     for ln in d["lines"]:
-        assert set(ln) == {"theta_deg", "hw_ratio", "points"} and len(ln["points"]) == 16
+        assert set(ln) == {"theta_deg", "hw_ratio", "notes", "points"} and len(ln["points"]) == 16
         for p in ln["points"]:
-            assert set(p) == {"b1_b2", "r_over_A"}
+            assert set(p) == {"b1_b2", "r_over_A", "status"}
+            assert (p["r_over_A"] is None) == (p["status"] != "root")  # a null says why
             assert p["r_over_A"] is None or isinstance(p["r_over_A"], float)
+        assert ln["notes"][0].startswith(("uplift can occur", "no uplift at any"))
     assert [(ln["theta_deg"], ln["hw_ratio"]) for ln in d["lines"]][:2] == [(55.0, 0.5), (55.0, 0.75)]
+
+
+def test_cli_table_says_why_a_cell_is_empty(lines):
+    res = runner.invoke(app, ["uplift"])
+    assert res.exit_code == 0, res.output
+    ra = lines.study.r_over_area
+    assert f"—: no root in the r range studied (r/A = {ra[0]:.3g}–{ra[-1]:.3g} 1/m)" in res.stdout
+    for ln in lines.lines:
+        _, runs = _expected_notes(lines, ln)
+        for run in runs:
+            assert run in res.stdout
 
 
 def test_cli_case_section_csv_and_errors(tmp_path):

@@ -30,7 +30,12 @@ def uplift(case: Annotated[Path | None, typer.Argument(help="case file (TOML); i
            query: Annotated[bool, typer.Option("--query", help="design query for the case's panel and water "
                                                                "height instead of the study")] = False,
            ) -> None:
-    """Critical uplift lines (paper Table 1 by default), or with --query the uplift limits of one case."""
+    """Critical uplift lines (paper Table 1 by default), or with --query the uplift limits of one case.
+
+    Where a line has no root in the r range studied ('—' in the table, null r_over_A in --json) the notes
+    under the table, the JSON's status and notes, and the figure's legend say why: no uplift at any r/A
+    there, or uplift at every r/A.
+    """
     with guard():
         if plot is not None:
             check_out_file(plot, "--plot", FIGURE_SUFFIXES)
