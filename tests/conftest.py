@@ -35,3 +35,18 @@ def validation_panel() -> Panel:
 def poc_panel() -> Panel:
     """METHOD §5: the validation geometry with tpv = tpe = 0.116 m."""
     return Panel(b1=4.0, b2=4.0, c=4.0, r=1.92, h=3.0, tpv=0.116, tpe=0.116)
+
+
+def pytest_unconfigure(config: pytest.Config) -> None:
+    """After the summary: point stdout and stderr at /dev/null, so what native libraries print when the process
+    ends (OpenSees' "Process 0 Terminating") does not follow the test run's last line."""
+    import contextlib
+    import sys
+
+    for stream in (sys.stdout, sys.stderr):
+        with contextlib.suppress(Exception):
+            stream.flush()
+    with contextlib.suppress(OSError):
+        null = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(null, 1)
+        os.dup2(null, 2)

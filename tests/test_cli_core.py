@@ -117,6 +117,6 @@ def test_help_keeps_the_section_names_and_parse_errors_are_short():
     res = CliRunner().invoke(app, ["design", "--help"])
     assert res.exit_code == 0 and "[design] section is optional" in res.output
     res = CliRunner().invoke(app, ["fem", "--help"])
-    assert "(default: [fem] or 6)" in " ".join(res.output.split())
+    assert "(default: [fem] cells or 6" in " ".join(res.output.split())
     res = CliRunner().invoke(app, ["fem", "examples/validation.toml", "--cells", "abc"])
     assert res.exit_code == 2 and len(res.output.strip().splitlines()) <= 4 and "'--cells'" in res.output

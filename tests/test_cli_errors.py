@@ -49,7 +49,7 @@ def test_a_defect_in_a_computation_is_exit_1_with_a_log_not_bad_input(monkeypatc
         raise ValueError("operands could not be broadcast together with shapes (3,) (4,)")
 
     monkeypatch.setattr(fem_run, "moment_field", broken)
-    res = runner.invoke(app, ["fem", POC, "--cells", "2", "--layers", "2"])
+    res = runner.invoke(app, ["fem", POC, "--cells", "4", "--layers", "2"])
     assert res.exit_code == 1, res.output
     assert res.stderr.startswith("internal error: ValueError: operands could not be broadcast")
     assert "bad input" not in res.stderr and res.stderr.count("\n") == 1
@@ -59,7 +59,7 @@ def test_a_defect_in_a_computation_is_exit_1_with_a_log_not_bad_input(monkeypatc
     log.unlink()
 
 
-@pytest.mark.parametrize("command", [["fem", POC, "--cells", "2", "--layers", "2"], ["design", POC]])
+@pytest.mark.parametrize("command", [["fem", POC, "--cells", "4", "--layers", "2"], ["design", POC]])
 def test_an_analysis_failure_is_exit_1_in_every_command(monkeypatch, command) -> None:
     """The same exit code for a failed analysis in `fem` and `design` (before: 1 and 2)."""
     import hyparshield.structure.fem.run as fem_run
@@ -94,7 +94,7 @@ def test_warnings_are_one_line(capsys) -> None:
 def test_no_native_noise_and_no_source_tags_in_the_output(tmp_path) -> None:
     """The installed command prints no "Process 0 Terminating" (OpenSees, at exit) and no `file.py:NN` tags."""
     exe = Path(sys.executable).with_name("hyparshield")
-    res = subprocess.run([str(exe), "fem", POC, "--cells", "2", "--layers", "2"], capture_output=True, text=True,
+    res = subprocess.run([str(exe), "fem", POC, "--cells", "4", "--layers", "2"], capture_output=True, text=True,
                          check=False, timeout=120)
     assert res.returncode == 0, res.stderr
     assert "Process 0 Terminating" not in res.stdout + res.stderr

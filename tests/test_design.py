@@ -1,7 +1,7 @@
 """Member design (hyparshield.checks.design), its HTML report (hyparshield.app.report) and the ``design`` command.
 
 The end-to-end runs use the proof-of-concept geometry with a coarser FEM
-([design] cells = 4, layers = 4) to keep the suite fast; the command's
+([fem] cells = 4, layers = 4) to keep the suite fast; the command's
 default (6 cells, 10 layers) is timed in benchmarks, not here. The surge
 record is built by the test.
 """
@@ -26,7 +26,11 @@ from hyparshield.cli import app
 from hyparshield.config import load_case
 
 POC = Path(__file__).resolve().parents[1] / "examples" / "proof_of_concept.toml"
-FAST = "\n[design]\ncells = 4\nlayers = 4\n"
+
+
+def poc_with(design: str = "", fem: str = "") -> str:
+    """The proof of concept's case file with lines added to its [design] section (its last) and a [fem] section."""
+    return POC.read_text() + design + (f"\n[fem]\n{fem}" if fem else "")
 
 
 def _surge_csv(path: Path) -> Path:
@@ -42,7 +46,7 @@ def _surge_csv(path: Path) -> Path:
 def fast_case(tmp_path_factory) -> Path:
     d = tmp_path_factory.mktemp("design")
     p = d / "poc_fast.toml"
-    p.write_text(POC.read_text() + FAST)
+    p.write_text(poc_with(fem="cells = 4\nlayers = 4\n"))
     return p
 
 
@@ -146,7 +150,7 @@ def test_cli_design_json_and_report(fast_case, tmp_path):
 def test_cli_design_exit_code_is_the_verdict(tmp_path, extra, code, verdict):
     """Exit 0 when every check passes, 1 when any fails (the report is written either way), 2 on bad input."""
     case = tmp_path / "c.toml"
-    case.write_text(POC.read_text() + FAST + extra)
+    case.write_text(poc_with(extra, fem="cells = 4\nlayers = 4\n"))
     res = CliRunner().invoke(app, ["design", str(case), "--out", str(tmp_path / "o"), "--quiet"])
     assert res.exit_code == code, res.output
     assert json.loads((tmp_path / "o" / "summary.json").read_text())["verdict"] == verdict
@@ -157,7 +161,7 @@ def test_design_moment_lies_outside_the_support_zones(full_run):
     from hyparshield.structure.fem.zones import stack_distances
 
     f = full_run.hydrostatic.fem
-    z = full_run.settings.zones()
+    z = full_run.model.zones()
     pk = f.moments.peaks()
     y, from_base, from_spine = stack_distances(f.mesh)
     comp = "mv" if f.max_mv >= f.max_mu else "mu"
@@ -172,20 +176,22 @@ def test_design_moment_lies_outside_the_support_zones(full_run):
     ("", ["--surge", "missing.csv"], "does not exist"),
     ("", ["--waves", "2"], "must be H,T"),
     ("", ["--waves", "-1,10"], "--waves H"),
-    ("[design]\ncolumn_bar_area = -1.0\n", [], "column_bar_area"),
-    ("[design]\ncover = 0.4\n", [], "column.cover"),
-    ("[design]\ncolum_bars = 8\n", [], "unknown key"),
-    ("[design]\nstrip_bar = \"#99\"\n", [], "strip_bar"),
-    ("[design]\nwave_height = 2.0\n", [], "wave_period"),
-    ("[design]\nbase = \"fixed\"\n", [], "base = 'fixed': allowed values are plate, hinge, pin, all"),
-    ("[design]\nvertex = \"ring\"\n", [], "vertex = 'ring': allowed values are head, point"),
-    ("[design]\nlayers = 5\nbase = \"hinge\"\n", [], "base = 'hinge' needs an even number of layers"),
-    ("[design]\ncells = 2\n", [], "too coarse for the base support zone"),
-    ("[design]\nvertex_zone = 0.2\n", [], "[design] vertex_zone = 0.2 m is out of range"),
+    ("column_bar_area = -1.0\n", [], "column_bar_area"),
+    ("cover = 0.4\n", [], "column.cover"),
+    ("colum_bars = 8\n", [], "unknown key"),
+    ("strip_bar = \"#99\"\n", [], "strip_bar"),
+    ("wave_height = 2.0\n", [], "wave_period"),
+    ("cells = 4\n", [], "[design] cells: the structural model is set in [fem]"),
+    ("[fem]base = \"fixed\"\n", [], "base = 'fixed': allowed values are plate, hinge, pin, all"),
+    ("[fem]vertex = \"ring\"\n", [], "vertex = 'ring': allowed values are head, point"),
+    ("[fem]layers = 5\nbase = \"hinge\"\n", [], "base = 'hinge' needs an even number of layers"),
+    ("[fem]cells = 2\n", [], "too coarse for the base support zone"),
+    ("[fem]vertex_zone = 0.2\n", [], "[fem] vertex_zone = 0.2 m is out of range for the design"),
 ])
 def test_cli_bad_input_is_one_line_exit_2(tmp_path, extra, args, match):
     case = tmp_path / "c.toml"
-    case.write_text(POC.read_text() + "\n" + extra)
+    fem = extra.startswith("[fem]")
+    case.write_text(poc_with("" if fem else extra, extra.removeprefix("[fem]") if fem else ""))
     res = CliRunner().invoke(app, ["design", str(case), "--out", str(tmp_path / "o"), *args])
     assert res.exit_code == 2, res.output
     assert "error:" in res.output and match in res.output and "Traceback" not in res.output
@@ -199,8 +205,8 @@ def test_cli_empty_surge_file_is_a_clear_error(tmp_path):
 
 
 def test_settings_parse_and_validate():
-    s = parse_design_section({"cells": 4, "capacity": "peak", "design_heights": [0.5, 1], "column_bar": "#8"})
-    assert s.cells == 4 and s.design_heights == (0.5, 1.0) and s.column_section().bar_area == 510e-6
+    s = parse_design_section({"capacity": "peak", "design_heights": [0.5, 1], "column_bar": "#8"})
+    assert s.design_heights == (0.5, 1.0) and s.column_section(0.5).bar_area == 510e-6
     assert DesignSettings().strip_section(load_case(POC).panel).thickness == pytest.approx(0.1047, abs=5e-4)
     with pytest.raises(ValueError, match="design_heights"):
         parse_design_section({"design_heights": []})
@@ -282,6 +288,6 @@ def test_metric_bars_are_accepted_and_reported_in_mm(poc_panel):
 
     s = parse_design_section({"strip_bar": "H12", "column_bar": "H25"})
     strip = s.strip_section(poc_panel)
-    assert strip.bar_diameter == 0.012 and s.column_section().bar_diameter == 0.025
+    assert strip.bar_diameter == 0.012 and s.column_section(0.5).bar_diameter == 0.025
     with pytest.raises(ValueError, match=r"\[design\] strip_bar = 'H13': allowed bars are H8, H10"):
         parse_design_section({"strip_bar": "H13"})

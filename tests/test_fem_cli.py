@@ -114,8 +114,8 @@ def test_cli_fem_json_and_vtk(tmp_path):
     import meshio
 
     vtu = tmp_path / "fem.vtu"
-    res = runner.invoke(app, ["fem", str(EXAMPLES / "validation.toml"), "--cells", "2", "--base", "pin",
-                              "--json", "--vtk", str(vtu)])
+    res = runner.invoke(app, ["fem", str(EXAMPLES / "validation.toml"), "--cells", "2", "--supports",
+                              "closed-form", "--layers", "1", "--json", "--vtk", str(vtu)])
     assert res.exit_code == 0, res.output
     d = json.loads(res.stdout)
     assert d["cells"] == 2 and d["base"] == "pin" and d["layers"] == 1

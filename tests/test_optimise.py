@@ -9,16 +9,16 @@ from pathlib import Path
 import pytest
 from typer.testing import CliRunner
 
-from hyparshield.checks.design import DesignSettings
 from hyparshield.checks.optimise import SearchSpace, candidates, optimise
 from hyparshield.config import load_case
+from hyparshield.structure.fem import FemSettings
 
 
 @pytest.fixture(scope="module")
 def coarse_case():
     """The proof of concept with a coarse FEM (5 cells, 2 layers) so that a design run takes ~2 s."""
     c = load_case("examples/proof_of_concept.toml")
-    return replace(c, sections={**c.sections, "design": DesignSettings(cells=5, layers=2)})
+    return replace(c, sections={**c.sections, "fem": FemSettings(cells=5, layers=2)})
 
 
 def test_candidates_keep_the_site_fixed(coarse_case) -> None:
@@ -58,8 +58,8 @@ def test_bad_search_space() -> None:
 
 def test_cli_optimise_json(tmp_path) -> None:
     case = tmp_path / "c.toml"
-    text = Path("examples/proof_of_concept.toml").read_text().split("[fem]")[0]
-    case.write_text(text + "\n[design]\ncells = 5\nlayers = 2\n")
+    text = Path("examples/proof_of_concept.toml").read_text()
+    case.write_text(text + "\n[fem]\ncells = 5\nlayers = 2\n")
     from hyparshield.cli import app
 
     res = CliRunner().invoke(app, ["design", str(case), "--optimise", "--json"])

@@ -282,46 +282,92 @@ class DesignResult:
         return "PASS" if self.passes else "FAIL"
 
     def hold_down(self) -> dict[str, Any]:
-        """The base hold-down force for uplift (N, full panel) with its route and the reason for it.
+        """The base hold-down force for uplift (N, full panel): the largest over the load cases and the two
+        routes, with the load case, the route and the reason for it.
 
-        The closed form carries the vertex on a roller (no horizontal force); the FEM
-        adds the column as a spring, whose shear Vc tilts the moment balance about the
-        base and lowers the uplift. A softer (cracked) column gives back up to the
-        closed form's value, the limit of a column that gives no horizontal support, so
-        the larger of the two hold-downs is the design value.
+        The closed form (hydrostatic, or with Goda's waves) carries the vertex on a roller
+        (no horizontal force); the FEM adds the column as a spring, whose shear Vc tilts
+        the moment balance about the base and lowers the uplift. A softer (cracked) column
+        gives back up to the closed form's value, the limit of a column that gives no
+        horizontal support, so the larger of the two hold-downs is the design value, and
+        the largest over the load cases (hydrostatic, Goda waves, the SPH flume's cases,
+        which have the FEM route only) governs: the report prints it beside every load
+        case's FEM Base-Z (issue 38). ``closed_form`` and ``fem`` (N) are the two routes'
+        hold-downs under the governing load case (None where it has no closed form),
+        ``hydrostatic`` the hold-down under the hydrostatic load alone.
         """
-        closed = max(-float(self.closed_form.base_z), 0.0)
-        fem = max(-float(self.hydrostatic.fem.forces.base_z), 0.0)
-        route = "closed form" if closed >= fem else "FEM"
-        force = max(closed, fem)
+        def up(base_z: float) -> float:
+            return max(-float(base_z), 0.0)
+
+        cases = [(self.hydrostatic, up(self.closed_form.base_z))]
+        if self.waves is not None:
+            cases.append((self.waves, up(self.goda_reactions.base_z) if self.goda_reactions is not None else None))
+        cases += [(lc, None) for lc in self.sph_waves]
+        best = None  # (force, load case, route, closed-form hold-down, FEM hold-down)
+        for lc, closed in cases:
+            fem = up(lc.fem.forces.base_z)
+            route, force = ("closed form", closed) if closed is not None and closed >= fem else ("FEM", fem)
+            if best is None or force > best[0]:
+                best = (force, lc, route, closed, fem)
+        force, lc, route, closed, fem = best
+        hydro = max(up(self.closed_form.base_z), up(self.hydrostatic.fem.forces.base_z))
         if force == 0.0:
-            why = "no uplift by either route: the base is in compression"
+            why = "no uplift under any load case by either route: the base is in compression"
         elif route == "closed form":
-            why = (f"the closed form's roller at the vertex is the limit of a column that gives no horizontal "
-                   f"support; the FEM's column spring (Vc = {abs(self.hydrostatic.fem.vc) / 1e3:,.1f} kN) lowers "
-                   f"the uplift to {fem / 1e3:,.1f} kN, which a cracked or softer column would give back")
+            why = (f"the closed form's roller at the vertex is the limit of a column that gives no "
+                   f"horizontal support; the FEM's column spring (Vc = {abs(lc.fem.vc) / 1e3:,.1f} kN) lowers the "
+                   f"uplift to {fem / 1e3:,.1f} kN, which a cracked or softer column would give back")
         else:
-            why = "the FEM, with the column spring and the supports as modelled, needs the larger hold-down"
+            f = lc.fem
+            against = (f", against {closed / 1e3:,.1f} kN by the closed form" if closed is not None
+                       else " (the closed form has no such load case)")
+            why = (f"the FEM (base = {f.base}, vertex = {f.vertex}, with the column spring) needs the "
+                   f"larger hold-down{against}")
+        if lc is not self.hydrostatic:
+            why += f"; under the hydrostatic load alone it is {hydro / 1e3:,.1f} kN"
         return {"force": force, "per_metre": force / (2.0 * self.panel.c), "route": route, "why": why,
-                "closed_form": closed, "fem": fem}
+                "load_case": lc.name, "closed_form": closed, "fem": fem, "hydrostatic": hydro}
 
     def support_sentence(self) -> str:
-        """One sentence on how much the verdict rides on the support models, for the detailing of the base."""
+        """One sentence on how much the hydrostatic verdict rides on the support models, for the detailing of
+        the base and the vertex, generated from each model's largest demand/capacity ratio (issue 38: it must
+        say what the ratios beside it say); "" without the other support models.
+
+        Three cases: the panel fails under every support model (the range of ratios: no detail saves it),
+        passes under every one (the largest ratio), or passes under some and fails under others (the verdict
+        rides on the supports: which models flip it, and the detail the design assumes or could use).
+        """
         if not self.variants:
             return ""
         d = self.hydrostatic
-        worst = {v.fem.base + "/" + v.fem.vertex: max(c.ratio for c in v.checks) for v in self.variants}
-        flips = [k for k, v in zip(worst, self.variants, strict=True) if v.passes != d.passes]
-        own = f"base = {d.fem.base}, vertex = {d.fem.vertex}"
-        if not flips:
-            return (f"The verdict ({self.verdict}, {own}) holds under every other support model (largest "
-                    f"demand/capacity {max(worst.values()):.2f}): it does not ride on how the base is detailed.")
-        others = ", ".join(f"{k} (largest ratio {worst[k]:.2f})" for k in flips)
+
+        def label(lc: LoadCase) -> str:
+            return f"base = {lc.fem.base}, vertex = {lc.fem.vertex}"
+
+        def worst(lc: LoadCase) -> float:
+            return max(c.ratio for c in lc.checks)
+
+        models = (d, *self.variants)
+        lo, hi = min(models, key=worst), max(models, key=worst)
+        own = f"{label(d)}: largest demand/capacity {worst(d):.2f}"
+        if not any(m.passes for m in models):
+            return (f"Under the hydrostatic load the panel fails under every support model: its largest "
+                    f"demand/capacity is {worst(d):.2f} as designed ({label(d)}) and ranges from {worst(lo):.2f} "
+                    f"({label(lo)}) to {worst(hi):.2f} ({label(hi)}), so no detailing of the supports makes it "
+                    "pass: the section must be stronger.")
+        if all(m.passes for m in models):
+            return (f"Under the hydrostatic load the panel passes under every support model: its largest "
+                    f"demand/capacity is {worst(d):.2f} as designed ({label(d)}) and at most {worst(hi):.2f} "
+                    f"({label(hi)}), so the verdict does not ride on how the supports are detailed.")
+        flips = sorted((v for v in self.variants if v.passes != d.passes), key=worst)
+        others = ", ".join(f"{label(v)} ({worst(v):.2f})" for v in flips)
         if d.passes:
             return (f"The verdict rides on the supports: the panel passes as designed ({own}) but fails under "
                     f"{others}; detail the base as {_DETAIL[d.fem.base]} and the vertex as {_DETAIL[d.fem.vertex]}.")
-        return (f"The panel fails as designed ({own}) but would pass under {others}; a different base detail "
-                "could be considered, with the FEM run under that support model.")
+        best = flips[0]
+        return (f"The verdict rides on the supports: the panel fails as designed ({own}) but passes under "
+                f"{others}; a base detailed as {_DETAIL[best.fem.base]} and a vertex as "
+                f"{_DETAIL[best.fem.vertex]} could be considered, with the design run under that support model.")
 
     def design_heights(self) -> dict[str, float]:
         """Candidate design heights (m) labelled by their fraction of h*."""
@@ -427,6 +473,10 @@ def check_design(case: Case) -> tuple[DesignSettings, FemSettings]:
         raise InputError(f"panel thickness tpv = {p.tpv:g} m, tpe = {p.tpe:g} m: the design's FEM needs both > 0")
     if model.layers < 2:
         raise InputError(f"[fem] layers = {model.layers}: the design's moments need at least 2 brick layers")
+    z = model.zones()
+    if model.vertex == "head" and z.vertex < model.column_size:
+        raise InputError(f"[fem] vertex_zone = {z.vertex:g} m is out of range for the design: must be ≥ the column "
+                         f"size {model.column_size:g} m (the column head's stiff block is no demand)")
     s.column_section(model.column_size)
     s.strip_section(p)
     model.check(p)
@@ -556,32 +606,50 @@ def _variants(model: FemSettings) -> list[FemSettings]:
     return out + [model.with_supports(model.base, v) for v in VERTICES if v != model.vertex]
 
 
-def summary_rows(result: DesignResult) -> list[tuple[str, str, str]]:
-    """(quantity, value, verdict) rows in display units for tables."""
-    rows: list[tuple[str, str, str]] = [
-        ("water height hw (m)", f"{result.hw:.3f} ({result.hw / result.panel.h_star:.2f} h*)", ""),
-        ("closed-form Base-Z (kN)", f"{result.closed_form.base_z / 1e3:,.1f}",
-         "uplift (hold-down needed)" if result.closed_form.base_z < 0 else "no uplift"),
+def summary_rows(result: DesignResult) -> list[tuple[str, str, str, str, str, str]]:
+    """The design's summary in display units, for the report and the ``design`` command's table.
+
+    Rows of (quantity, unit, value, capacity, demand/capacity, verdict): one unit per row,
+    in its own column (kN, kN·m, kN·m/m, m); value and capacity are in that unit. A row
+    whose other five fields are empty is a heading for the rows below it (a load case,
+    the hold-down, the other support models). The demand/capacity column holds the
+    ratios; the last row is the overall verdict with the largest ratio of every load case.
+    """
+    def head(name: str) -> tuple[str, str, str, str, str, str]:
+        return (name, "", "", "", "", "")
+
+    base_z = float(result.closed_form.base_z)
+    rows: list[tuple[str, str, str, str, str, str]] = [
+        ("water height hw", "m", f"{result.hw:.3f}", "", "", ""),
+        ("hw / h*", "", f"{result.hw / result.panel.h_star:.2f}", "", "", ""),
+        ("closed-form Base-Z", "kN", f"{base_z / 1e3:,.1f}", "", "", "uplift" if base_z < 0 else "no uplift"),
     ]
-    for lc in (result.hydrostatic, result.waves, *result.sph_waves):
-        if lc is None:
-            continue
+    cases = [lc for lc in (result.hydrostatic, result.waves, *result.sph_waves) if lc is not None]
+    for lc in cases:
         dm = lc.demands
-        rows += [(f"[{lc.name}] Nc / Vc (kN)", f"{dm['Nc'] / 1e3:,.1f} / {dm['Vc'] / 1e3:,.1f}", ""),
-                 (f"[{lc.name}] FEM Base-Z (kN)", f"{lc.fem.forces.base_z / 1e3:,.1f}",
-                  "uplift" if lc.fem.uplift else "")]
+        rows += [head(f"load case: {lc.name}"),
+                 ("Nc, column axial force", "kN", f"{dm['Nc'] / 1e3:,.1f}", "", "", ""),
+                 ("Vc, column shear", "kN", f"{dm['Vc'] / 1e3:,.1f}", "", "", ""),
+                 ("FEM Base-Z", "kN", f"{lc.fem.forces.base_z / 1e3:,.1f}", "", "",
+                  "uplift" if lc.fem.uplift else "no uplift")]
         for c in lc.checks:
-            unit = "kN·m/m" if c.unit == "N·m/m" else "kN·m"
-            rows.append((f"[{lc.name}] {c.name} ({unit})", f"{abs(c.demand) / 1e3:,.2f} / {c.capacity / 1e3:,.2f} "
-                         f"= {c.ratio:.2f}", "PASS" if c.passes else "FAIL"))
+            rows.append((c.name, "kN·m/m" if c.unit == "N·m/m" else "kN·m", f"{abs(c.demand) / 1e3:,.2f}",
+                         f"{c.capacity / 1e3:,.2f}", f"{c.ratio:.2f}", "PASS" if c.passes else "FAIL"))
     hd = result.hold_down()
     if hd["force"] > 0:
-        rows.append(("base hold-down (kN; kN/m)", f"{hd['force'] / 1e3:,.1f}; {hd['per_metre'] / 1e3:,.2f}",
-                     f"from the {hd['route']}"))
+        rows += [head(f"base hold-down: {hd['load_case']}, from the {hd['route']}"),
+                 ("for the full panel", "kN", f"{hd['force'] / 1e3:,.1f}", "", "", ""),
+                 ("per metre of base", "kN/m", f"{hd['per_metre'] / 1e3:,.2f}", "", "", "")]
+    if result.variants:
+        rows.append(head("other support models (hydrostatic): governing check"))
+    short = {"column": "column Mc", "strip": "strip"}
     for v in result.variants:
-        worst = max(v.checks, key=lambda c: c.ratio)
-        rows.append((f"[other supports: base = {v.fem.base}, vertex = {v.fem.vertex}] {worst.name}",
-                     f"ratio {worst.ratio:.2f}", "(pass)" if v.passes else "(fail)"))
-    rows.append(("overall", f"base = {result.hydrostatic.fem.base}, vertex = {result.hydrostatic.fem.vertex}",
+        c = max(v.checks, key=lambda c: c.ratio)
+        rows.append((f"base {v.fem.base}, vertex {v.fem.vertex}: {short.get(c.key, c.name)}",
+                     "kN·m/m" if c.unit == "N·m/m" else "kN·m", f"{abs(c.demand) / 1e3:,.2f}",
+                     f"{c.capacity / 1e3:,.2f}", f"{c.ratio:.2f}", "(pass)" if v.passes else "(fail)"))
+    f = result.hydrostatic.fem
+    top = max(c.ratio for lc in cases for c in lc.checks)
+    rows.append((f"overall (base {f.base}, vertex {f.vertex})", "", "", "", f"{top:.2f}",
                  "PASS" if result.passes else "FAIL"))
     return rows

@@ -83,7 +83,11 @@ def _run(case_path: Path, opts: dict[str, Any], loads: str, quiet: bool, load_po
     else:
         lf = _loads(c, loads, s.cells)
     check_loads(lf, c.panel, s.cells)  # clear errors before any long work
-    s.check(c.panel)
+    if opts.get("zones") is not None:  # zones asked for on the command line must be held by the mesh
+        s.check(c.panel)
+    s, coarse = s.for_mesh(c.panel)
+    for line in coarse:
+        typer.echo(f"warning: {line}", err=True)
     console = Console(stderr=True, quiet=quiet or not stderr_is_tty())
     status = console.status(f"FEM: {s.label()} …") if not console.quiet else contextlib.nullcontext()
     with status:
@@ -229,7 +233,12 @@ def plot_moments_cmd(case: Annotated[Path, typer.Argument(help="case file (TOML)
         plot_moments(r, "mu", ax=axes[0])
         plot_moments(r, "mv", ax=axes[1])
         save_figure(fig, out)
-    typer.echo(f"wrote {out}: {r.table().splitlines()[0]}")
+    import textwrap
+
+    from hyparshield.structure.fem.result import model_label
+
+    typer.echo(f"wrote {out}")
+    typer.echo(textwrap.fill(f"FEM model: {model_label(r)}", _width(), subsequent_indent="  "))
     typer.echo(f"largest 1 m-averaged |Mu| {r.max_mu / 1e3:.2f} kN·m/m, |Mv| {r.max_mv / 1e3:.2f} kN·m/m")
 
 

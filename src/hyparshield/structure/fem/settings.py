@@ -90,8 +90,8 @@ class FemSettings:
         if self.model not in ELEMENT_MODELS:
             raise InputError(f"[fem] model = {self.model!r}: allowed values are {', '.join(ELEMENT_MODELS)}")
         if self.model == "brick" and self.base == "hinge" and self.layers % 2:
-            raise InputError(f"[fem] layers = {self.layers}: base = 'hinge' needs an even number of layers (the "
-                             "hinge is the mid-thickness node line)")
+            raise InputError(f"[fem] layers = {self.layers}: base = 'hinge' needs an even number of brick layers "
+                             "(the hinge is the mid-thickness node line)")
         check_range("[fem] column_size", self.column_size, lo=0.0, lo_inclusive=False, hi=10.0, unit="m")
         if self.column_height is not None:
             check_range("[fem] column_height", self.column_height, lo=0.01, hi=100.0, unit="m")
@@ -136,12 +136,31 @@ class FemSettings:
         return replace(self, base=base, vertex=vertex)
 
     def check(self, panel: Panel) -> None:
-        """Raise ``ValueError`` when the mesh is too coarse for the support zones, before any analysis."""
-        from hyparshield.structure.fem.mesh import build_mesh
-        from hyparshield.structure.fem.zones import check_resolution
+        """Raise ``ValueError`` when the mesh is too coarse for the support zones, before any analysis (the
+        design's rule: a zone that holds no brick stack would leave the support's moments in the demand)."""
+        bad = self._unresolved(panel)
+        if bad:
+            raise InputError(next(iter(bad.values())))
 
+    def for_mesh(self, panel: Panel) -> tuple[FemSettings, tuple[str, ...]]:
+        """These settings with every support zone that the mesh is too coarse to hold set to 0 m, and a
+        warning for each (a coarse ``fem`` run reports its peaks without that zone and says so)."""
+        bad = self._unresolved(panel)
+        if not bad:
+            return self, ()
+        z = self.zones()
+        s = replace(self, base_zone=0.0 if "base" in bad else z.base, vertex_zone=0.0 if "vertex" in bad else z.vertex)
+        return s, tuple(f"{m}; the {k} zone is left at 0 m, so the peak moments include that support's"
+                        for k, m in bad.items())
+
+    def _unresolved(self, panel: Panel) -> dict[str, str]:
+        from hyparshield.structure.fem.mesh import build_mesh
+        from hyparshield.structure.fem.zones import unresolved_zones
+
+        if self.model == "brick" and self.layers < 2:
+            return {}  # no moments, no zones to hold
         head = self.column_size if self.vertex == "head" else None
-        check_resolution(build_mesh(panel, self.cells, 2, head=head), self.zones())
+        return unresolved_zones(build_mesh(panel, self.cells, 2, head=head), self.zones())
 
 
 def run_model(panel: Panel, loads: CellForces | None, material: Any, settings: FemSettings | None = None,

@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 
 from hyparshield.errors import InputError
-from hyparshield.structure.fem.result import FemResult
+from hyparshield.structure.fem.result import FemResult, model_label
 
 
 def _von_mises(s: np.ndarray) -> np.ndarray:
@@ -57,7 +57,7 @@ STRESS_NAMES = ("sigma_xx", "sigma_yy", "sigma_zz", "sigma_xy", "sigma_yz", "sig
 def write_vtk(result: FemResult, path: str | Path, full: bool = True) -> Path:
     """Write the mesh with point data ``displacement`` (m) and cell data ``stress`` (Pa, σxx σyy σzz
     σxy σyz σxz), the same six as ``sigma_xx`` … ``sigma_xz``, ``von_mises`` (Pa) and, with layers > 1,
-    ``Mu``, ``Mv`` (N·m/m) to a .vtu file."""
+    ``Mu``, ``Mv`` (N·m/m) to a .vtu file, named by the model that made it (an XML comment, :func:`model_label`)."""
     import meshio
 
     from hyparshield._io import atomic_path
@@ -75,4 +75,15 @@ def write_vtk(result: FemResult, path: str | Path, full: bool = True) -> Path:
                        cell_data=cell_data)
     with atomic_path(path) as tmp:
         meshio.write(tmp, mesh, file_format="vtu")
+        _name_model(Path(tmp), model_label(result))
     return path
+
+
+def _name_model(path: Path, label: str) -> None:
+    """Put the model's label in the .vtu file as an XML comment before its root element (ParaView ignores it;
+    a reader of the file sees which model made it)."""
+    text = path.read_bytes()
+    at = text.find(b"<VTKFile")
+    safe = label.replace("--", "- -")
+    comment = f"<!-- hyparshield FEM model: {safe} -->\n".encode()
+    path.write_bytes(text[:at] + comment + text[at:])

@@ -71,22 +71,32 @@ def zone_mask(mesh: BrickMesh, zones: SupportZones | None) -> np.ndarray:
     return flag | (from_base < zones.base) | ((np.abs(y) < half) & (np.abs(from_spine) < half))
 
 
-def check_resolution(mesh: BrickMesh, zones: SupportZones) -> None:
-    """Raise ``ValueError`` when a non-empty zone holds no stack centre: the cells are too coarse for it.
+def unresolved_zones(mesh: BrickMesh, zones: SupportZones) -> dict[str, str]:
+    """The non-empty zones that hold no stack centre ("base", "vertex"), each with why and the cells it needs.
 
     A zone that holds no stack excludes nothing, so the design moment would sit
     on the support it is meant to step away from.
     """
+    out = {}
     y, from_base, from_spine = stack_distances(mesh)
     first = float(from_base[:, 0].min())
     if zones.base > 0.0 and zones.base <= first:
         need = int(np.floor(mesh.cells * first / zones.base)) + 1
-        raise InputError(f"cells = {mesh.cells}: too coarse for the base support zone of {zones.base:g} m (the "
-                         f"first row of bricks is centred {first:.3f} m from the base edge); use cells ≥ {need}")
+        out["base"] = (f"cells = {mesh.cells}: too coarse for the base support zone of {zones.base:g} m (the "
+                       f"first row of bricks is centred {first:.3f} m from the base edge); use cells ≥ {need}")
     half = 0.5 * zones.vertex
     inside = (np.abs(y) < half) & (np.abs(from_spine) < half)
     if zones.vertex > 0.0 and not inside.any():
         nearest = float(np.min(np.maximum(np.abs(y), np.abs(from_spine))))
         need = int(np.floor(mesh.cells * nearest / half)) + 1
-        raise InputError(f"cells = {mesh.cells}: too coarse for the vertex support zone of {zones.vertex:g} m "
+        out["vertex"] = (f"cells = {mesh.cells}: too coarse for the vertex support zone of {zones.vertex:g} m "
                          f"(the nearest brick stack is centred {nearest:.3f} m from the vertex); use cells ≥ {need}")
+    return out
+
+
+def check_resolution(mesh: BrickMesh, zones: SupportZones) -> None:
+    """Raise ``ValueError`` when a non-empty zone holds no stack centre: the cells are too coarse for it
+    (:func:`unresolved_zones`)."""
+    bad = unresolved_zones(mesh, zones)
+    if bad:
+        raise InputError(next(iter(bad.values())))
