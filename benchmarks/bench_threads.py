@@ -16,9 +16,10 @@ import os
 from dataclasses import replace
 
 from _bench import best_of, cpu_name
-from hyparshield.checks.design import DesignSettings, run_design
+from hyparshield.checks.design import run_design
 from hyparshield.checks.optimise import SearchSpace, optimise
 from hyparshield.config import load_case
+from hyparshield.structure.fem import FemSettings
 
 
 def main() -> None:
@@ -39,7 +40,7 @@ def main() -> None:
         ref_t, ref = (t, key) if ref is None else (ref_t, ref)
         print(f"| design, support study ({len(res.variants)} models) | {w} | {t:.1f} | {ref_t / t:.2f}× | "
               f"{key == ref} |")
-    coarse = replace(case, sections={**case.sections, "design": DesignSettings(cells=5, layers=2)})
+    coarse = replace(case, sections={**case.sections, "fem": FemSettings(cells=5, layers=2)})
     space = SearchSpace(r_over_area=(0.005, 0.055), b1_b2=(2.0,), thickness=(0.05, 0.06, 0.09),
                         strip_spacing=(0.17,), per_thickness=1, max_designs=3)
     ref_t = ref = None
