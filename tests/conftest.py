@@ -38,15 +38,11 @@ def poc_panel() -> Panel:
 
 
 def pytest_unconfigure(config: pytest.Config) -> None:
-    """After the summary: point stdout and stderr at /dev/null, so what native libraries print when the process
-    ends (OpenSees' "Process 0 Terminating") does not follow the test run's last line."""
-    import contextlib
-    import sys
+    """At the interpreter's exit, after the summary: point stdout and stderr at /dev/null, so what native
+    libraries print when the process ends (OpenSees' "Process 0 Terminating") does not follow the test run's
+    last line (the command line does the same, ``hyparshield.cli._quiet_exit``)."""
+    import atexit
 
-    for stream in (sys.stdout, sys.stderr):
-        with contextlib.suppress(Exception):
-            stream.flush()
-    with contextlib.suppress(OSError):
-        null = os.open(os.devnull, os.O_WRONLY)
-        os.dup2(null, 1)
-        os.dup2(null, 2)
+    from hyparshield.cli import _quiet_exit
+
+    atexit.register(_quiet_exit)

@@ -255,13 +255,14 @@ def test_design_checks_the_load_cases_of_a_panel_flume_run(tmp_path):
     from dataclasses import replace
 
     from hyparshield.app.report import write_report
-    from hyparshield.checks.design import DesignSettings, run_design
+    from hyparshield.checks.design import run_design
     from hyparshield.config import load_case
     from hyparshield.fluid.sph.flume_run import run_flume
     from hyparshield.fluid.sph.panel_flume import PanelRecorder, build_panel_flume, flume_load_cases
+    from hyparshield.structure.fem import FemSettings
 
     case = load_case("examples/validation.toml")
-    case = replace(case, sections={**case.sections, "design": DesignSettings(layers=2)})  # a quicker FEM
+    case = replace(case, sections={**case.sections, "fem": FemSettings(layers=2)})  # a quicker FEM
     s = SphSettings(dp=0.4, cells=6, arch="cpu")
     w = RegularWave(1.0, 4.0, case.hw)
     fl, loads = build_panel_flume(case.panel, w, s, 1.05 * w.wavelength)
