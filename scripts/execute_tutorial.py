@@ -3,12 +3,12 @@
     .venv/bin/python scripts/execute_tutorial.py            # run every cell, store the outputs in place
     .venv/bin/python scripts/execute_tutorial.py --check    # run, compare with the stored outputs, store nothing
 
-The code cells run in order in one namespace with docs/ as the working folder, as a Jupyter kernel runs a
-notebook, but without the Jupyter stack (which the project does not otherwise need): what a cell prints becomes
-a stream output, the value of a last bare expression an execute_result, and every matplotlib figure open at a
-cell's end a PNG display_data (at :data:`DPI`), as IPython's inline backend shows them. A cell that raises stops
-the run with the cell's number and nothing is written. The notebook's cells, ids and metadata are kept; only the
-outputs and execution counts are replaced.
+The code cells run in order in one namespace with docs/ as the working folder, an 80-column terminal and
+matplotlib's default style, as a Jupyter kernel runs a notebook, but without the Jupyter stack (which the project
+does not otherwise need): what a cell prints becomes a stream output, the value of a last bare expression an
+execute_result, and every matplotlib figure open at a cell's end a PNG display_data (at :data:`DPI`), as
+IPython's inline backend shows them. A cell that raises stops the run with the cell's number and nothing is
+written. The notebook's cells, ids and metadata are kept; only the outputs and execution counts are replaced.
 
 :func:`compare` is what tests/test_tutorial.py uses: the text outputs of each cell must read the same with every
 number replaced by a placeholder (white space aside: alignment, line wrapping), and the numbers must agree within
@@ -75,12 +75,19 @@ def _figures() -> list[dict[str, Any]]:
 
 @contextlib.contextmanager
 def _working_folder(path: Path) -> Iterator[None]:
-    old = Path.cwd()
+    """Run in ``path`` with an 80-column terminal (COLUMNS, LINES), whoever runs it and wherever."""
+    old, env = Path.cwd(), {k: os.environ.get(k) for k in ("COLUMNS", "LINES")}
     os.chdir(path)
+    os.environ.update(COLUMNS="80", LINES="24")
     try:
         yield
     finally:
         os.chdir(old)
+        for k, v in env.items():
+            if v is None:
+                os.environ.pop(k, None)
+            else:
+                os.environ[k] = v
 
 
 def _run_cell(src: str, name: str, ns: dict[str, Any]) -> tuple[str, str, Any]:
@@ -111,7 +118,8 @@ def execute(nb: dict[str, Any], cwd: Path | None = None) -> tuple[dict[str, Any]
     nb = copy.deepcopy(nb)
     ns: dict[str, Any] = {"__name__": "__tutorial__"}
     count = 0
-    with _working_folder(NOTEBOOK.parent if cwd is None else cwd):
+    with _working_folder(NOTEBOOK.parent if cwd is None else cwd), matplotlib.rc_context():
+        matplotlib.rcdefaults()  # matplotlib's own style, not a matplotlibrc of whoever runs it (restored after)
         for i, cell in enumerate(nb["cells"]):
             if cell["cell_type"] != "code":
                 continue
