@@ -3,12 +3,15 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated
 
 import typer
 
 from hyparshield.cli._common import check_out_folder, check_threads, guard, print_json
 from hyparshield.errors import InputError
+
+if TYPE_CHECKING:
+    from rich.console import Console
 
 
 def design(case: Annotated[Path, typer.Argument(help="case file (TOML); its [design] section is optional")],
@@ -61,21 +64,89 @@ def design(case: Annotated[Path, typer.Argument(help="case file (TOML); its [des
     if json_out:
         print_json(result.to_dict())
         raise typer.Exit(code=0 if result.passes else 1)
-    from rich.markup import escape
-    from rich.table import Table
+    from hyparshield.structure.fem.result import model_label
 
-    t = Table(title=f"{c.name}: member design")
-    for col in ("quantity", "value", "verdict"):
-        t.add_column(col, justify="right")
-    for row in summary_rows(result):
-        t.add_row(*(escape(v) for v in row))
-    con = Console(quiet=quiet)
-    con.print(t)
-    con.print(f"report: {paths['report']}; summary: {paths['summary']}")
+    con = Console(quiet=quiet, highlight=False)
+    print_summary(con, summary_rows(result), f"{c.name}: member design ({result.verdict})",
+                  f"FEM model: {model_label(result.hydrostatic.fem)}")
     if result.support_sentence():
         con.print(result.support_sentence())
+    con.print(f"report: {paths['report']}")
+    con.print(f"summary: {paths['summary']}")
     if not result.passes:
         raise typer.Exit(code=1)
+
+
+#: the summary table's columns (the rows of :func:`hyparshield.checks.design.summary_rows`), on two header lines
+HEADER = (("", "", "", "", "demand /", ""), ("quantity", "unit", "value", "capacity", "capacity", "verdict"))
+#: spaces between the table's columns
+GAP = 2
+
+
+def _groups(rows: list[tuple[str, ...]]) -> list[tuple[str | None, list[tuple[str, ...]]]]:
+    """The rows split at their headings (a row with only a quantity): [(heading or None, rows below it)]."""
+    groups: list[tuple[str | None, list[tuple[str, ...]]]] = [(None, [])]
+    for row in rows:
+        if any(row[1:]):
+            groups[-1][1].append(row)
+        else:
+            groups.append((row[0], []))
+    return groups
+
+
+def _verdict(v: str, width: int = 0) -> str:
+    """``v`` right-aligned in ``width`` characters, as rich markup: PASS green, FAIL red."""
+    from rich.markup import escape
+
+    text = escape(v.rjust(width))
+    return {"PASS": "[bold green]{}[/]", "FAIL": "[bold red]{}[/]"}.get(v, "{}").format(text)
+
+
+def print_summary(con: Console, rows: list[tuple[str, ...]], title: str, caption: str) -> None:
+    """Print the design's summary rows on the rich Console ``con`` within its width (issue 38: 80 columns).
+
+    A table with one unit per row in its own column (:data:`HEADER`: quantity, unit, value,
+    capacity, demand/capacity, verdict) and the headings of its parts (the load cases, the
+    hold-down, the other support models) on their own lines, when it fits the console's width;
+    otherwise one quantity per line with its value, unit, capacity, demand/capacity and verdict on
+    the next, indented. ``caption`` (the model) follows; every line is wrapped to the width.
+    """
+    from rich.markup import escape
+    from rich.padding import Padding
+    from rich.text import Text
+
+    con.print(Text(title, style="bold"))
+    data = [r for r in rows if any(r[1:])]
+    widths = [max(len(h) for h in col) for col in zip(*HEADER, *data, strict=True)]
+    sep = " " * GAP
+
+    def line(cells: tuple[str, ...]) -> str:
+        return sep.join(c.ljust(w) if i == 0 else c.rjust(w) for i, (c, w) in enumerate(zip(cells, widths,
+                                                                                            strict=True)))
+
+    if sum(widths) + GAP * (len(widths) - 1) <= con.width:
+        for cells in HEADER:
+            con.print(escape(line(cells).rstrip()))
+        con.print("─" * (sum(widths) + GAP * (len(widths) - 1)))
+        for heading, group in _groups(rows):
+            if heading is not None:
+                con.print(Text(heading, style="bold"))
+            for row in group:
+                head = line((*row[:-1], ""))[: -widths[-1]]
+                con.print(escape(head) + _verdict(row[-1], widths[-1]) if row[-1] else escape(head.rstrip()))
+    else:
+        for heading, group in _groups(rows):
+            if heading is not None:
+                con.print(Text(f"— {heading} —", style="bold"))
+            for q, unit, value, cap, ratio, verdict in group:
+                parts = [f"{value} {unit}".strip() if value else "", f"capacity {cap} {unit}".strip() if cap else "",
+                         f"demand / capacity {ratio}" if ratio else ""]
+                text = ", ".join(p for p in parts if p)
+                con.print(escape(q))
+                gap = "   " if text and verdict else ""
+                con.print(Padding(Text.from_markup(escape(text) + gap + _verdict(verdict)), (0, 0, 0, 4),
+                                  expand=False))
+    con.print(Text(caption, style="dim"))
 
 
 def _optimise(case: Path, json_out: bool, quiet: bool, threads: int | None) -> None:
