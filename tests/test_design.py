@@ -184,7 +184,7 @@ def test_design_moment_lies_outside_the_support_zones(full_run):
     ("cells = 4\n", [], "[design] cells: the structural model is set in [fem]"),
     ("[fem]base = \"fixed\"\n", [], "base = 'fixed': allowed values are plate, hinge, pin, all"),
     ("[fem]vertex = \"ring\"\n", [], "vertex = 'ring': allowed values are head, point"),
-    ("[fem]layers = 5\nbase = \"hinge\"\n", [], "base = 'hinge' needs an even number of layers"),
+    ("[fem]layers = 5\nbase = \"hinge\"\n", [], "base = 'hinge' needs an even number of brick layers"),
     ("[fem]cells = 2\n", [], "too coarse for the base support zone"),
     ("[fem]vertex_zone = 0.2\n", [], "[fem] vertex_zone = 0.2 m is out of range for the design"),
 ])

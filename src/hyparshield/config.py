@@ -32,7 +32,7 @@ SECTION_PARSERS: dict[str, str] = {
     "uplift": "hyparshield.checks.uplift.study:parse_uplift_section",
     "fem": "hyparshield.structure.fem.settings:parse_fem_section",
     "sph": "hyparshield.fluid.sph.settings:parse_sph",
-    "design": "hyparshield.checks.design:parse_design_section",
+    "design": "hyparshield.checks.design_settings:parse_design_section",
     "waves": "hyparshield.fluid.sph.wave_settings:parse_waves",
 }
 
