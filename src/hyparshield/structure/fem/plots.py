@@ -23,7 +23,7 @@ def plot_deformed(result: FemResult, ax: Axes | None = None, scale: float | None
     """3-D view of the shield face of the full panel, undeformed (grey) and deformed (coloured by |u|).
 
     ``scale`` magnifies the displacements; by default the largest one is drawn
-    as 5 % of the panel length.
+    as 5 % of the panel length. The title names the model (:func:`~.result.model_label`).
     """
     import matplotlib.pyplot as plt
     from matplotlib import cm, colors
@@ -55,7 +55,10 @@ def plot_deformed(result: FemResult, ax: Axes | None = None, scale: float | None
     ax.set_ylabel("y (m)")
     ax.zaxis.set_rotate_label(False)  # matplotlib turns the z label upside down in this view
     ax.set_zlabel("z (m)", rotation=90)
-    ax.set_title(f"deformed shield (displacements × {scale:.3g}), base = {result.base}", fontsize="medium")
+    from hyparshield.structure.fem.result import model_label
+
+    ax.set_title(f"deformed shield (displacements × {scale:.3g})\n{_wrap(model_label(result), 56)}",
+                 fontsize="small")
     ax.set_box_aspect(tuple(np.maximum(np.ptp(D.reshape(-1, 3), axis=0), 1e-3)))  # true proportions
     ax.view_init(elev=18, azim=-140)  # from the water side
     return ax
