@@ -126,3 +126,12 @@ def test_main_job_designs_only_the_case_with_a_design_section(tmp_path):
     summary = json.loads((tmp_path / "v" / "summary.json").read_text())
     assert "design" not in summary and not (tmp_path / "v" / "design").exists()
     assert "fem" in summary and set(summary["fem"]) >= {"plate", "hinge", "pin", "all"}
+
+
+@pytest.mark.parametrize("args", [["uplift"], ["geometry", VAL], ["reactions", VAL], ["uplift", VAL, "--query"]])
+def test_console_tables_fit_80_columns(monkeypatch, args):
+    """Issue 38: at 80 columns every command's table fits (the uplift table prints in blocks of lines)."""
+    monkeypatch.setenv("COLUMNS", "80")
+    res = runner.invoke(app, args)
+    assert res.exit_code == 0, res.output
+    assert max(len(s) for s in res.stdout.splitlines()) <= 80

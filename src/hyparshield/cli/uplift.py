@@ -70,7 +70,9 @@ def uplift(case: Annotated[Path | None, typer.Argument(help="case file (TOML); i
     if json_out:
         print_json(lines.lines_dict())
         return
-    typer.echo(lines.table())
+    import shutil
+
+    typer.echo(lines.table(width=shutil.get_terminal_size((100, 24)).columns))
     for p in (csv_out, plot):
         if p is not None:
             typer.echo(f"wrote {p}")

@@ -421,19 +421,31 @@ class UpliftLines:
 
         return write_text_atomic(path, json.dumps(self.to_dict(), indent=2) + "\n")
 
-    def table(self) -> str:
-        """Plain-text table: rows b1/b2, one column per line, r/A in 1/m ('—': none in range)."""
+    def table(self, width: int | None = None) -> str:
+        """Plain-text table: rows b1/b2, one column per line, r/A in 1/m ('—': none in range).
+
+        ``width`` (characters): a table wider than that is printed in blocks of as many lines as fit, and the
+        notes are wrapped to it (None: one block, notes unwrapped)."""
+        import textwrap
+
         heads = [f"{ln.theta_deg:g}°/{ln.hw_ratio:g}" for ln in self.lines]
-        out = ["critical r/A (1/m) where fb·z = 0; no uplift to the right (θ1*/hw:h*)",
-               f"{'b1/b2':>7}" + "".join(f"{h:>11}" for h in heads)]
-        for i, q in enumerate(self.study.b1_b2):
-            cells = [ln.points[i].r_over_area for ln in self.lines]
-            out.append(f"{q:>7.3f}" + "".join(f"{'—' if v is None else f'{v:.5f}':>11}" for v in cells))
+        per = len(self.lines) if width is None else max(1, min(len(self.lines), (width - 7) // 11))
+        out = ["critical r/A (1/m) where fb·z = 0; no uplift to the right (θ1*/hw:h*)"]
+        for start in range(0, len(self.lines), per):
+            block = range(start, min(start + per, len(self.lines)))
+            if start:
+                out.append("")
+            out.append(f"{'b1/b2':>7}" + "".join(f"{heads[k]:>11}" for k in block))
+            for i, q in enumerate(self.study.b1_b2):
+                cells = [self.lines[k].points[i].r_over_area for k in block]
+                out.append(f"{q:>7.3f}" + "".join(f"{'—' if v is None else f'{v:.5f}':>11}" for v in cells))
         ra = self.study.r_over_area
         why = [f"  {ln.theta_deg:g}°/{ln.hw_ratio:g}: " + "; ".join(notes)
                for ln in self.lines if len(notes := line_notes(ln, self.study)) > 1]
         if why:
             out += [f"—: no root in the r range studied (r/A = {ra[0]:.3g}–{ra[-1]:.3g} 1/m):", *why]
+        if width is not None:
+            out = [w for line in out for w in (textwrap.wrap(line, width, subsequent_indent="    ") or [""])]
         return "\n".join(out)
 
 
