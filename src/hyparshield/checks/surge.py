@@ -339,6 +339,12 @@ class SurgeFit:
         return ax
 
 
+#: the bootstrap's working memory: at most this many bytes of resampled records at a time
+BOOTSTRAP_BLOCK_BYTES = 256e6
+#: bytes per resampled value (its int64 index, its float64 value and the fit's temporaries)
+BOOTSTRAP_BYTES_PER_VALUE = 48.0
+
+
 def fit_return_levels(record: SurgeRecord, distribution: str = "gumbel", basis: str = "events",
                       return_periods: Any = DEFAULT_RETURN_PERIODS, period_years: float | None = None,
                       confidence: float = 0.9, n_boot: int = 400, seed: int = 0) -> SurgeFit:
@@ -376,18 +382,21 @@ def fit_return_levels(record: SurgeRecord, distribution: str = "gumbel", basis: 
     fit = SurgeFit(distribution, basis, params, rate, period, T, T, T, T, confidence, n_boot, x)
     levels = fit.return_level(T)
     rng = np.random.default_rng(seed)
-    idx = rng.integers(0, x.size, size=(n_boot, x.size))
-    samples = x[idx][np.ptp(x[idx], axis=1) > 0] if n_boot else np.zeros((0, x.size))
     q = fit._exceed(1.0 / T)
     boot: list[np.ndarray] = []
-    if distribution == "gumbel" and samples.size:
-        mu_b, beta_b = gumbel_mle(samples)
-        boot = list(dist.isf(q[None, :], mu_b[:, None], beta_b[:, None]))
-    else:
-        with warnings.catch_warnings(), np.errstate(all="ignore"):
-            warnings.simplefilter("ignore")
-            for xb in samples:
-                boot.append(dist.isf(q, *dist.fit(xb)))
+    block = max(1, int(BOOTSTRAP_BLOCK_BYTES // (BOOTSTRAP_BYTES_PER_VALUE * x.size)))  # resamples at a time
+    for start in range(0, n_boot, block):  # the same stream as one (n_boot, n) draw, in bounded memory
+        idx = rng.integers(0, x.size, size=(min(block, n_boot - start), x.size))
+        samples = x[idx]
+        samples = samples[np.ptp(samples, axis=1) > 0]
+        if distribution == "gumbel" and samples.size:
+            mu_b, beta_b = gumbel_mle(samples)
+            boot += list(dist.isf(q[None, :], mu_b[:, None], beta_b[:, None]))
+        elif samples.size:
+            with warnings.catch_warnings(), np.errstate(all="ignore"):
+                warnings.simplefilter("ignore")
+                for xb in samples:
+                    boot.append(dist.isf(q, *dist.fit(xb)))
     a = (1.0 - confidence) / 2.0
     if boot:
         lo, hi = np.quantile(np.array(boot), [a, 1.0 - a], axis=0)

@@ -60,6 +60,11 @@ def flume(case: Annotated[Path, typer.Argument(help="case file (TOML) with a [wa
             from hyparshield.fluid.sph.flume import build_flume
 
             fl = build_flume(rw.wave, rw.length, rw.width, s, c.water.rho, rw.end, rw.damping, rw.periodic, rw.dim)
+        from hyparshield.fluid.sph.flume import flume_estimate
+
+        width = 2.0 * c.panel.c if rw.end == "panel" else rw.width
+        if resume is None:  # even with --quiet: a new run says what it will take before it starts
+            typer.echo(flume_estimate(rw.wave, rw.length, width, s, rw.t_end, rw.dim).line(), err=True)
     from hyparshield.fluid.sph.flume_run import FlumeInterrupted, run_flume
 
     try:

@@ -45,9 +45,12 @@ def sph(case: Annotated[Path, typer.Argument(help="case file (TOML); its [sph] s
                    if v is not None}
         s = s.with_(**changes)
         from hyparshield.fluid.sph.run import run_tank
-        from hyparshield.fluid.sph.tank import build_tank
+        from hyparshield.fluid.sph.tank import build_tank, tank_estimate
 
+        estimate = tank_estimate(c.panel, c.hw, s, c.water.g)
         build_tank(c.panel, c.hw, s, c.water.rho, c.water.g)  # bad input fails here, before Taichi
+        if resume is None:  # even with --quiet: a new run says what it will take before it starts (a resumed
+            typer.echo(estimate.line(), err=True)  # one's checkpoint is read first and may be refused)
     try:
         with guard():
             r = run_tank(c.panel, c.hw, s, c.water.rho, c.water.g, out=out, quiet=quiet, resume=resume)

@@ -271,6 +271,21 @@ class UpliftGrid:
                 "base_z": self.base_z.tolist(), "load": self.load.tolist(), "uplift": self.uplift.tolist()}
 
 
+#: working memory of one case of the grid per point of the finer λ rule (measured about 22 kB a case at M = 100)
+BYTES_PER_CASE_POINT = 240.0
+
+
+def _affordable_chunk(study: UpliftStudy, chunk: int) -> int:
+    """``chunk`` lowered so that a block of cases fits a quarter of the memory budget (:mod:`hyparshield._budget`);
+    refuses (``ValueError`` naming M and N) when not even one case fits."""
+    from hyparshield._budget import check_memory, memory_budget
+
+    per_case = BYTES_PER_CASE_POINT * max(study.M, study.N)
+    check_memory(f"[uplift] M = {study.M}, N = {study.N}", per_case, "one case of the uplift grid")
+    budget, _ = memory_budget()
+    return chunk if budget is None else max(1, min(chunk, int(0.25 * budget / per_case)))
+
+
 def evaluate_grid(study: UpliftStudy | None = None, chunk: int = 16384, progress: bool = False) -> UpliftGrid:
     """Evaluate fb·ẑ on the whole grid in one broadcast call (no loop over geometries).
 
@@ -280,6 +295,7 @@ def evaluate_grid(study: UpliftStudy | None = None, chunk: int = 16384, progress
     """
     study = UpliftStudy() if study is None else study
     chunk = check_int("chunk", chunk, lo=1)
+    chunk = _affordable_chunk(study, chunk)
     th = np.radians(np.asarray(study.theta_deg))[:, None, None, None]
     ratio = np.asarray(study.hw_ratio)[None, :, None, None]
     b1 = study.b1[None, None, :, None]

@@ -25,6 +25,7 @@ import numpy as np
 
 from hyparshield._validate import check_range
 from hyparshield.errors import InputError
+from hyparshield.fluid.sph.budget import RunEstimate
 from hyparshield.fluid.sph.neighbours import FLUID, MOVING, WALL
 from hyparshield.fluid.sph.settings import SphSettings
 from hyparshield.fluid.sph.solver import ParticleSet, Physics
@@ -101,6 +102,17 @@ def check_flume(wave: RegularWave, length: float, width: float, s: SphSettings, 
             raise InputError(f"waves damping = {damping:g} m takes more than half the {length:g} m flume")
 
 
+def flume_estimate(wave: RegularWave, length: float, width: float, s: SphSettings, t_end: float,
+                   dim: int = 3) -> RunEstimate:
+    """The flume's cost from its inputs alone (:mod:`.budget`): the box behind the paddle's stroke to the far
+    wall and up to :func:`wall_top`, water to the depth, walls around; the steps to ``t_end`` (s)."""
+    from hyparshield.fluid.sph.budget import box_particles, estimate_run
+
+    extra = 0.5 * wave.stroke + 2.0 * (WALL_LAYERS + 1) * s.dp
+    n = box_particles((length + extra, 1.0 if dim == 2 else width, wall_top(wave)), wave.h, s.dp, WALL_LAYERS, dim)
+    return estimate_run(n, s.dp, s.hs, s.cfl, s.coefsound * math.sqrt(wave.g * wave.h), t_end)
+
+
 def build_flume(wave: RegularWave, length: float, width: float, s: SphSettings, rho0: float = 1000.0,
                 end: str = "wall", damping: float = 0.0, periodic: bool = False, dim: int = 3) -> Flume:
     """The flume for ``wave`` (its depth sets the water): ``length`` from the paddle's face at rest to the
@@ -111,6 +123,9 @@ def build_flume(wave: RegularWave, length: float, width: float, s: SphSettings, 
     if dim == 2:
         width, periodic = 1.0, False
     check_flume(wave, length, width, s, end, damping, periodic, dim)
+    from hyparshield.fluid.sph.budget import check_run
+
+    check_run(flume_estimate(wave, length, width, s, s.t_end, dim), f"dp = {s.dp:g} m ([sph] dp or --dp)")
     dp, g = s.dp, wave.g
     nz = round(wave.h / dp)
     depth = nz * dp

@@ -39,6 +39,7 @@ import numpy as np
 
 from hyparshield.cells import QUADRANTS
 from hyparshield.errors import InputError
+from hyparshield.fluid.sph.budget import RunEstimate
 from hyparshield.fluid.sph.forces import BinMap
 from hyparshield.fluid.sph.neighbours import FLUID, WALL
 from hyparshield.fluid.sph.settings import SphSettings
@@ -278,11 +279,26 @@ def level(panel: Panel, hw: float, s: SphSettings) -> tuple[int, float]:
     return nz, zb - (s.x0[2] + panel.tpe * math.cos(panel.theta_star))
 
 
+def tank_estimate(panel: Panel, hw: float, s: SphSettings, g: float = 9.81) -> RunEstimate:
+    """The tank's cost from its inputs alone (:mod:`.budget`): the box to the water level, its walls, the
+    steps to ``s.t_end`` at the at-rest time step."""
+    from hyparshield.fluid.sph.budget import box_particles, estimate_run
+
+    lx, w, lz = check_tank(panel, hw, s)
+    zb = s.x0[2] + panel.tpe * math.cos(panel.theta_star)
+    n = box_particles((lx, w, lz), zb + hw, s.dp, WALL_LAYERS)
+    c0 = s.coefsound * math.sqrt(g * hw)
+    return estimate_run(n, s.dp, s.hs, s.cfl, c0, s.t_end)
+
+
 def build_tank(panel: Panel, hw: float, s: SphSettings, rho0: float = 1000.0, g: float = 9.81) -> Tank:
     """The validation tank of METHOD §4.2 for ``panel`` with water ``hw`` (m above the shield base)."""
     from dataclasses import replace
 
     lx, w, lz = check_tank(panel, hw, s)
+    from hyparshield.fluid.sph.budget import check_run
+
+    check_run(tank_estimate(panel, hw, s, g), f"dp = {s.dp:g} m ([sph] dp or --dp)")  # before the lattice
     dp = s.dp
     nz, shift = level(panel, hw, s)
     s = replace(s, x0=(s.x0[0], s.x0[1], s.x0[2] + shift))  # the panel where the water level wants it

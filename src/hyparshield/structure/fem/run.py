@@ -61,6 +61,11 @@ def check_inputs(panel: Panel, loads: CellForces | None, material: Any, cells: i
     if numberer is not None and numberer not in NUMBERERS:
         raise InputError(f"numberer = {numberer!r}: allowed values are {', '.join(NUMBERERS)}")
     cells = check_model_inputs(panel, loads, material, cells, vertex, column, rho_g, zones, head_size, "brick")
+    from hyparshield._budget import check_memory
+    from hyparshield.structure.fem.settings import fem_memory
+
+    check_memory(f"cells = {cells}, layers = {layers}", fem_memory(cells, layers), "the brick model's stiffness "
+                 "matrix and mesh")
     return cells, layers
 
 

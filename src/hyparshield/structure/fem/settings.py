@@ -98,6 +98,10 @@ class FemSettings:
         check_range("[fem] base_zone", self.base_zone, lo=0.0, hi=5.0, unit="m")
         if self.vertex_zone is not None:
             check_range("[fem] vertex_zone", self.vertex_zone, lo=0.0, hi=10.0, unit="m")
+        from hyparshield._budget import check_memory
+
+        check_memory(f"[fem] cells = {self.cells}, layers = {self.layers}", fem_memory(self.cells, self.layers,
+                     self.model), f"the {self.model} model's stiffness matrix and mesh")
 
     def zones(self) -> SupportZones:
         """The support zones left out of the design moments (m).
@@ -161,6 +165,24 @@ class FemSettings:
             return {}  # no moments, no zones to hold
         head = self.column_size if self.vertex == "head" else None
         return unresolved_zones(build_mesh(panel, self.cells, 2, head=head), self.zones())
+
+
+#: the fixed part of a FEM run's memory (interpreter, OpenSees, the mesh's arrays), measured 190 MB, with margin
+FEM_BASE_BYTES = 250e6
+
+
+def fem_memory(cells: int, layers: int, model: str = "brick") -> float:
+    """The memory a FEM run will need (bytes), from its mesh alone: the banded stiffness matrix, DOF × the
+    half-bandwidth × 8 bytes (the mesh's node order: thickness fastest, then λ1, so about 3 (2n+1)(L+1)), twice
+    over for the factorisation and the element storage, plus :data:`FEM_BASE_BYTES`. Measured (version 0.13,
+    the proof of concept, plate base and column head): 228 MB at 6 cells and 10 layers, 627 MB at 12 and 10,
+    2.04 GB at 16 and 16, against estimates of 364 MB, 923 MB and 3.8 GB."""
+    n, L = int(cells), int(layers)
+    if model == "shell":
+        dof, band = 6.0 * (2 * n + 3) * (4 * n + 5), 6.0 * (2 * n + 3)
+    else:
+        dof, band = 3.0 * (2 * n + 3) * (4 * n + 5) * (L + 1), 3.0 * (2 * n + 3) * (L + 1)
+    return FEM_BASE_BYTES + 2.0 * 8.0 * dof * band
 
 
 def run_model(panel: Panel, loads: CellForces | None, material: Any, settings: FemSettings | None = None,
