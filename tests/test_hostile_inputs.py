@@ -102,6 +102,11 @@ HOSTILE = [
     ("fem loads: a force of 1e300 N", ["fem", VAL_PATH, "--loads", "{loads:fx=1e300}"], "above 1e+11 N"),
     ("fem loads: NaN corners", ["fem", VAL_PATH, "--loads", "{loads:x0=nan}"], "corners that are not finite"),
     ("fem loads: λ outside the cell", ["fem", VAL_PATH, "--loads", "{loads:lam1_hi=1.5}"], "lam1 = [0.0, 1.5]"),
+    # issue 36: a side of 7 put every cell on no half of the panel and dropped the whole water load (exit 0)
+    ("fem loads: side 7", ["fem", VAL_PATH, "--loads", "{loads:side=7}"], "side = 7, but quadrant 0 has side = +1"),
+    ("fem loads: quadrant 9", ["fem", VAL_PATH, "--loads", "{loads:quadrant=9}"], "quadrant = 9; allowed 0, 1"),
+    ("fem loads: i1 outside the grid", ["fem", VAL_PATH, "--loads", "{loads:i1=5}"], "i1 = 5; allowed 0 … 1"),
+    ("fem loads: a NaN force", ["fem", VAL_PATH, "--loads", "{loads:fz=nan}"], "force that is not a finite"),
     ("plot format", ["plot", "deformed", POC, "--out", "{out}/x.bmp"], "bmp"),
     ("plot into a folder", ["plot", "panel", POC, "--out", "{tmp}"], "folder"),
     ("design: steep waves", ["design", POC, "--out", "{out}", "--waves", "2,0.2"], "steepness"),

@@ -246,6 +246,34 @@ def _grid_from_corners(cf: CellForces, m: int) -> CellGrid:
 MAX_CELL_FORCE = 1e11
 
 
+def _check_indices(grid: CellGrid, source: str) -> None:
+    """Refuse cells whose quadrant is not 0–3, whose side (±1, the half of the panel) and beta (1 lower, 2
+    upper) are not their quadrant's (:data:`QUADRANTS`), whose i1, i2 lie outside 0 … n − 1, or that repeat a
+    (quadrant, i1, i2): a cell on no half of the panel would carry no load into either."""
+    n = grid.n
+    q = grid.quadrant
+    bad = np.flatnonzero((q < 0) | (q > 3))
+    if bad.size:
+        c = int(bad[0])
+        raise InputError(f"{source}: cell {c} has quadrant = {int(q[c])}; allowed 0, 1, 2, 3")
+    want = np.array(QUADRANTS)[q]
+    for k, name, allowed in ((0, "side", "+1 (y ≥ 0) or -1"), (1, "beta", "1 (lower) or 2 (upper)")):
+        col = grid.side if k == 0 else grid.beta
+        bad = np.flatnonzero(col != want[:, k])
+        if bad.size:
+            c = int(bad[0])
+            raise InputError(f"{source}: cell {c} has {name} = {int(col[c])}, but quadrant {int(q[c])} has "
+                             f"{name} = {int(want[c, k]):+d} (allowed: {allowed}, as the quadrant says)")
+    for name, idx in (("i1", grid.i1), ("i2", grid.i2)):
+        bad = np.flatnonzero((idx < 0) | (idx >= n))
+        if bad.size:
+            c = int(bad[0])
+            raise InputError(f"{source}: cell {c} has {name} = {int(idx[c])}; allowed 0 … {n - 1} for n = {n}")
+    key = (q * n + grid.i1) * n + grid.i2
+    if np.unique(key).size != key.size:
+        raise InputError(f"{source}: two cells share a (quadrant, i1, i2): each of the 4·n² cells must appear once")
+
+
 def _check_records(grid: CellGrid, force: np.ndarray, source: str) -> None:
     """Refuse a loads file's cells whose corners are not finite, whose λ bounds are not the cell's own (ids,
     n) within [0, 1], or whose force exceeds :data:`MAX_CELL_FORCE`; one line naming the cell."""
@@ -253,6 +281,10 @@ def _check_records(grid: CellGrid, force: np.ndarray, source: str) -> None:
     if bad.size:
         raise InputError(f"{source}: cell {int(bad[0])} has corners that are not finite numbers (NaN or inf)")
     n = grid.n
+    _check_indices(grid, source)
+    bad = np.flatnonzero(~np.isfinite(force).all(axis=1))
+    if bad.size:
+        raise InputError(f"{source}: cell {int(bad[0])} has a force that is not a finite number (NaN or inf)")
     for name, lam, idx in (("lam1", grid.lam1, grid.i1), ("lam2", grid.lam2, grid.i2)):
         want = np.stack([idx / n, (idx + 1) / n], axis=1)
         off = np.flatnonzero(~(np.isfinite(lam).all(axis=1) & (np.abs(lam - want) <= 1e-9).all(axis=1)))
