@@ -26,6 +26,21 @@ def ti_cfg():
 
 
 @pytest.fixture
+def chromium() -> str:
+    """Debian's headless Chromium (scripts/test.sh installs it), in which the report tests render the report:
+    a failure in CI, where it must be there; a skip on a machine without it."""
+    import shutil
+
+    browser = next((p for p in (shutil.which("chromium"), shutil.which("chromium-browser"),
+                                shutil.which("google-chrome")) if p), None)
+    if browser is None:
+        if os.environ.get("CI"):
+            pytest.fail("chromium is missing: scripts/test.sh installs Debian's chromium package")
+        pytest.skip("no chromium on this machine (scripts/test.sh installs it)")
+    return browser
+
+
+@pytest.fixture
 def validation_panel() -> Panel:
     """METHOD §2.5: b1 = b2 = c = 4 m, r = 1.92 m, h = 3 m, tpv = tpe = 0.089 m."""
     return Panel(b1=4.0, b2=4.0, c=4.0, r=1.92, h=3.0, tpv=0.089, tpe=0.089)

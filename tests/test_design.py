@@ -11,7 +11,6 @@ from __future__ import annotations
 import base64
 import json
 import math
-import os
 import re
 from html.parser import HTMLParser
 from pathlib import Path
@@ -217,24 +216,13 @@ def test_settings_parse_and_validate():
     assert parse_waves(" 2.5 , 8 ") == (2.5, 8.0)
 
 
-def _chromium() -> str | None:
-    import shutil
-
-    return next((p for p in (shutil.which("chromium"), shutil.which("chromium-browser"),
-                             shutil.which("google-chrome")) if p), None)
-
-
-def test_report_renders_in_a_real_browser(full_run, tmp_path):
+def test_report_renders_in_a_real_browser(full_run, tmp_path, chromium):
     """The report is the project's web page: headless Chromium (Debian's package, installed by
     scripts/test.sh) loads it, every <img> decodes (naturalWidth > 0), every section is laid out with a
     height, and the verdict is visible; a screenshot is taken as a person would look at it."""
     import subprocess
 
-    browser = _chromium()
-    if browser is None:
-        if os.environ.get("CI"):
-            pytest.fail("chromium is missing: scripts/test.sh installs Debian's chromium package")
-        pytest.skip("no chromium on this machine (scripts/test.sh installs it)")
+    browser = chromium
     text = write_report(full_run, tmp_path / "rep")["report"].read_text(encoding="utf-8")
     probe = """<script>window.addEventListener('load', () => {
       const imgs = [...document.images].map(i => [i.dataset.figure || i.alt, i.complete && i.naturalWidth > 0]);

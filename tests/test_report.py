@@ -11,7 +11,6 @@ import dataclasses
 import html
 import io
 import json
-import os
 import re
 from pathlib import Path
 
@@ -299,18 +298,12 @@ def test_design_command_prints_at_most_80_columns(design, monkeypatch, tmp_path)
 # in the browser
 
 
-def test_report_in_the_browser_shows_metres_and_no_raw_pa(design, tmp_path):
+def test_report_in_the_browser_shows_metres_and_no_raw_pa(design, tmp_path, chromium):
     """Headless Chromium renders the report; its visible text has the locations in metres, the settings in
     MPa, no exponent notation, and a laid-out glossary."""
-    import shutil
     import subprocess
 
-    browser = next((p for p in (shutil.which("chromium"), shutil.which("chromium-browser"),
-                                shutil.which("google-chrome")) if p), None)
-    if browser is None:
-        if os.environ.get("CI"):
-            pytest.fail("chromium is missing: scripts/test.sh installs Debian's chromium package")
-        pytest.skip("no chromium on this machine (scripts/test.sh installs it)")
+    browser = chromium
     page = write_report(design, tmp_path / "rep")["report"].read_text(encoding="utf-8")
     probe = """<script>window.addEventListener('load', () => {
       const g = document.getElementById('glossary');

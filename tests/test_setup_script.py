@@ -7,12 +7,14 @@ never touched and apt-get is a stand-in script on PATH. A few seconds in all.
 
 from __future__ import annotations
 
+import contextlib
 import os
 import shutil
 import subprocess
 import sys
 import textwrap
 import time
+from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
@@ -32,12 +34,18 @@ HOLD = textwrap.dedent("""
 """)
 
 
-def _hold(path: Path, seconds: float) -> subprocess.Popen:
-    """Another process holding an fcntl write lock on ``path`` for ``seconds`` (s); returns once it holds it."""
+@contextlib.contextmanager
+def _holding(path: Path, seconds: float) -> Iterator[subprocess.Popen]:
+    """Another process holding an fcntl write lock on ``path`` for ``seconds`` (s), entered once it holds it;
+    ended (killed and reaped) on leaving."""
     proc = subprocess.Popen([sys.executable, "-c", HOLD, str(path), str(seconds)], stdout=subprocess.PIPE,
                             text=True)
-    assert proc.stdout is not None and proc.stdout.readline().strip() == "held"
-    return proc
+    try:
+        assert proc.stdout is not None and proc.stdout.readline().strip() == "held"
+        yield proc
+    finally:
+        proc.kill()
+        proc.wait()
 
 
 def _bash(script: str, env: dict[str, str] | None = None, timeout: float = 30.0) -> subprocess.CompletedProcess:
@@ -56,25 +64,17 @@ def test_lock_holder_names_the_process(tmp_path):
     lock = tmp_path / "lock-frontend"
     free = _bash(f'lock_holder "{tmp_path / "missing"}" "{lock}"')
     assert free.returncode == 0 and free.stdout == ""
-    proc = _hold(lock, 10)
-    try:
+    with _holding(lock, 10) as proc:
         res = _bash(f'lock_holder "{tmp_path / "missing"}" "{lock}"')
-    finally:
-        proc.kill()
-        proc.wait()
     path, pid, comm = res.stdout.split()
     assert (path, pid) == (str(lock), str(proc.pid)) and comm.startswith("python")
 
 
 def test_waits_for_the_lock_then_goes_on(tmp_path):
     lock = tmp_path / "lock-frontend"
-    proc = _hold(lock, 1.5)
-    t0 = time.monotonic()
-    try:
+    with _holding(lock, 1.5) as proc:
+        t0 = time.monotonic()
         res = _bash(f'wait_for_locks 20 "{tmp_path / "lists-lock"}" "{lock}" && echo went-on')
-    finally:
-        proc.kill()
-        proc.wait()
     waited = time.monotonic() - t0
     assert res.returncode == 0, res.stderr
     assert res.stdout.strip() == "went-on"
@@ -85,13 +85,9 @@ def test_waits_for_the_lock_then_goes_on(tmp_path):
 
 def test_gives_up_after_the_timeout_with_a_clear_message(tmp_path):
     lock = tmp_path / "lock"
-    proc = _hold(lock, 30.0)
-    t0 = time.monotonic()
-    try:
+    with _holding(lock, 30.0) as proc:
+        t0 = time.monotonic()
         res = _bash(f'wait_for_locks 1 "{lock}" || echo "gave-up $?"')
-    finally:
-        proc.kill()
-        proc.wait()
     assert time.monotonic() - t0 < 10.0
     assert res.stdout.strip() == "gave-up 1"
     assert "gave up after" in res.stderr and f"{lock} is still held by pid {proc.pid}" in res.stderr
@@ -125,13 +121,9 @@ _as_root = pytest.mark.skipif(os.geteuid() != 0, reason="as another user apt_get
 def test_apt_get_waits_for_the_lock_and_retries_a_lock_failure(tmp_path):
     log = _fake_apt_get(tmp_path / "bin", fail_times=1)
     lock = tmp_path / "lists-lock"
-    proc = _hold(lock, 1.0)
-    try:
+    with _holding(lock, 1.0):
         res = _bash(f'APT_LOCKS=("{lock}")\napt_get install -y -qq hello && echo ok',
                     env={"PATH": f"{tmp_path / 'bin'}:{os.environ['PATH']}", "HYPARSHIELD_APT_LOCK_TIMEOUT": "20"})
-    finally:
-        proc.kill()
-        proc.wait()
     assert res.returncode == 0, res.stderr
     assert res.stdout.strip() == "ok"  # apt-get's own output is discarded
     calls = log.read_text().splitlines()

@@ -46,3 +46,14 @@ def check_int(name: str, value: object, lo: int = 1, hi: int | None = None) -> i
     v = int(value)
     check_range(name, v, lo=lo, hi=hi)
     return v
+
+
+def parse_pair(text: str, option: str, usage: str) -> tuple[float, float]:
+    """``"A,B"`` → (A, B) as floats; otherwise one line: ``option``, the text and ``usage`` (e.g. "must be H,T")."""
+    parts = [p.strip() for p in str(text).split(",")]
+    try:
+        if len(parts) != 2:
+            raise ValueError
+        return float(parts[0]), float(parts[1])
+    except ValueError:
+        raise InputError(f"{option} {text!r} {usage}") from None

@@ -11,7 +11,7 @@ import math
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
-from hyparshield._validate import check_range
+from hyparshield._validate import check_range, parse_pair
 from hyparshield.errors import InputError
 
 if TYPE_CHECKING:
@@ -142,13 +142,7 @@ def parse_design_section(raw: dict[str, Any], section: str = "design") -> Design
 
 def parse_waves(text: str) -> tuple[float, float]:
     """``"H,T"`` → (wave height m, period s), both > 0."""
-    parts = [p.strip() for p in str(text).split(",")]
-    try:
-        if len(parts) != 2:
-            raise ValueError
-        H, T = float(parts[0]), float(parts[1])
-    except ValueError:
-        raise InputError(f"--waves {text!r} must be H,T: wave height (m) and period (s), e.g. 2,10") from None
+    H, T = parse_pair(text, "--waves", "must be H,T: wave height (m) and period (s), e.g. 2,10")
     check_range("--waves H", H, lo=0.0, lo_inclusive=False, unit="m")
     check_range("--waves T", T, lo=0.0, lo_inclusive=False, unit="s")
     return H, T

@@ -41,14 +41,9 @@ def model_settings(case: Any, cells: int | None = None, layers: int | None = Non
 
 def parse_zones(text: str) -> tuple[float, float]:
     """``"B,V"`` → (base zone width m, vertex zone side m)."""
-    parts = [p.strip() for p in str(text).split(",")]
-    try:
-        if len(parts) != 2:
-            raise ValueError
-        b, v = float(parts[0]), float(parts[1])
-    except ValueError:
-        raise InputError(f"--zones {text!r} must be BASE,VERTEX in metres, e.g. 0.3,1.0") from None
-    return b, v
+    from hyparshield._validate import parse_pair
+
+    return parse_pair(text, "--zones", "must be BASE,VERTEX in metres, e.g. 0.3,1.0")
 
 
 def _loads(case: Any, spec: str, cells: int) -> Any:
