@@ -30,13 +30,27 @@ benchmarks/RESULTS.md, the section "fewer launches, one compute graph, units han
 Inside a unit the work is laid out for the CPU's SIMD lanes, which LLVM
 fills on its own when a loop is simple enough: the candidates' distances
 are tested in a loop that reads one position array per axis and writes
-0/1 flags, the flagged pairs are appended to a batch without a branch, and
-the batch's physics runs in one loop whose only stores are to local arrays
-(then a scalar loop adds each pair's share to its j particle). The largest
-|v·r/(r² + η²)| is kept as integer bits, because a float max reduction
-stops the vectoriser. Measured against a scalar scan-and-evaluate loop in the
-same run: 1.3–1.6× the particle-steps per second (benchmarks/RESULTS.md, the
-section "the pair-once pass on SIMD lanes; a symplectic scheme").
+0/1 flags, the flagged pairs are appended to a batch without a branch, the
+batch's partner data are copied into contiguous local arrays, and the batch's
+physics runs in one loop whose only loads are contiguous and whose only stores
+are to local arrays (then a scalar loop adds each pair's share to its j
+particle). The largest |v·r/(r² + η²)| is kept as integer bits, because a
+float max reduction stops the vectoriser. Measured against a scalar
+scan-and-evaluate loop in the same run: 1.3–1.6× the particle-steps per second
+(benchmarks/RESULTS.md, the section "the pair-once pass on SIMD lanes; a
+symplectic scheme").
+
+Why the copy (issue 37): the physics loop used to load posp[j] and velrho[j]
+through the pair's index. Where Taichi's LLVM knows the host CPU (the Intel
+Xeon of 0.3.0) it vectorised that loop with gathered loads; on a CPU it does
+not know (the AMD Zen 5 of these machines, CPU family 26, which LLVM 15 names
+"generic"), the cost model is plain x86-64's, which has no gather, and the
+loop stayed scalar. With the partners' data copied first, the physics loop's
+loads are contiguous and it runs on SIMD lanes on any x86-64 (4 lanes of
+SSE there): 1.19–1.20× the particle-steps per second on the AMD EPYC
+(benchmarks/RESULTS.md, "The partners' data copied before the physics").
+The sums of i come in the vector loop's order, so the results agree with the
+scalar loop's to round-off, not bitwise; run to run they stay bitwise the same.
 """
 
 import functools
@@ -105,16 +119,17 @@ def positions(posp: ti.types.ndarray(ndim=1), xs: ti.types.ndarray(ndim=1), ys: 
 
 @ti.func
 def _batch(jb: ti.template(), cnt, ox: ti.template(), oy: ti.template(), oz: ti.template(), oa: ti.template(),
-           od: ti.template(), lb: ti.template(), posp: ti.template(), velrho: ti.template(), prm: ti.template(), pi,
-           vi, ity: ti.template(), use_tensile: ti.template(), use_delta: ti.template(), periodic: ti.template(),
-           use_lam: ti.template()):
+           od: ti.template(), lb: ti.template(), gj: ti.template(), posp: ti.template(), velrho: ti.template(),
+           prm: ti.template(), pi, vi, ity: ti.template(), use_tensile: ti.template(), use_delta: ti.template(),
+           periodic: ti.template(), use_lam: ti.template()):
     """The physics of the first ``cnt`` gathered pairs of particle i (position·pressure pi, velocity·density vi)
     (the nearest periodic image in y when ``periodic``).
 
     Returns i's sums (ax, ay, az, ar, δ-SPH sum, boundary partners, max |v·r/(r² + η²)| as integer bits)
     and leaves j's share of each pair in ox, oy, oz, oa (and od, j's δ-SPH term). Its only stores go to
-    these local arrays and its maximum is an integer one (a float max reduction keeps LLVM from
-    vectorising), so the loop runs on SIMD lanes with gathered loads. With ``use_lam`` it also sums the laminar
+    these local arrays, its loads are from the partners' data first copied into ``gj`` (eight local vectors:
+    x, y, z, P, vx, vy, vz, ρ of each pair's j) and its maximum is an integer one (a float max reduction keeps
+    LLVM from vectorising), so the loop runs on SIMD lanes. With ``use_lam`` it also sums the laminar
     viscosity's pair term (:func:`~hyparshield.fluid.sph.solver.fused.laminar_factor`) over fluid–fluid pairs,
     i's share last in the returned sums and j's (to be subtracted) in ``lb`` (three local vectors: x, y, z).
     """
@@ -138,12 +153,17 @@ def _batch(jb: ti.template(), cnt, ox: ti.template(), oy: ti.template(), oz: ti.
     qx = 0.0
     qy = 0.0
     qz = 0.0
-    for k in range(cnt):
-        code = jb[k]
-        j = code & 2147483647
-        withb = code < 0
-        pj = posp[j]
-        vj = velrho[j]
+    for k in range(cnt):  # the partners' data, gathered (scalar loads) into contiguous local arrays
+        j = jb[k] & 2147483647
+        pg = posp[j]
+        vg = velrho[j]
+        for c in ti.static(range(4)):
+            gj[c][k] = pg[c]
+            gj[4 + c][k] = vg[c]
+    for k in range(cnt):  # the physics, on SIMD lanes: its loads are contiguous
+        withb = jb[k] < 0
+        pj = ti.Vector([gj[0][k], gj[1][k], gj[2][k], gj[3][k]])
+        vj = ti.Vector([gj[4][k], gj[5][k], gj[6][k], gj[7][k]])
         drx, dry, drz, r2 = offset(pi, pj)
         if ti.static(periodic):
             drx, dry, drz, r2 = offset_periodic(pi, pj, prm[pm.I_LY], prm[pm.I_INV_LY])
@@ -186,12 +206,13 @@ def _batch(jb: ti.template(), cnt, ox: ti.template(), oy: ti.template(), oz: ti.
 
 @ti.func
 def _flush(jb: ti.template(), cnt, ox: ti.template(), oy: ti.template(), oz: ti.template(), oa: ti.template(),
-           od: ti.template(), lb: ti.template(), posp: ti.template(), velrho: ti.template(), acerho: ti.template(),
-           aux: ti.template(), lam: ti.template(), prm: ti.template(), pi, vi, ity: ti.template(),
-           use_tensile: ti.template(), use_delta: ti.template(), periodic: ti.template(), use_lam: ti.template()):
+           od: ti.template(), lb: ti.template(), gj: ti.template(), posp: ti.template(), velrho: ti.template(),
+           acerho: ti.template(), aux: ti.template(), lam: ti.template(), prm: ti.template(), pi, vi,
+           ity: ti.template(), use_tensile: ti.template(), use_delta: ti.template(), periodic: ti.template(),
+           use_lam: ti.template()):
     """:func:`_batch`, then each pair's share added to its j particle, in the order the pairs were found."""
-    sums = _batch(jb, cnt, ox, oy, oz, oa, od, lb, posp, velrho, prm, pi, vi, ity, use_tensile, use_delta, periodic,
-                  use_lam)
+    sums = _batch(jb, cnt, ox, oy, oz, oa, od, lb, gj, posp, velrho, prm, pi, vi, ity, use_tensile, use_delta,
+                  periodic, use_lam)
     for k in range(cnt):
         j = jb[k] & 2147483647
         acerho[j] = acerho[j] + ti.Vector([ox[k], oy[k], oz[k], oa[k]])
@@ -255,7 +276,8 @@ def _stencil_ranges(rl: ti.template(), rh: ti.template(), rb: ti.template(), sta
 @ti.func
 def _scan(rl: ti.template(), rh: ti.template(), rb: ti.template(), fl: ti.template(), jb: ti.template(),
           ox: ti.template(), oy: ti.template(), oz: ti.template(), oa: ti.template(), od: ti.template(),
-          lb: ti.template(), xs: ti.template(), ys: ti.template(), zs: ti.template(), posp: ti.template(),
+          lb: ti.template(), gj: ti.template(), xs: ti.template(), ys: ti.template(), zs: ti.template(),
+          posp: ti.template(),
           velrho: ti.template(), acerho: ti.template(), aux: ti.template(), lam: ti.template(), prm: ti.template(),
           pi, vi, nd: ti.template(), ity: ti.template(), use_tensile: ti.template(), use_delta: ti.template(),
           periodic: ti.template(), use_lam: ti.template()):
@@ -286,9 +308,9 @@ def _scan(rl: ti.template(), rh: ti.template(), rb: ti.template(), fl: ti.templa
         while c < je:
             m = ti.min(CHUNK, je - c)
             if cnt > BATCH - CHUNK:
-                bx, by, bz, br, bd, bn, bv, blx, bly, blz = _flush(jb, cnt, ox, oy, oz, oa, od, lb, posp, velrho,
-                                                                   acerho, aux, lam, prm, pi, vi, ity, use_tensile,
-                                                                   use_delta, periodic, use_lam)
+                bx, by, bz, br, bd, bn, bv, blx, bly, blz = _flush(jb, cnt, ox, oy, oz, oa, od, lb, gj, posp,
+                                                                   velrho, acerho, aux, lam, prm, pi, vi, ity,
+                                                                   use_tensile, use_delta, periodic, use_lam)
                 sx += bx
                 sy += by
                 sz += bz
@@ -317,16 +339,18 @@ def _scan(rl: ti.template(), rh: ti.template(), rb: ti.template(), fl: ti.templa
 
 @ti.func
 def _store(jb: ti.template(), cnt, ox: ti.template(), oy: ti.template(), oz: ti.template(), oa: ti.template(),
-           od: ti.template(), lb: ti.template(), posp: ti.template(), velrho: ti.template(), acerho: ti.template(),
-           aux: ti.template(), lam: ti.template(), prm: ti.template(), i, pi, vi, sums: ti.template(),
+           od: ti.template(), lb: ti.template(), gj: ti.template(), posp: ti.template(), velrho: ti.template(),
+           acerho: ti.template(), aux: ti.template(), lam: ti.template(), prm: ti.template(), i, pi, vi,
+           sums: ti.template(),
            ity: ti.template(), use_tensile: ti.template(), use_delta: ti.template(), boundi: ti.template(),
            periodic: ti.template(), use_lam: ti.template()):
     """The last batch of particle i flushed and i's sums (``sums``, from :func:`_scan`, plus that batch's)
     added to acerho[i] and, with δ-SPH and a fluid i, aux[i]; returns i's max |v·r/(r² + η²)| as integer bits.
     """
     sx, sy, sz, sr, dsum, nearb, vdt, qx, qy, qz = sums
-    bx, by, bz, br, bd, bn, bv, blx, bly, blz = _flush(jb, cnt, ox, oy, oz, oa, od, lb, posp, velrho, acerho, aux, lam,
-                                                       prm, pi, vi, ity, use_tensile, use_delta, periodic, use_lam)
+    bx, by, bz, br, bd, bn, bv, blx, bly, blz = _flush(jb, cnt, ox, oy, oz, oa, od, lb, gj, posp, velrho, acerho, aux,
+                                                       lam, prm, pi, vi, ity, use_tensile, use_delta, periodic,
+                                                       use_lam)
     acerho[i] = acerho[i] + ti.Vector([sx + bx, sy + by, sz + bz, sr + br])
     if ti.static(use_delta and not boundi):
         aux[i] = aux[i] + ti.Vector([dsum + bd, nearb + bn])
@@ -394,6 +418,16 @@ def colour_pass(nd: int, precision: str, use_delta: bool, use_tensile: bool, per
                 lby = ti.Vector([0.0] * (BATCH if ti.static(use_lam) else 1))
                 lbz = ti.Vector([0.0] * (BATCH if ti.static(use_lam) else 1))
                 lb = (lbx, lby, lbz)  # j's laminar shares (x, y, z) of the batch's pairs
+                # the batch's partners, gathered: x, y, z, P (from posp) and vx, vy, vz, ρ (from velrho)
+                gx = ti.Vector([0.0] * BATCH)
+                gy = ti.Vector([0.0] * BATCH)
+                gz = ti.Vector([0.0] * BATCH)
+                gp = ti.Vector([0.0] * BATCH)
+                gu = ti.Vector([0.0] * BATCH)
+                gv = ti.Vector([0.0] * BATCH)
+                gw = ti.Vector([0.0] * BATCH)
+                gr = ti.Vector([0.0] * BATCH)
+                gj = (gx, gy, gz, gp, gu, gv, gw, gr)
                 fl = ti.Vector([0] * CHUNK, dt=ti.i32)
                 rl = ti.Vector([0] * ti.static(n_ranges(nd)), dt=ti.i32)
                 rh = ti.Vector([0] * ti.static(n_ranges(nd)), dt=ti.i32)
@@ -415,11 +449,11 @@ def colour_pass(nd: int, precision: str, use_delta: bool, use_tensile: bool, per
                                     vi = velrho[i]
                                     _stencil_ranges(rl, rh, rb, starts, prm, pi, i, own, ix, iy, iz, nx, ny, nz, ndx,
                                                     nd, boundi, periodic)
-                                    cnt, sums = _scan(rl, rh, rb, fl, jb, ox, oy, oz, oa, od, lb, xs, ys, zs, posp,
-                                                      velrho, acerho, aux, lam, prm, pi, vi, nd, ity, use_tensile,
-                                                      use_delta, periodic, use_lam)
-                                    vdt = _store(jb, cnt, ox, oy, oz, oa, od, lb, posp, velrho, acerho, aux, lam, prm,
-                                                 i, pi, vi, sums, ity, use_tensile, use_delta, boundi, periodic,
+                                    cnt, sums = _scan(rl, rh, rb, fl, jb, ox, oy, oz, oa, od, lb, gj, xs, ys, zs,
+                                                      posp, velrho, acerho, aux, lam, prm, pi, vi, nd, ity,
+                                                      use_tensile, use_delta, periodic, use_lam)
+                                    vdt = _store(jb, cnt, ox, oy, oz, oa, od, lb, gj, posp, velrho, acerho, aux, lam,
+                                                 prm, i, pi, vi, sums, ity, use_tensile, use_delta, boundi, periodic,
                                                  use_lam)
                                     vdt_unit = ti.max(vdt_unit, vdt)
                     # once per unit: one shared cache line
