@@ -47,7 +47,7 @@ not know (the AMD Zen 5 of these machines, CPU family 26, which LLVM 15 names
 "generic"), the cost model is plain x86-64's, which has no gather, and the
 loop stayed scalar. With the partners' data copied first, the physics loop's
 loads are contiguous and it runs on SIMD lanes on any x86-64 (4 lanes of
-SSE there): 1.19–1.20× the particle-steps per second on the AMD EPYC
+SSE there): 1.22–1.34× the particle-steps per second on the AMD EPYC
 (benchmarks/RESULTS.md, "The partners' data copied before the physics").
 The sums of i come in the vector loop's order, so the results agree with the
 scalar loop's to round-off, not bitwise; run to run they stay bitwise the same.
