@@ -92,6 +92,7 @@ CHUNK = 64  # candidates whose distances are tested in one loop (a multiple of P
 # entries more than there are particles (the same sums bitwise; measured about +5 % particle-steps/s,
 # −11…+32 % run to run)
 PAD = 16
+VPAD = 8  # the physics loop's pairs are padded to a multiple of this (a divisor of BATCH)
 BOUND_BIT = -2147483648  # 1 << 31 as i32: marks a pair index whose pair involves a boundary particle
 
 
@@ -160,7 +161,17 @@ def _batch(jb: ti.template(), cnt, ox: ti.template(), oy: ti.template(), oz: ti.
         for c in ti.static(range(4)):
             gj[c][k] = pg[c]
             gj[4 + c][k] = vg[c]
-    for k in range(cnt):  # the physics, on SIMD lanes: its loads are contiguous
+    # the physics loop runs to a multiple of VPAD pairs, so that LLVM's vector loop (4 lanes unrolled twice here)
+    # leaves no pair to its scalar remainder; the extra lanes pair i with itself (jb 0: no boundary flag), whose
+    # offset and velocity difference are exactly zero, so every term they add to i's sums is an exact zero (their
+    # j shares, past cnt, are never flushed)
+    npad = (cnt + VPAD - 1) // VPAD * VPAD
+    for k in range(cnt, npad):
+        jb[k] = 0
+        for c in ti.static(range(4)):
+            gj[c][k] = pi[c]
+            gj[4 + c][k] = vi[c]
+    for k in range(npad):  # the physics, on SIMD lanes: its loads are contiguous
         withb = jb[k] < 0
         pj = ti.Vector([gj[0][k], gj[1][k], gj[2][k], gj[3][k]])
         vj = ti.Vector([gj[4][k], gj[5][k], gj[6][k], gj[7][k]])
