@@ -49,8 +49,11 @@ loop stayed scalar. With the partners' data copied first, the physics loop's
 loads are contiguous and it runs on SIMD lanes on any x86-64 (4 lanes of
 SSE there): 1.22–1.34× the particle-steps per second on the AMD EPYC
 (benchmarks/RESULTS.md, "The partners' data copied before the physics").
-The sums of i come in the vector loop's order, so the results agree with the
-scalar loop's to round-off, not bitwise; run to run they stay bitwise the same.
+The batch is padded to a multiple of :data:`VPAD` pairs with i paired with
+itself (exact zeros), so that no pair falls to the vector loop's scalar
+remainder: 1.09× on the still water, 1.01× on the validation tank. The sums
+of i come in the vector loop's order, so the results agree with the scalar
+loop's to round-off, not bitwise; run to run they stay bitwise the same.
 """
 
 import functools
