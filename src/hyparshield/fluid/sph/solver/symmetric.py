@@ -96,6 +96,7 @@ CHUNK = 64  # candidates whose distances are tested in one loop (a multiple of P
 # −11…+32 % run to run)
 PAD = 16
 VPAD = 8  # the physics loop's pairs are padded to a multiple of this (a divisor of BATCH)
+assert BATCH % VPAD == 0, "a padded batch must fit the batch's local arrays"
 BOUND_BIT = -2147483648  # 1 << 31 as i32: marks a pair index whose pair involves a boundary particle
 
 
@@ -291,10 +292,9 @@ def _stencil_ranges(rl: ti.template(), rh: ti.template(), rb: ti.template(), sta
 def _scan(rl: ti.template(), rh: ti.template(), rb: ti.template(), fl: ti.template(), jb: ti.template(),
           ox: ti.template(), oy: ti.template(), oz: ti.template(), oa: ti.template(), od: ti.template(),
           lb: ti.template(), gj: ti.template(), xs: ti.template(), ys: ti.template(), zs: ti.template(),
-          posp: ti.template(),
-          velrho: ti.template(), acerho: ti.template(), aux: ti.template(), lam: ti.template(), prm: ti.template(),
-          pi, vi, nd: ti.template(), ity: ti.template(), use_tensile: ti.template(), use_delta: ti.template(),
-          periodic: ti.template(), use_lam: ti.template()):
+          posp: ti.template(), velrho: ti.template(), acerho: ti.template(), aux: ti.template(), lam: ti.template(),
+          prm: ti.template(), pi, vi, nd: ti.template(), ity: ti.template(), use_tensile: ti.template(),
+          use_delta: ti.template(), periodic: ti.template(), use_lam: ti.template()):
     """The candidates of particle i's ranges (:func:`_stencil_ranges`) tested a chunk at a time, the pairs
     found appended to the batch jb, which :func:`_flush` evaluates whenever the next chunk may overflow it.
 
