@@ -1,5 +1,6 @@
 """The SPH's faster paths against the paths they replace (issue 37): the laminar viscosity summed inside the
-pair-once pass (``Solver(fused=True)``, :mod:`hyparshield.fluid.sph.solver.fused`) against its own gather pass.
+pair-once pass (``Solver(fused=True)``, :mod:`hyparshield.fluid.sph.solver.fused`) against its own gather pass,
+and the pair-once pass compiled with Taichi's vector types against the same kernels scalarised.
 
 The scheme is the same, the sums come in another order (each pair once): the figures agree to float32
 round-off, and each path is bitwise the same from run to run.
@@ -84,3 +85,44 @@ def test_fused_only_with_the_pair_once_pass_and_a_laminar_viscosity(ti_cfg):
     parts, phys = _box()
     assert not Solver(parts, phys, symmetric=False, fused=True).fused
     assert not Solver(parts, replace(phys, nu=0.0), fused=True).fused
+
+
+def test_vector_types_are_set_for_the_pass_and_restored(ti_cfg):
+    """On the CPU the plans holding the pair-once pass run with Taichi's vector types (issue 37, 0.17.0), and
+    the setting is back to Taichi's default once a plan has run."""
+    from taichi.lang import impl
+
+    from hyparshield.fluid.sph.solver._ti import vector_types
+    from hyparshield.fluid.sph.solver.wcsph import Solver
+
+    parts, phys = _box()
+    sol = Solver(parts, phys)
+    assert sol.symmetric and sol.interact_plan.vector and not sol._sort_plan.vector
+    cfg = impl.current_cfg()
+    assert cfg.real_matrix_scalarize
+    with vector_types():
+        assert cfg.real_matrix_scalarize is (ti_cfg.arch != "cpu")
+    assert cfg.real_matrix_scalarize
+    sol.step()
+    assert cfg.real_matrix_scalarize
+
+
+def test_vector_types_leave_the_pass_bitwise_the_same(ti_cfg):
+    """The pair-once pass compiled with Taichi's vector types (the CPU default) against the same kernels
+    compiled scalarised, on one state: the accelerations and density rates are bitwise the same (the vector
+    types change how the lanes are laid out in registers, not one operation)."""
+    from hyparshield.fluid.sph.solver.wcsph import Solver
+
+    parts, phys = _box()
+    out = []
+    for vector in (True, False):
+        sol = Solver(parts, phys)
+        sol.interact_plan.vector = vector
+        for _ in range(3):
+            sol.step()
+        if not out:
+            state = sol.get_state()
+        sol.set_state(state)
+        sol.interact()
+        out.append(sol.acerho.to_numpy()[:sol.ntot])
+    assert np.array_equal(out[0], out[1])

@@ -11,6 +11,7 @@ from __future__ import annotations
 import contextlib
 import io
 import os
+from collections.abc import Iterator
 from dataclasses import dataclass
 from typing import Any
 
@@ -108,3 +109,32 @@ def ensure_init(arch: str = "auto", precision: str = "f32", threads: int | None 
 def current() -> TiConfig | None:
     """The running configuration, or ``None`` before :func:`ensure_init`."""
     return _CONFIG
+
+
+@contextlib.contextmanager
+def vector_types() -> Iterator[None]:
+    """Kernels compiled inside this block keep Taichi's vectors as LLVM vector types, on the CPU (issue 37).
+
+    Taichi optimises a CPU kernel for the host CPU by its name, and LLVM 15 names the AMD Zen 5 "generic": its
+    loop vectoriser then plans 4 float32 lanes, a quarter of the AVX-512 the code generator itself is given.
+    Arithmetic written on Taichi vectors and compiled with ``real_matrix_scalarize`` off reaches the code
+    generator as vector types, which it lowers to the widest registers the CPU has
+    (``benchmarks/bench_ti_vector.py``). Taichi reads the setting when it compiles a kernel (a compute graph:
+    each of its kernels, at its first run), so the block sets it in the running configuration and restores it
+    after. The kernels' results do not depend on it, only their speed. On CUDA, and before :func:`ensure_init`,
+    the block changes nothing.
+
+    Taichi 1.7.4 in this mode (measured; the kernels run in it avoid these): ``-v``, ``abs(v)`` and ``a -= v`` of
+    a float vector are compiled as integer operations (an LLVM assertion ends the process), ``ti.bit_cast`` of
+    an element of a vector is refused, and an ndarray of 3-vectors is addressed with the stride of 4-vectors.
+    """
+    from taichi.lang import impl
+
+    cfg = impl.current_cfg()
+    old = cfg.real_matrix_scalarize
+    if _CONFIG is not None and _CONFIG.arch == "cpu":
+        cfg.real_matrix_scalarize = False
+    try:
+        yield
+    finally:
+        cfg.real_matrix_scalarize = old

@@ -10,16 +10,22 @@ particle buffers swap every sort, so they are bound per run). The same plan
 runs launch by launch with ``graph=False``, which the tests compare against
 (bitwise). Kernels in a plan take no template arguments (a graph cannot bind
 them): their compile-time constants come from closures (see
-:func:`hyparshield.fluid.sph.solver.symmetric.colour_pass`).
+:func:`hyparshield.fluid.sph.solver.symmetric.colour_pass`). A plan holding a
+kernel written for vector types (its attribute ``vector_types`` true) runs
+inside :func:`~hyparshield.fluid.sph.solver._ti.vector_types`, so that all its
+kernels are compiled with them (a graph compiles its kernels alike).
 """
 
 from __future__ import annotations
 
+import contextlib
 from collections.abc import Callable, Mapping, Sequence
 from typing import Any
 
 import taichi as ti
 from taichi.lang._ndarray import Ndarray
+
+from hyparshield.fluid.sph.solver._ti import vector_types
 
 
 def _graph_arg(name: str, value: Any, fp: Any) -> Any:
@@ -44,6 +50,7 @@ class LaunchPlan:
     def __init__(self, steps: Sequence[tuple[Callable, Sequence[str]]], sample: Mapping[str, Any], fp: Any,
                  graph: bool = True) -> None:
         self.steps = [(k, tuple(names)) for k, names in steps]
+        self.vector = any(getattr(k, "vector_types", False) for k, _ in self.steps)
         self.names = sorted({n for _, names in self.steps for n in names})
         missing = [n for n in self.names if n not in sample]
         if missing:
@@ -58,8 +65,9 @@ class LaunchPlan:
 
     def run(self, values: Mapping[str, Any]) -> None:
         """Launch every step with these argument values (by name)."""
-        if self.graph is not None:
-            self.graph.run({n: values[n] for n in self.names})
-            return
-        for kernel, names in self.steps:
-            kernel(*(values[n] for n in names))
+        with vector_types() if self.vector else contextlib.nullcontext():
+            if self.graph is not None:
+                self.graph.run({n: values[n] for n in self.names})
+                return
+            for kernel, names in self.steps:
+                kernel(*(values[n] for n in names))

@@ -81,7 +81,7 @@ def pair_terms(drx, dry, drz, r2, dvx, dvy, dvz, rhoi, rhoj, prsi, tensi, csi, p
     rj = rhoj * inv_rho0
     cbar = 0.5 * (csi + c0 * rj * rj * rj)
     visc = 2.0 * a_ij * cbar * h * dot * inv  # α c̄ hs (v·r)/(r² + η²)/ρ̄
-    pij -= ti.select(dot < 0, visc, 0.0)
+    pij = pij - ti.select(dot < 0, visc, 0.0)  # not -=: in Taichi's vector types, a -= b negates b as an integer
     return mass * pij, arc, frx, fry, frz, dot_rr2
 
 

@@ -107,7 +107,7 @@ def apply(posp: ti.types.ndarray(ndim=1), out: ti.types.ndarray(ndim=1), code: t
             p = posd[i]
             s = out[i]
             q = ti.Vector([p[0] + ti.cast(s[0], ti.f64), wrap_y(p[1] + ti.cast(s[1], ti.f64), prm),
-                           p[2] + ti.cast(s[2], ti.f64)])
+                           p[2] + ti.cast(s[2], ti.f64), 0.0])
             posd[i] = q
             posp[i] = ti.Vector([q[0], q[1], q[2], posp[i][3]])
 

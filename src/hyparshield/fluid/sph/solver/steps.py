@@ -80,7 +80,7 @@ def _set_fluid_state(i, vx, vy, vz, rho_new, px, py, pz, velrho: ti.template(), 
     posp) and pressure, then exclude it if the new state is NaN (counters[1]) or a runaway (counters[0])."""
     py = wrap_y(py, prm)
     velrho[i] = ti.Vector([vx, vy, vz, rho_new])
-    posd[i] = ti.Vector([px, py, pz])
+    posd[i] = ti.Vector([px, py, pz, 0.0])
     posp[i] = ti.Vector([px, py, pz, press(rho_new, prm)])
     if rho_new != rho_new or px != px or py != py or pz != pz:
         ti.atomic_add(counters[1], 1)

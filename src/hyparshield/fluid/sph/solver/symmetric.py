@@ -50,10 +50,16 @@ loads are contiguous and it runs on SIMD lanes on any x86-64 (4 lanes of
 SSE there): 1.22–1.34× the particle-steps per second on the AMD EPYC
 (benchmarks/RESULTS.md, "The partners' data copied before the physics").
 The batch is padded to a multiple of :data:`VPAD` pairs with i paired with
-itself (exact zeros), so that no pair falls to the vector loop's scalar
-remainder: 1.09× on the still water, 1.01× on the validation tank. The sums
-of i come in the vector loop's order, so the results agree with the scalar
-loop's to round-off, not bitwise; run to run they stay bitwise the same.
+itself (exact zeros), and its physics is written on VPAD-vectors of pairs
+(issue 37, version 0.17.0): compiled with Taichi's vector types
+(:func:`~hyparshield.fluid.sph.solver._ti.vector_types`, which
+:class:`~hyparshield.fluid.sph.solver.launch.LaunchPlan` applies to the plans
+holding this kernel) it runs on 8 lanes of the AVX-512 registers that LLVM's
+own vectoriser does not plan for on this CPU: 1.16× the interaction's speed
+in the same process (benchmarks/RESULTS.md, "The physics on Taichi's vector
+types"). Each (y, z) row's x range is found once for both key sets. The sums
+of i come in the lanes' order, so the results agree with a scalar loop's to
+round-off, not bitwise; run to run they stay bitwise the same.
 """
 
 import functools
@@ -64,7 +70,7 @@ import taichi as ti
 from hyparshield.fluid.sph.solver import fused
 from hyparshield.fluid.sph.solver import params as pm
 from hyparshield.fluid.sph.solver.neighbours import FLUID, row_range
-from hyparshield.fluid.sph.solver.pair import delta_term, offset, offset_periodic, pair_terms, tensile_coef
+from hyparshield.fluid.sph.solver.pair import delta_term, pair_terms, tensile_coef
 
 
 def colours(nd: int) -> list[tuple[int, int]]:
@@ -131,12 +137,14 @@ def _batch(jb: ti.template(), cnt, ox: ti.template(), oy: ti.template(), oz: ti.
     (the nearest periodic image in y when ``periodic``).
 
     Returns i's sums (ax, ay, az, ar, δ-SPH sum, boundary partners, max |v·r/(r² + η²)| as integer bits)
-    and leaves j's share of each pair in ox, oy, oz, oa (and od, j's δ-SPH term). Its only stores go to
-    these local arrays, its loads are from the partners' data first copied into ``gj`` (eight local vectors:
-    x, y, z, P, vx, vy, vz, ρ of each pair's j) and its maximum is an integer one (a float max reduction keeps
-    LLVM from vectorising), so the loop runs on SIMD lanes. With ``use_lam`` it also sums the laminar
-    viscosity's pair term (:func:`~hyparshield.fluid.sph.solver.fused.laminar_factor`) over fluid–fluid pairs,
-    i's share last in the returned sums and j's (to be subtracted) in ``lb`` (three local vectors: x, y, z).
+    and leaves j's share of each pair in ox, oy, oz, oa (and od, j's δ-SPH term). The partners' data are
+    first copied into ``gj`` (eight local vectors: x, y, z, P, vx, vy, vz, ρ of each pair's j); the physics
+    then takes VPAD pairs at a time as VPAD-vectors, whose loads and stores are contiguous (on the CPU,
+    compiled with Taichi's vector types, it runs on SIMD lanes; see the module's docstring). With ``use_lam``
+    it also sums the laminar viscosity's pair term (:func:`~hyparshield.fluid.sph.solver.fused.laminar_factor`)
+    over fluid–fluid pairs, i's share last in the returned sums and j's (to be subtracted) in ``lb`` (three
+    local vectors: x, y, z). Vector arithmetic here avoids ``-v``, ``abs(v)`` and ``-=``, which Taichi 1.7's
+    vector types compile wrongly (:func:`~hyparshield.fluid.sph.solver._ti.vector_types`).
     """
     h, mass, c0 = prm[pm.I_H], prm[pm.I_MASS], prm[pm.I_C0]
     alpha, fvb, d2hc0, eta2 = prm[pm.I_ALPHA], prm[pm.I_FVB], prm[pm.I_DELTA2HC0], prm[pm.I_ETA2]
@@ -148,16 +156,17 @@ def _batch(jb: ti.template(), cnt, ox: ti.template(), oy: ti.template(), oz: ti.
     tensi = prsi * tensile_coef(pi[3])
     ri = rhoi * inv_rho0
     csi = c0 * ri * ri * ri
-    ax = 0.0
-    ay = 0.0
-    az = 0.0
-    ar = 0.0
-    dsum = 0.0
-    nearb = 0.0
-    vdt = ti.cast(0, ity)
-    qx = 0.0
-    qy = 0.0
-    qz = 0.0
+    zv = ti.Vector([0.0] * VPAD)
+    vax = zv
+    vay = zv
+    vaz = zv
+    var = zv
+    vds = zv
+    vnb = zv
+    vqx = zv
+    vqy = zv
+    vqz = zv
+    vmx = zv
     for k in range(cnt):  # the partners' data, gathered (scalar loads) into contiguous local arrays
         j = jb[k] & 2147483647
         pg = posp[j]
@@ -165,8 +174,7 @@ def _batch(jb: ti.template(), cnt, ox: ti.template(), oy: ti.template(), oz: ti.
         for c in ti.static(range(4)):
             gj[c][k] = pg[c]
             gj[4 + c][k] = vg[c]
-    # the physics loop runs to a multiple of VPAD pairs, so that LLVM's vector loop (4 lanes unrolled twice here)
-    # leaves no pair to its scalar remainder; the extra lanes pair i with itself (jb 0: no boundary flag), whose
+    # the physics runs to a multiple of VPAD pairs; the extra lanes pair i with itself (jb 0: no boundary flag), whose
     # offset and velocity difference are exactly zero, so every term they add to i's sums is an exact zero (their
     # j shares, past cnt, are never flushed)
     npad = (cnt + VPAD - 1) // VPAD * VPAD
@@ -175,47 +183,78 @@ def _batch(jb: ti.template(), cnt, ox: ti.template(), oy: ti.template(), oz: ti.
         for c in ti.static(range(4)):
             gj[c][k] = pi[c]
             gj[4 + c][k] = vi[c]
-    for k in range(npad):  # the physics, on SIMD lanes: its loads are contiguous
-        withb = jb[k] < 0
-        pj = ti.Vector([gj[0][k], gj[1][k], gj[2][k], gj[3][k]])
-        vj = ti.Vector([gj[4][k], gj[5][k], gj[6][k], gj[7][k]])
-        drx, dry, drz, r2 = offset(pi, pj)
+    for kb in range(npad // VPAD):  # the physics, VPAD pairs at a time as VPAD-vectors
+        k0 = kb * VPAD
+        withb = ti.Vector([jb[k0 + q] for q in ti.static(range(VPAD))], dt=ti.i32) < 0
+        xj = ti.Vector([gj[0][k0 + q] for q in ti.static(range(VPAD))])
+        yj = ti.Vector([gj[1][k0 + q] for q in ti.static(range(VPAD))])
+        zj = ti.Vector([gj[2][k0 + q] for q in ti.static(range(VPAD))])
+        pjp = ti.Vector([gj[3][k0 + q] for q in ti.static(range(VPAD))])
+        uj = ti.Vector([gj[4][k0 + q] for q in ti.static(range(VPAD))])
+        vj = ti.Vector([gj[5][k0 + q] for q in ti.static(range(VPAD))])
+        wj = ti.Vector([gj[6][k0 + q] for q in ti.static(range(VPAD))])
+        rhoj = ti.Vector([gj[7][k0 + q] for q in ti.static(range(VPAD))])
+        drx = pi[0] - xj
+        dry = pi[1] - yj
         if ti.static(periodic):
-            drx, dry, drz, r2 = offset_periodic(pi, pj, prm[pm.I_LY], prm[pm.I_INV_LY])
-        rhoj = vj[3]
+            dry = dry - prm[pm.I_LY] * ti.round(dry * prm[pm.I_INV_LY])
+        drz = pi[2] - zj
+        r2 = drx * drx + dry * dry + drz * drz
         a_ij = ti.select(withb, alpha * fvb, alpha)
+        dvx = vi[0] - uj
+        dvy = vi[1] - vj
+        dvz = vi[2] - wj
         mp, arc, frx, fry, frz, dot_rr2 = pair_terms(
-            drx, dry, drz, r2, vi[0] - vj[0], vi[1] - vj[1], vi[2] - vj[2], rhoi, rhoj, prsi, tensi, csi, pj[3],
+            drx, dry, drz, r2, dvx, dvy, dvz, rhoi, rhoj, prsi, tensi, csi, pjp,
             a_ij, inv_h, h, mass, c0, eta2, awen, bwen, ovwdp, inv_rho0, use_tensile)
-        vdt = ti.max(vdt, ti.bit_cast(ti.abs(dot_rr2), ity))
-        ax -= mp * frx
-        ay -= mp * fry
-        az -= mp * frz
-        ar += arc
-        ox[k] = mp * frx
-        oy[k] = mp * fry
-        oz[k] = mp * frz
-        oa[k] = arc
+        # |v·r/(r² + η²)|, a NaN taken as +inf (so that the step's statistics still show it); abs and unary minus
+        # of a vector are not available in Taichi's vector code, hence max(x, 0 − x)
+        vmx = ti.max(vmx, ti.select(dot_rr2 == dot_rr2, ti.max(dot_rr2, 0.0 - dot_rr2), ti.math.inf))
+        fx = mp * frx
+        fy = mp * fry
+        fz = mp * frz
+        vax = vax - fx
+        vay = vay - fy
+        vaz = vaz - fz
+        var = var + arc
+        for q in ti.static(range(VPAD)):
+            ox[k0 + q] = fx[q]
+            oy[k0 + q] = fy[q]
+            oz[k0 + q] = fz[q]
+            oa[k0 + q] = arc[q]
         if ti.static(use_delta):
             # fluid–fluid pairs diffuse density both ways; a boundary partner marks the fluid particle
             # as near a boundary, where the term is left out (DualSPHysics' DDT 1)
             dh = kx * drx + ky * dry + kz * drz
-            dsum += ti.select(withb, 0.0, delta_term(drx, dry, drz, frx, fry, frz, r2, rhoi, rhoj, d2hc0, eta2,
-                                                     mass, dh))
-            nearb += ti.select(withb, 1.0, 0.0)  # a count, not a max: a float max stops the vectoriser
-            od[k] = ti.select(withb, 0.0, delta_term(drx, dry, drz, frx, fry, frz, r2, rhoj, rhoi, d2hc0, eta2,
-                                                     mass, -dh))
+            vds = vds + ti.select(withb, 0.0, delta_term(drx, dry, drz, frx, fry, frz, r2, rhoi, rhoj, d2hc0, eta2,
+                                                    mass, dh))
+            vnb = vnb + ti.select(withb, 1.0, 0.0)  # a count
+            odv = ti.select(withb, 0.0, delta_term(drx, dry, drz, frx, fry, frz, r2, rhoj, rhoi, d2hc0, eta2,
+                                                   mass, 0.0 - dh))
+            for q in ti.static(range(VPAD)):
+                od[k0 + q] = odv[q]
         if ti.static(use_lam):
             f = ti.select(withb, 0.0, fused.laminar_factor(r2, rhoi, rhoj, prm))
-            fx = f * (vi[0] - vj[0])
-            fy = f * (vi[1] - vj[1])
-            fz = f * (vi[2] - vj[2])
-            qx += fx
-            qy += fy
-            qz += fz
-            lb[0][k] = fx
-            lb[1][k] = fy
-            lb[2][k] = fz
+            lx = f * dvx
+            ly = f * dvy
+            lz = f * dvz
+            vqx = vqx + lx
+            vqy = vqy + ly
+            vqz = vqz + lz
+            for q in ti.static(range(VPAD)):
+                lb[0][k0 + q] = lx[q]
+                lb[1][k0 + q] = ly[q]
+                lb[2][k0 + q] = lz[q]
+    ax = vax.sum()
+    ay = vay.sum()
+    az = vaz.sum()
+    ar = var.sum()
+    dsum = vds.sum()
+    nearb = vnb.sum()
+    qx = vqx.sum()
+    qy = vqy.sum()
+    qz = vqz.sum()
+    vdt = ti.bit_cast(vmx.max(), ity)
     return ax, ay, az, ar, dsum, nearb, vdt, qx, qy, qz
 
 
@@ -263,29 +302,30 @@ def _stencil_ranges(rl: ti.template(), rh: ti.template(), rb: ti.template(), sta
                 cym = cyy
                 if ti.static(periodic):
                     cym = (cyy + ny) % ny
+                s0 = ti.static(2 * _row_slot(nd, dy, dz))
                 for ksetj in ti.static(range(2)):
-                    boundj = ti.static(ksetj == 0)
-                    sl = ti.static(2 * _row_slot(nd, dy, dz) + ksetj)
-                    rl[sl] = 0
-                    rh[sl] = 0
-                    if ti.static(not (boundi and boundj)):  # noqa: SIM102 (static branch)
-                        if czz < nz and 0 <= cym < ny:
-                            row = (czz * ny + cym) * nx
-                            xl, xh = row_range(pi, cyy, czz, dy, dz, ix, lo0, lo1, lo2, cs, csy, inv_csx, four_h2,
-                                               h, ndx, nx)
-                            if ti.static(dz == 0 and dy == 0):
-                                xl = ix + 1  # own row: only the x cells ahead
-                            c_lo = row + xl
-                            c_hi = row + ti.max(xh + 1, xl)
+                    rl[s0 + ksetj] = 0
+                    rh[s0 + ksetj] = 0
+                    rb[s0 + ksetj] = BOUND_BIT if ti.static(boundi or ksetj == 0) else 0
+                if czz < nz and 0 <= cym < ny:  # the row's x range once, for both key sets
+                    row = (czz * ny + cym) * nx
+                    xl, xh = row_range(pi, cyy, czz, dy, dz, ix, lo0, lo1, lo2, cs, csy, inv_csx, four_h2, h, ndx,
+                                       nx)
+                    if ti.static(dz == 0 and dy == 0):
+                        xl = ix + 1  # own row: only the x cells ahead
+                    c_lo = row + xl
+                    c_hi = row + ti.max(xh + 1, xl)
+                    for ksetj in ti.static(range(2)):
+                        boundj = ti.static(ksetj == 0)
+                        if ti.static(not (boundi and boundj)):
                             j0 = starts[c_lo + ksetj * ncells]
                             if ti.static(dz == 0 and dy == 0 and not boundj):
                                 # own x cell's fluid: j > i (fluid i), all (boundary i)
                                 j0 = i + 1
                                 if ti.static(boundi):
                                     j0 = starts[own + ncells]
-                            rl[sl] = j0
-                            rh[sl] = starts[c_hi + ksetj * ncells]
-                    rb[sl] = BOUND_BIT if ti.static(boundi or boundj) else 0
+                            rl[s0 + ksetj] = j0
+                            rh[s0 + ksetj] = starts[c_hi + ksetj * ncells]
 
 
 @ti.func
@@ -474,6 +514,7 @@ def colour_pass(nd: int, precision: str, use_delta: bool, use_tensile: bool, per
                     ti.atomic_max(stats[1], ti.cast(ti.bit_cast(vdt_unit, fty), ti.f64))
                     k = ti.atomic_add(work[0], 1)
 
+    colour_pass_kernel.vector_types = True  # its physics is written on VPAD-vectors (launch.LaunchPlan)
     return colour_pass_kernel
 
 

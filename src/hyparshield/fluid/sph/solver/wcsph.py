@@ -211,10 +211,13 @@ class Solver(SplitPasses):
             self.hi[1] = self.lo[1] + parts.ly
         n = self.ntot
 
-        def particle_arrays() -> tuple:  # PARTICLE_BUFFERS: posp, velrho, velrhom1, code, idp, posd (float64)
+        # PARTICLE_BUFFERS: posp, velrho, velrhom1, code, idp, posd (float64 x, y, z and an unused 0: the
+        # interaction's kernels, sort included, compile with Taichi's vector types on the CPU (_ti.vector_types),
+        # which address an ndarray of 3-vectors with the stride of 4-vectors)
+        def particle_arrays() -> tuple:
             return (ti.Vector.ndarray(4, fp, shape=n), ti.Vector.ndarray(4, fp, shape=n),
                     ti.Vector.ndarray(4, fp, shape=n), ti.ndarray(ti.i32, shape=n), ti.ndarray(ti.i32, shape=n),
-                    ti.Vector.ndarray(3, ti.f64, shape=n))
+                    ti.Vector.ndarray(4, ti.f64, shape=n))
 
         self.a = particle_arrays()
         self.b = particle_arrays()
@@ -325,6 +328,8 @@ class Solver(SplitPasses):
             s = {**s, "posd": np.asarray(s["posp"])[:, :3].astype(np.float64)}
         for arr, k in zip(self.a, PARTICLE_BUFFERS, strict=True):
             v = np.asarray(s[k])
+            if k == "posd" and v.ndim == 2 and v.shape[1] == 3:  # held as (x, y, z, 0): see particle_arrays
+                v = np.concatenate([v, np.zeros((len(v), 1))], axis=1)
             if len(v) != self.ntot:
                 raise ValueError(f"state array {k} has {len(v)} particles; this solver holds {self.ntot}")
             dtype = np.int32 if k in ("code", "idp") else np.float64 if k == "posd" else fp
@@ -340,7 +345,7 @@ class Solver(SplitPasses):
     @property
     def nbytes(self) -> int:
         """Device bytes held by the particle arrays, the search grid and the bins."""
-        per = (3 * 16 if self.cfg.precision == "f32" else 3 * 32) + 2 * 4 + 24
+        per = (3 * 16 if self.cfg.precision == "f32" else 3 * 32) + 2 * 4 + 32
         acc = 16 if self.cfg.precision == "f32" else 32
         aux = 8 if self.cfg.precision == "f32" else 16
         return (self.ntot * (2 * per + acc) + self.naux * aux + self.nxyz * 3 * (acc // 4) + self.cells.nbytes
@@ -521,7 +526,10 @@ class Solver(SplitPasses):
 
     def _host(self, *names: str) -> dict[str, np.ndarray]:
         """Some of the particle buffers (:data:`PARTICLE_BUFFERS` names) copied to numpy."""
-        return {k: arr.to_numpy() for k, arr in zip(PARTICLE_BUFFERS, self.a, strict=True) if k in names}
+        out = {k: arr.to_numpy() for k, arr in zip(PARTICLE_BUFFERS, self.a, strict=True) if k in names}
+        if "posd" in out:
+            out["posd"] = np.ascontiguousarray(out["posd"][:, :3])
+        return out
 
     def fluid_state(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """The live fluid particles now: positions (N, 3) m, pressures (N,) Pa and volumes m/ρ (N,) m³, float64."""
