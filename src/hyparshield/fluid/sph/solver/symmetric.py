@@ -55,8 +55,8 @@ itself (exact zeros), and its physics is written on VPAD-vectors of pairs
 (:func:`~hyparshield.fluid.sph.solver._ti.vector_types`, which
 :class:`~hyparshield.fluid.sph.solver.launch.LaunchPlan` applies to the plans
 holding this kernel) it runs on 8 lanes of the AVX-512 registers that LLVM's
-own vectoriser does not plan for on this CPU: 1.16× the interaction's speed
-in the same process (benchmarks/RESULTS.md, "The physics on Taichi's vector
+own vectoriser does not plan for on this CPU: 1.12–1.16× the interaction's
+speed in one process (benchmarks/RESULTS.md, "The physics on Taichi's vector
 types"). Each (y, z) row's x range is found once for both key sets. The sums
 of i come in the lanes' order, so the results agree with a scalar loop's to
 round-off, not bitwise; run to run they stay bitwise the same.

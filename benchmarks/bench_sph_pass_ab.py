@@ -1,0 +1,120 @@
+"""The pair-once pass of this checkout against another revision's, in one process (issue 37).
+
+    .venv/bin/python benchmarks/bench_sph_pass_ab.py --against REV [--reps 40] [--n-side 48] [--threads 2]
+        [--steps]
+
+``bench_sph_ab.py`` compares whole steps in alternating processes, whose figures move with the shared
+machine's phases (±15 % from one process to the next). This benchmark compares the interaction alone (the
+sort and the pair-once pass, ``Solver.interact``) in one process: ``fluid/sph/solver/symmetric.py`` of
+revision ``REV`` (``git show``) is loaded as a module of its own beside this checkout's, two solvers are built
+on the same still water (``bench_sph.py``'s, 48 particles a side: 149,940 particles), one on each pass, given
+the same state, and their interactions alternate ``--reps`` times, the order swapped every round. Both see the
+machine in the same states, so the ratio of each round's two times is steady to a few per cent. With
+``--steps`` each round times a whole time step of each solver instead (the update, the laminar viscosity's
+steps and the Python around them included; the two solvers step in lockstep from the same state).
+
+Everything but ``symmetric.py`` is this checkout's (the sort, the pair physics of ``pair.py``, the launch
+plan): the figure is the pass's own. ``REV``'s file must run with this checkout's other modules.
+
+Printed: the medians of the two times, the median and quartiles of the rounds' ratios, and the largest
+difference of the two passes' accelerations and density rates on one state (relative to their largest
+magnitude), then one JSON line.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib.util
+import json
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+ROOT = HERE.parent
+PASS = "src/hyparshield/fluid/sph/solver/symmetric.py"
+
+
+def load_pass(rev: str, folder: Path):
+    """``symmetric.py`` of revision ``rev`` as a module named after the revision."""
+    text = subprocess.run(["git", "-C", str(ROOT), "show", f"{rev}:{PASS}"], check=True, capture_output=True,
+                          text=True).stdout
+    name = "symmetric_" + "".join(ch if ch.isalnum() else "_" for ch in rev)
+    path = folder / f"{name}.py"
+    path.write_text(text)
+    spec = importlib.util.spec_from_file_location(name, path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--against", required=True, help="the revision whose symmetric.py to compare with")
+    ap.add_argument("--reps", type=int, default=40)
+    ap.add_argument("--n-side", type=int, default=48)
+    ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--steps", action="store_true", help="time whole steps (Solver.step), not interactions")
+    a = ap.parse_args()
+    sys.path.insert(0, str(HERE))
+    from hyparshield.fluid.sph.solver import _ti
+
+    _ti.ensure_init("cpu", "f32", a.threads)
+    import taichi as ti
+
+    from bench_sph import still_water
+    from hyparshield.fluid.sph.solver import symmetric, wcsph
+
+    print(f"machine: {os.cpu_count()} cores, load average {os.getloadavg()[0]:.2f}")
+    with tempfile.TemporaryDirectory(prefix="hyparshield-pass-") as tmp:
+        other = load_pass(a.against, Path(tmp))
+        parts, phys = still_water(0.02, "cpu", a.n_side)
+        ours = wcsph.Solver(parts, phys)
+        wcsph.symmetric = other
+        try:
+            theirs = wcsph.Solver(parts, phys)
+        finally:
+            wcsph.symmetric = symmetric
+    for _ in range(5):
+        ours.step()
+    state = ours.get_state()
+    theirs.set_state(state)
+    theirs.interact()  # compile
+    for sol in (ours, theirs):  # the laminar viscosity's plan too (its first step compiles it)
+        sol.set_state(state)
+        for _ in range(10):
+            sol.step()
+    ti.sync()
+    times: dict[str, list[float]] = {"this checkout": [], a.against: []}
+    pair = (("this checkout", ours), (a.against, theirs))
+    for r in range(a.reps):
+        for name, sol in pair if r % 2 == 0 else pair[::-1]:
+            ti.sync()
+            t0 = time.perf_counter()
+            sol.step() if a.steps else sol.interact()
+            ti.sync()
+            times[name].append(time.perf_counter() - t0)
+    ratios = sorted(t / o for o, t in zip(times["this checkout"], times[a.against], strict=True))
+    q = len(ratios) // 4
+    med = {k: statistics.median(v) for k, v in times.items()}
+    out = []
+    for sol in (ours, theirs):
+        sol.set_state(state)
+        sol.interact()
+        out.append(sol.acerho.to_numpy()[:sol.ntot])
+    diff = float((abs(out[0] - out[1]).max(axis=0) / abs(out[0]).max(axis=0)).max())
+    what = "a step" if a.steps else "an interaction"
+    print(f"{parts.n:,} particles, {a.reps} rounds: {a.against} {med[a.against] * 1e3:.2f} ms, this checkout "
+          f"{med['this checkout'] * 1e3:.2f} ms {what}; ratio {statistics.median(ratios):.3f}x "
+          f"(quartiles {ratios[q]:.3f}-{ratios[-q - 1]:.3f}); largest difference {diff:.2e} of the largest value")
+    print(json.dumps({"against": a.against, "what": what, "particles": parts.n, "times_s": times, "medians_s": med,
+                      "ratio": statistics.median(ratios), "quartiles": [ratios[q], ratios[-q - 1]],
+                      "max_rel_diff": diff}))
+
+
+if __name__ == "__main__":
+    main()
