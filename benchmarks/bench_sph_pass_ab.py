@@ -1,7 +1,7 @@
 """The pair-once pass of this checkout against another revision's, in one process (issue 37).
 
     .venv/bin/python benchmarks/bench_sph_pass_ab.py --against REV [--reps 40] [--n-side 48] [--threads 2]
-        [--steps]
+        [--steps] [--case still|tank] [--dp 0.1]
 
 ``bench_sph_ab.py`` compares whole steps in alternating processes, whose figures move with the shared
 machine's phases (±15 % from one process to the next). This benchmark compares the interaction alone (the
@@ -11,7 +11,9 @@ on the same still water (``bench_sph.py``'s, 48 particles a side: 149,940 partic
 the same state, and their interactions alternate ``--reps`` times, the order swapped every round. Both see the
 machine in the same states, so the ratio of each round's two times is steady to a few per cent. With
 ``--steps`` each round times a whole time step of each solver instead (the update, the laminar viscosity's
-steps and the Python around them included; the two solvers step in lockstep from the same state).
+steps and the Python around them included; the two solvers step in lockstep from the same state). With
+``--case tank`` the two solvers run the validation tank of ``examples/validation.toml`` at ``--dp`` (238,286
+particles at 0.1 m) with the settling ramp's damping, as ``bench_sph_ab.py --case tank`` does.
 
 Everything but ``symmetric.py`` is this checkout's (the sort, the pair physics of ``pair.py``, the launch
 plan): the figure is the pass's own. ``REV``'s file must run with this checkout's other modules.
@@ -59,6 +61,8 @@ def main() -> None:
     ap.add_argument("--n-side", type=int, default=48)
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--steps", action="store_true", help="time whole steps (Solver.step), not interactions")
+    ap.add_argument("--case", choices=("still", "tank"), default="still")
+    ap.add_argument("--dp", type=float, default=0.1, help="the tank's particle spacing (m)")
     a = ap.parse_args()
     sys.path.insert(0, str(HERE))
     from hyparshield.fluid.sph.solver import _ti
@@ -72,22 +76,34 @@ def main() -> None:
     print(f"machine: {os.cpu_count()} cores, load average {os.getloadavg()[0]:.2f}")
     with tempfile.TemporaryDirectory(prefix="hyparshield-pass-") as tmp:
         other = load_pass(a.against, Path(tmp))
-        parts, phys = still_water(0.02, "cpu", a.n_side)
-        ours = wcsph.Solver(parts, phys)
+        damping, nbins = 0.0, 0
+        if a.case == "still":
+            parts, phys = still_water(0.02, "cpu", a.n_side)
+        else:
+            from hyparshield.config import load_case
+            from hyparshield.fluid.sph import SphSettings
+            from hyparshield.fluid.sph.setups.tank import build_tank
+
+            c = load_case(ROOT / "examples" / "validation.toml")
+            st = SphSettings().with_(dp=a.dp, settle_time=1.0, until_converged=0.002, t_end=15.0, window=7.5,
+                                     cells=7)
+            tank = build_tank(c.panel, c.hw, st, c.water.rho, c.water.g)
+            parts, phys, nbins, damping = tank.parts, tank.phys, tank.bins.size, st.settle_damping
+        ours = wcsph.Solver(parts, phys, nbins)
         wcsph.symmetric = other
         try:
-            theirs = wcsph.Solver(parts, phys)
+            theirs = wcsph.Solver(parts, phys, nbins)
         finally:
             wcsph.symmetric = symmetric
     for _ in range(5):
-        ours.step()
+        ours.step(damping)
     state = ours.get_state()
     theirs.set_state(state)
     theirs.interact()  # compile
     for sol in (ours, theirs):  # the laminar viscosity's plan too (its first step compiles it)
         sol.set_state(state)
         for _ in range(10):
-            sol.step()
+            sol.step(damping)
     ti.sync()
     times: dict[str, list[float]] = {"this checkout": [], a.against: []}
     pair = (("this checkout", ours), (a.against, theirs))
@@ -95,7 +111,7 @@ def main() -> None:
         for name, sol in pair if r % 2 == 0 else pair[::-1]:
             ti.sync()
             t0 = time.perf_counter()
-            sol.step() if a.steps else sol.interact()
+            sol.step(damping) if a.steps else sol.interact()
             ti.sync()
             times[name].append(time.perf_counter() - t0)
     ratios = sorted(t / o for o, t in zip(times["this checkout"], times[a.against], strict=True))
@@ -111,8 +127,8 @@ def main() -> None:
     print(f"{parts.n:,} particles, {a.reps} rounds: {a.against} {med[a.against] * 1e3:.2f} ms, this checkout "
           f"{med['this checkout'] * 1e3:.2f} ms {what}; ratio {statistics.median(ratios):.3f}x "
           f"(quartiles {ratios[q]:.3f}-{ratios[-q - 1]:.3f}); largest difference {diff:.2e} of the largest value")
-    print(json.dumps({"against": a.against, "what": what, "particles": parts.n, "times_s": times, "medians_s": med,
-                      "ratio": statistics.median(ratios), "quartiles": [ratios[q], ratios[-q - 1]],
+    print(json.dumps({"against": a.against, "case": a.case, "what": what, "particles": parts.n, "times_s": times,
+                      "medians_s": med, "ratio": statistics.median(ratios), "quartiles": [ratios[q], ratios[-q - 1]],
                       "max_rel_diff": diff}))
 
 
