@@ -130,10 +130,12 @@ def vector_types() -> Iterator[None]:
     """
     from taichi.lang import impl
 
-    cfg = impl.current_cfg()
+    cfg = impl.current_cfg() if _CONFIG is not None and _CONFIG.arch == "cpu" else None
+    if cfg is None or not hasattr(cfg, "real_matrix_scalarize"):
+        yield  # CUDA, no Taichi yet, or a Taichi without the setting: its default (the same results)
+        return
     old = cfg.real_matrix_scalarize
-    if _CONFIG is not None and _CONFIG.arch == "cpu":
-        cfg.real_matrix_scalarize = False
+    cfg.real_matrix_scalarize = False
     try:
         yield
     finally:
