@@ -96,8 +96,8 @@ def test_vector_types_are_set_for_the_pass_and_restored(ti_cfg):
     from hyparshield.fluid.sph.solver.wcsph import Solver
 
     parts, phys = _box()
-    sol = Solver(parts, phys)
-    assert sol.symmetric and sol.interact_plan.vector and not sol._sort_plan.vector
+    sol = Solver(parts, phys, symmetric=True)  # the CPU default; on CUDA asked for
+    assert sol.interact_plan.vector and not sol._sort_plan.vector
     cfg = impl.current_cfg()
     assert cfg.real_matrix_scalarize
     with vector_types():
@@ -116,7 +116,7 @@ def test_vector_types_leave_the_pass_bitwise_the_same(ti_cfg):
     parts, phys = _box()
     out = []
     for vector in (True, False):
-        sol = Solver(parts, phys)
+        sol = Solver(parts, phys, symmetric=True)
         sol.interact_plan.vector = vector
         for _ in range(3):
             sol.step()
