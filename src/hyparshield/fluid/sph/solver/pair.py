@@ -42,11 +42,17 @@ def offset(pi, pj):
 
 
 @ti.func
+def min_image(d, period, inv_period):
+    """An offset d (m; a scalar or a vector) brought to its nearest image along an axis of this period (m),
+    given 1/period (written without ``-=``, which Taichi's vector types compile wrongly)."""
+    return d - period * ti.round(d * inv_period)
+
+
+@ti.func
 def offset_periodic(pi, pj, ly, inv_ly):
     """:func:`offset` with y periodic of period ly (m): the nearest image (minimum image convention)."""
     drx = pi[0] - pj[0]
-    dry = pi[1] - pj[1]
-    dry -= ly * ti.round(dry * inv_ly)
+    dry = min_image(pi[1] - pj[1], ly, inv_ly)
     drz = pi[2] - pj[2]
     return drx, dry, drz, drx * drx + dry * dry + drz * drz
 

@@ -70,7 +70,7 @@ import taichi as ti
 from hyparshield.fluid.sph.solver import fused
 from hyparshield.fluid.sph.solver import params as pm
 from hyparshield.fluid.sph.solver.neighbours import FLUID, row_range
-from hyparshield.fluid.sph.solver.pair import delta_term, pair_terms, tensile_coef
+from hyparshield.fluid.sph.solver.pair import delta_term, min_image, pair_terms, tensile_coef
 
 
 def colours(nd: int) -> list[tuple[int, int]]:
@@ -126,6 +126,19 @@ def positions(posp: ti.types.ndarray(ndim=1), xs: ti.types.ndarray(ndim=1), ys: 
         xs[i] = p[0]
         ys[i] = p[1]
         zs[i] = p[2]
+
+
+@ti.func
+def _lanes(a: ti.template(), k0):
+    """Entries k0 … k0 + VPAD − 1 of the local array a as one VPAD-vector."""
+    return ti.Vector([a[k0 + q] for q in ti.static(range(VPAD))])
+
+
+@ti.func
+def _put_lanes(a: ti.template(), k0, v):
+    """The VPAD-vector v into entries k0 … k0 + VPAD − 1 of the local array a."""
+    for q in ti.static(range(VPAD)):
+        a[k0 + q] = v[q]
 
 
 @ti.func
@@ -186,18 +199,18 @@ def _batch(jb: ti.template(), cnt, ox: ti.template(), oy: ti.template(), oz: ti.
     for kb in range(npad // VPAD):  # the physics, VPAD pairs at a time as VPAD-vectors
         k0 = kb * VPAD
         withb = ti.Vector([jb[k0 + q] for q in ti.static(range(VPAD))], dt=ti.i32) < 0
-        xj = ti.Vector([gj[0][k0 + q] for q in ti.static(range(VPAD))])
-        yj = ti.Vector([gj[1][k0 + q] for q in ti.static(range(VPAD))])
-        zj = ti.Vector([gj[2][k0 + q] for q in ti.static(range(VPAD))])
-        pjp = ti.Vector([gj[3][k0 + q] for q in ti.static(range(VPAD))])
-        uj = ti.Vector([gj[4][k0 + q] for q in ti.static(range(VPAD))])
-        vj = ti.Vector([gj[5][k0 + q] for q in ti.static(range(VPAD))])
-        wj = ti.Vector([gj[6][k0 + q] for q in ti.static(range(VPAD))])
-        rhoj = ti.Vector([gj[7][k0 + q] for q in ti.static(range(VPAD))])
+        xj = _lanes(gj[0], k0)
+        yj = _lanes(gj[1], k0)
+        zj = _lanes(gj[2], k0)
+        pjp = _lanes(gj[3], k0)
+        uj = _lanes(gj[4], k0)
+        vj = _lanes(gj[5], k0)
+        wj = _lanes(gj[6], k0)
+        rhoj = _lanes(gj[7], k0)
         drx = pi[0] - xj
         dry = pi[1] - yj
         if ti.static(periodic):
-            dry = dry - prm[pm.I_LY] * ti.round(dry * prm[pm.I_INV_LY])
+            dry = min_image(dry, prm[pm.I_LY], prm[pm.I_INV_LY])
         drz = pi[2] - zj
         r2 = drx * drx + dry * dry + drz * drz
         a_ij = ti.select(withb, alpha * fvb, alpha)
@@ -217,11 +230,10 @@ def _batch(jb: ti.template(), cnt, ox: ti.template(), oy: ti.template(), oz: ti.
         vay = vay - fy
         vaz = vaz - fz
         var = var + arc
-        for q in ti.static(range(VPAD)):
-            ox[k0 + q] = fx[q]
-            oy[k0 + q] = fy[q]
-            oz[k0 + q] = fz[q]
-            oa[k0 + q] = arc[q]
+        _put_lanes(ox, k0, fx)
+        _put_lanes(oy, k0, fy)
+        _put_lanes(oz, k0, fz)
+        _put_lanes(oa, k0, arc)
         if ti.static(use_delta):
             # fluid–fluid pairs diffuse density both ways; a boundary partner marks the fluid particle
             # as near a boundary, where the term is left out (DualSPHysics' DDT 1)
@@ -231,8 +243,7 @@ def _batch(jb: ti.template(), cnt, ox: ti.template(), oy: ti.template(), oz: ti.
             vnb = vnb + ti.select(withb, 1.0, 0.0)  # a count
             odv = ti.select(withb, 0.0, delta_term(drx, dry, drz, frx, fry, frz, r2, rhoj, rhoi, d2hc0, eta2,
                                                    mass, 0.0 - dh))
-            for q in ti.static(range(VPAD)):
-                od[k0 + q] = odv[q]
+            _put_lanes(od, k0, odv)
         if ti.static(use_lam):
             f = ti.select(withb, 0.0, fused.laminar_factor(r2, rhoi, rhoj, prm))
             lx = f * dvx
@@ -241,10 +252,9 @@ def _batch(jb: ti.template(), cnt, ox: ti.template(), oy: ti.template(), oz: ti.
             vqx = vqx + lx
             vqy = vqy + ly
             vqz = vqz + lz
-            for q in ti.static(range(VPAD)):
-                lb[0][k0 + q] = lx[q]
-                lb[1][k0 + q] = ly[q]
-                lb[2][k0 + q] = lz[q]
+            _put_lanes(lb[0], k0, lx)
+            _put_lanes(lb[1], k0, ly)
+            _put_lanes(lb[2], k0, lz)
     ax = vax.sum()
     ay = vay.sum()
     az = vaz.sum()
@@ -380,7 +390,7 @@ def _scan(rl: ti.template(), rh: ti.template(), rb: ti.template(), fl: ti.templa
                 drx = pi[0] - xs[c + q]
                 dry = pi[1] - ys[c + q]
                 if ti.static(periodic):
-                    dry -= ly * ti.round(dry * inv_ly)
+                    dry = min_image(dry, ly, inv_ly)
                 drz = pi[2] - zs[c + q]
                 r2 = drx * drx + dry * dry + drz * drz
                 fl[q] = ti.select((r2 < four_h2) & (r2 > 1e-18) & (q < m), 1, 0)
