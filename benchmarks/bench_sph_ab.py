@@ -34,6 +34,19 @@ HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent
 
 
+def validation_tank(dp: float) -> tuple:
+    """The validation tank of ``examples/validation.toml`` at spacing dp (m), as ``bench_validate.py`` starts it:
+    (particles, physics, panel bins, the settling ramp's damping 1/s)."""
+    from hyparshield.config import load_case
+    from hyparshield.fluid.sph import SphSettings
+    from hyparshield.fluid.sph.setups.tank import build_tank
+
+    c = load_case(ROOT / "examples" / "validation.toml")
+    s = SphSettings().with_(dp=dp, settle_time=1.0, until_converged=0.002, t_end=15.0, window=7.5, cells=7)
+    tank = build_tank(c.panel, c.hw, s, c.water.rho, c.water.g)
+    return tank.parts, tank.phys, tank.bins.size, s.settle_damping
+
+
 def worker(case: str, dp: float, steps: int, threads: int) -> dict:
     """One timed run in this process (``hyparshield`` from whatever ``PYTHONPATH`` gives)."""
     sys.path.insert(0, str(HERE))
@@ -51,16 +64,8 @@ def worker(case: str, dp: float, steps: int, threads: int) -> dict:
         parts, phys = still_water(0.02, "cpu", 48)
         sol = Solver(parts, phys)
     else:
-        from hyparshield.config import load_case
-        from hyparshield.fluid.sph import SphSettings
-        from hyparshield.fluid.sph.setups.tank import build_tank
-
-        c = load_case(ROOT / "examples" / "validation.toml")
-        s = SphSettings().with_(dp=dp, settle_time=1.0, until_converged=0.002, t_end=15.0, window=7.5, cells=7)
-        tank = build_tank(c.panel, c.hw, s, c.water.rho, c.water.g)
-        parts = tank.parts
-        sol = Solver(parts, tank.phys, tank.bins.size)
-        damping = s.settle_damping
+        parts, phys, nbins, damping = validation_tank(dp)
+        sol = Solver(parts, phys, nbins)
     for _ in range(10):
         sol.step(damping)
     ti.sync()

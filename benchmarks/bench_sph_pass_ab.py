@@ -13,7 +13,7 @@ machine in the same states, so the ratio of each round's two times is steady to 
 ``--steps`` each round times a whole time step of each solver instead (the update, the laminar viscosity's
 steps and the Python around them included; the two solvers step in lockstep from the same state). With
 ``--case tank`` the two solvers run the validation tank of ``examples/validation.toml`` at ``--dp`` (238,286
-particles at 0.1 m) with the settling ramp's damping, as ``bench_sph_ab.py --case tank`` does.
+particles at 0.1 m) with the settling ramp's damping, as ``bench_sph_ab.py --case tank`` does (its ``validation_tank``).
 
 Everything but ``symmetric.py`` is this checkout's (the sort, the pair physics of ``pair.py``, the launch
 plan): the figure is the pass's own. ``REV``'s file must run with this checkout's other modules.
@@ -71,6 +71,7 @@ def main() -> None:
     import taichi as ti
 
     from bench_sph import still_water
+    from bench_sph_ab import validation_tank
     from hyparshield.fluid.sph.solver import symmetric, wcsph
 
     print(f"machine: {os.cpu_count()} cores, load average {os.getloadavg()[0]:.2f}")
@@ -80,15 +81,7 @@ def main() -> None:
         if a.case == "still":
             parts, phys = still_water(0.02, "cpu", a.n_side)
         else:
-            from hyparshield.config import load_case
-            from hyparshield.fluid.sph import SphSettings
-            from hyparshield.fluid.sph.setups.tank import build_tank
-
-            c = load_case(ROOT / "examples" / "validation.toml")
-            st = SphSettings().with_(dp=a.dp, settle_time=1.0, until_converged=0.002, t_end=15.0, window=7.5,
-                                     cells=7)
-            tank = build_tank(c.panel, c.hw, st, c.water.rho, c.water.g)
-            parts, phys, nbins, damping = tank.parts, tank.phys, tank.bins.size, st.settle_damping
+            parts, phys, nbins, damping = validation_tank(a.dp)
         ours = wcsph.Solver(parts, phys, nbins)
         wcsph.symmetric = other
         try:

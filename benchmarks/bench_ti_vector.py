@@ -40,6 +40,14 @@ def child(kind: str, width: int) -> float:
     ti.init(arch=ti.cpu, cpu_max_num_threads=1, offline_cache=False, log_level=ti.ERROR,
             real_matrix_scalarize=os.environ.get("BENCH_VECTOR_TYPES") != "1")
 
+    @ti.func
+    def term(x, y):
+        """The masked kernel-gradient term of one pair (x, y scalars) or of a vector of pairs."""
+        r2 = x * x + y * y + 1e-3
+        q = ti.sqrt(r2)
+        w = (1.0 - 0.5 * q) ** 3 / r2
+        return ti.select(r2 < 4.0, w * x, 0.0)
+
     @ti.kernel
     def loop(a: ti.types.ndarray(ndim=1), b: ti.types.ndarray(ndim=1), out: ti.types.ndarray(ndim=1), n: ti.i32,
              reps: ti.i32):
@@ -48,12 +56,7 @@ def child(kind: str, width: int) -> float:
             for _r in range(reps):
                 acc = 0.0
                 for i in range(n):
-                    x = a[i]
-                    y = b[i]
-                    r2 = x * x + y * y + 1e-3
-                    q = ti.sqrt(r2)
-                    w = (1.0 - 0.5 * q) ** 3 / r2
-                    acc += ti.select(r2 < 4.0, w * x, 0.0)
+                    acc += term(a[i], b[i])
                 tot += acc
             out[0] = tot
 
@@ -66,12 +69,8 @@ def child(kind: str, width: int) -> float:
                 acc = ti.Vector([0.0] * width)
                 for blk in range(n // width):
                     base = blk * width
-                    x = ti.Vector([a[base + q] for q in ti.static(range(width))])
-                    y = ti.Vector([b[base + q] for q in ti.static(range(width))])
-                    r2 = x * x + y * y + 1e-3
-                    q = ti.sqrt(r2)
-                    w = (1.0 - 0.5 * q) ** 3 / r2
-                    acc += ti.select(r2 < 4.0, w * x, 0.0)
+                    acc += term(ti.Vector([a[base + q] for q in ti.static(range(width))]),
+                                ti.Vector([b[base + q] for q in ti.static(range(width))]))
                 tot += acc.sum()
             out[0] = tot
 
