@@ -620,6 +620,53 @@ def test_floor_bins_stand_behind_the_shield_and_give_it_their_horizontal_force_o
     np.testing.assert_array_equal(sf[fl], np.tile([1.0, 0.0, 0.0], (fl.sum(), 1)))
 
 
+
+def test_cell_sum_is_to_cells_bitwise_with_floor_bins():
+    """Issue 37: the force recorder's per-step cell sum (BinMap.cell_sum: the matrices built once, the floor bins'
+    columns left out of y and z) gives the bits of BinMap.to_cells (the shield's part taken, then one sparse
+    product), on a tank with floor bins, for several cell counts."""
+    from hyparshield.fluid.sph.settings import SphSettings
+    from hyparshield.fluid.sph.setups.tank import build_tank
+    from hyparshield.geometry import Panel
+
+    panel = Panel(b1=4.0, b2=4.0, c=4.0, r=1.92, h=3.0, tpv=0.089, tpe=0.089)
+    b = build_tank(panel, 7.4, SphSettings(dp=0.2, cells=6)).bins
+    assert b.on_floor.any()
+    f = np.random.default_rng(3).normal(size=(b.size, 3))
+    for n in (1, 3, 6):
+        got = b.cell_sum(n)(f)
+        want = b.to_cells(f, n)
+        assert got.shape == want.shape == (4 * n * n, 3)
+        np.testing.assert_array_equal(got, want)
+    # the floor bins' vertical force is not the shield's: it moves no cell's y or z
+    g = np.zeros_like(f)
+    g[b.on_floor] = [0.0, 5.0, 7.0]
+    assert not b.cell_sum(6)(g).any()
+
+
+def test_panel_forces_assigned_in_parallel_equal_the_serial_sum(ti_cfg):
+    """Issue 37: every panel particle is its own bin, so the solver assigns the bins' forces in parallel (mode 0)
+    instead of summing them in one serial loop (mode 1, kept for a set whose bins hold several particles); on the
+    tank after a few steps the two give the same bits."""
+    from hyparshield.fluid.sph.setups.tank import build_tank
+    from hyparshield.fluid.sph.solver.wcsph import Solver
+
+    t = build_tank(SMALL, 0.6, _small_settings())
+    solver = Solver(t.parts, t.phys, t.bins.size)
+    assert solver._bin_mode == 0
+    for _ in range(3):
+        solver.step()
+    par = solver.panel_forces()
+    solver._bin_mode = 1
+    ser = solver.panel_forces()
+    assert np.abs(par).max() > 0
+    np.testing.assert_array_equal(par, ser)
+    shared = t.parts.code.copy()
+    shared[shared == 1] = 0  # two particles in bin 0
+    from dataclasses import replace
+
+    assert Solver(replace(t.parts, code=shared), t.phys, t.bins.size)._bin_mode == 1
+
 def test_resume_refuses_a_changed_averaging_window(ti_cfg, tmp_path):
     """Issue 16 defect 2: a resume with another --t-end moved the averaging window (t_end − window) under the
     checkpoint's running averages (single cells then differed by up to 310 %, exit 0). Once the checkpoint has

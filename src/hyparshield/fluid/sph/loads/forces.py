@@ -29,6 +29,7 @@ shield's normal, tilts it to −0.79 and −0.77).
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
@@ -108,6 +109,22 @@ class BinMap:
         idx, w = self.weights(n)
         cols = np.repeat(np.arange(self.size), 4)
         return csr_matrix((w.ravel(), (idx.ravel(), cols)), shape=(4 * n * n, self.size))
+
+    def cell_sum(self, n: int) -> Callable[[np.ndarray], np.ndarray]:
+        """:meth:`to_cells` for n as a function of the bin forces (B, 3) N → (4n², 3) N, its matrices built once:
+        the floor bins' columns left out of the y and z sums, one sparse product an axis (a run's force recorder
+        calls it every step). Each cell sums the same products in the same order as :meth:`to_cells`, less the
+        floor bins' zeros."""
+        m = self.matrix(n)
+        myz = m.copy()
+        myz.data[self.on_floor[myz.indices]] = 0.0
+        myz.eliminate_zeros()
+
+        def cells(bin_force: np.ndarray) -> np.ndarray:
+            f = np.ascontiguousarray(np.asarray(bin_force, float).T)
+            return np.stack([m @ f[0], myz @ f[1], myz @ f[2]], axis=1)
+
+        return cells
 
     def to_cells(self, bin_force: np.ndarray, n: int) -> np.ndarray:
         """Sum the shield's part of bin forces (B, 3) N into the 4n² cells, (4n², 3) N."""

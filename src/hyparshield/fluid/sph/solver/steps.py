@@ -195,12 +195,24 @@ def sym_correct(posp: ti.types.ndarray(ndim=1), velrho: ti.types.ndarray(ndim=1)
 
 @ti.kernel
 def panel_forces(acerho: ti.types.ndarray(ndim=1), code: ti.types.ndarray(ndim=1),
-                  starts: ti.types.ndarray(ndim=1), bins: ti.types.ndarray(ndim=2), mass: ti.f64, ncells: ti.i32,
-                  stable: ti.template()):
+                 starts: ti.types.ndarray(ndim=1), bins: ti.types.ndarray(ndim=2), mass: ti.f64, ncells: ti.i32,
+                 mode: ti.template()):
+    """bins[b] = the force (N) of the fluid on the particles whose code is bin b: m·(du/dt, dv/dt) summed.
+
+    ``mode`` 0: one particle at most a bin (every panel particle its own bin), assigned in parallel; 1: summed
+    in one serial loop (the same order every run, on the CPU); 2: summed with atomics (CUDA). Modes 0 and 1 give
+    the same bits where each bin has one particle."""
     for b, k in bins:
         bins[b, k] = 0.0
     n = starts[2 * ncells]
-    if ti.static(stable):
+    if ti.static(mode == 0):
+        for i in range(n):
+            c = code[i]
+            if c >= 0:
+                a = acerho[i]
+                for k in ti.static(range(3)):
+                    bins[c, k] = mass * ti.cast(a[k], ti.f64)
+    elif ti.static(mode == 1):
         for _ in range(1):
             for i in range(n):
                 c = code[i]

@@ -244,7 +244,11 @@ class Solver(SplitPasses):
         self.stats = ti.ndarray(ti.f64, shape=4)
         self.counters = ti.ndarray(ti.i32, shape=2)
         self.flow_buf = ti.ndarray(ti.f64, shape=2)
-        self.bins = ti.ndarray(ti.f64, shape=(max(1, self.nbins), 3))
+        # the panel bins' forces, written by the kernel straight into host memory (no copy out on the CPU)
+        self.bins = np.zeros((max(1, self.nbins), 3))
+        binned = np.asarray(parts.code)[np.asarray(parts.code) >= 0]
+        # one particle a bin (the tank's and the flume's panels): the bins' forces are assigned in parallel
+        self._bin_mode = 0 if binned.size == 0 or np.bincount(binned).max() <= 1 else 1 if self.stable else 2
         self.cells = CellList(self.grid, n, self.stable)
         self.prm = ti.ndarray(fp, shape=len(pm.NAMES))
         self.prm.from_numpy(self._params())
@@ -510,8 +514,8 @@ class Solver(SplitPasses):
     def panel_forces(self) -> np.ndarray:
         """Force (N) of the fluid on each panel bin at the last interaction, (nbins, 3) float64."""
         steps.panel_forces(self.acerho, self.a[3], self.cells.starts, self.bins, self.phys.mass, self.grid.ncells,
-                      self.stable)
-        return self.bins.to_numpy()[: self.nbins]
+                           self._bin_mode)
+        return self.bins[: self.nbins].copy()
 
     def flow(self) -> tuple[float, float]:
         """Kinetic energy of the fluid (J) and its largest particle speed (m/s) now.

@@ -308,9 +308,8 @@ def run_tank(panel: Panel, hw: float, settings: SphSettings | None = None, rho0:
 
     out = Path(out) if out is not None else None
     solver = Solver(tank.parts, tank.phys, tank.bins.size)
-    cell_mat = tank.bins.matrix(s.cells)
     acc = _Accum(tank.bins.size, 4 * s.cells * s.cells, s)
-    forces = _ForceRecorder(acc, s.force_every, lambda fb: np.asarray(cell_mat @ tank.bins.shield_force(fb)))
+    forces = _ForceRecorder(acc, s.force_every, tank.bins.cell_sum(s.cells))
     loads = None
     recorders: list[Any] = [forces]
     if s.loads == "pressure":
