@@ -126,7 +126,9 @@ def vector_types() -> Iterator[None]:
 
     Taichi 1.7.4 in this mode (measured; the kernels run in it avoid these): ``-v``, ``abs(v)`` and ``a -= v`` of
     a float vector are compiled as integer operations (an LLVM assertion ends the process), ``ti.bit_cast`` of
-    an element of a vector is refused, and an ndarray of 3-vectors is addressed with the stride of 4-vectors.
+    an element of a vector is refused, an ndarray of 3-vectors is addressed with the stride of 4-vectors, an
+    explicit ``ti.cast`` of a vector fails an LLVM assertion (a product with a float converts), and so does a
+    whole vector stored into an ndarray of vectors (element by element works).
     """
     from taichi.lang import impl
 
