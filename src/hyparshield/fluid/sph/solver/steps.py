@@ -199,9 +199,9 @@ def panel_forces(acerho: ti.types.ndarray(ndim=1), code: ti.types.ndarray(ndim=1
                  mode: ti.template()):
     """bins[b] = the force (N) of the fluid on the particles whose code is bin b: m·(du/dt, dv/dt) summed.
 
-    ``mode`` 0: one particle at most a bin (every panel particle its own bin), assigned in parallel; 1: summed
-    in one serial loop (the same order every run, on the CPU); 2: summed with atomics (CUDA). Modes 0 and 1 give
-    the same bits where each bin has one particle."""
+    ``mode`` 0: one particle at most a bin (every panel particle its own bin), assigned in parallel on either
+    backend; for bins of several particles, 1: summed in one serial loop (the same order every run, the CPU) or 2:
+    summed with atomics (CUDA). Modes 0 and 1 give the same bits where each bin has one particle."""
     for b, k in bins:
         bins[b, k] = 0.0
     n = starts[2 * ncells]
