@@ -17,9 +17,9 @@ hold the boundary particles of each cell, ncells…2·ncells−1 the fluid ones,
 so a boundary particle scans only fluid ranges. Excluded (dead) particles get
 the key 2·ncells and end up last.
 
-On the CPU the scatter is stable (the slots are handed out serially, in
-index order; the particles then move in parallel), so the order inside each
-cell, and hence every floating-point sum over neighbours, is the same from
+On the CPU the sort is stable (one serial loop counts the keys in index order
+and gives each particle its rank among its key's; the particles then move in
+parallel), so the order inside each cell, and hence every floating-point sum over neighbours, is the same from
 run to run (bitwise reproducible, including after a resume). On CUDA the scatter
 uses atomics: fast, but the order inside a cell may vary between runs.
 """
@@ -174,9 +174,13 @@ def row_cells(p, iy, iz, dy: ti.template(), dz: ti.template(), ix, lo0, lo1, lo2
 
 @ti.kernel
 def _hash(posp: ti.types.ndarray(ndim=1), code: ti.types.ndarray(ndim=1), hashes: ti.types.ndarray(ndim=1),
-          counts: ti.types.ndarray(ndim=1), ntot: ti.i32, lo0: float, lo1: float, lo2: float, inv_csx: float,
-          inv_csy: float, inv_cs: float, nx: ti.i32, ny: ti.i32, nz: ti.i32):
-    """Key = cell (boundary) or ncells + cell (fluid); 2·ncells for excluded particles."""
+          counts: ti.types.ndarray(ndim=1), rank: ti.types.ndarray(ndim=1), ntot: ti.i32, lo0: float, lo1: float,
+          lo2: float, inv_csx: float, inv_csy: float, inv_cs: float, nx: ti.i32, ny: ti.i32, nz: ti.i32,
+          stable: ti.i32):
+    """Key = cell (boundary) or ncells + cell (fluid); 2·ncells for excluded particles; counts per key.
+
+    ``stable`` = 1: the keys in parallel, then one serial loop in index order counts them and gives each particle
+    its rank among its key's (``rank``, which :func:`_scatter` adds to the key's start); 0: counted with atomics."""
     ncells = nx * ny * nz
     for c in range(2 * ncells + 1):
         counts[c] = 0
@@ -192,7 +196,14 @@ def _hash(posp: ti.types.ndarray(ndim=1), code: ti.types.ndarray(ndim=1), hashes
             else:
                 code[i] = DEAD
         hashes[i] = h
-        ti.atomic_add(counts[h], 1)
+        if stable == 0:
+            ti.atomic_add(counts[h], 1)
+    for _ in range(stable):
+        for i in range(ntot):
+            h = hashes[i]
+            r = counts[h]
+            rank[i] = r
+            counts[h] = r + 1
 
 
 @ti.kernel
@@ -230,24 +241,19 @@ def _copy(i, d, posp: ti.template(), velrho: ti.template(), velrhom1: ti.templat
 
 @ti.kernel
 def _scatter(hashes: ti.types.ndarray(ndim=1), starts: ti.types.ndarray(ndim=1), offs: ti.types.ndarray(ndim=1),
-             dest: ti.types.ndarray(ndim=1), posp: ti.types.ndarray(ndim=1), velrho: ti.types.ndarray(ndim=1),
+             rank: ti.types.ndarray(ndim=1), posp: ti.types.ndarray(ndim=1), velrho: ti.types.ndarray(ndim=1),
              velrhom1: ti.types.ndarray(ndim=1), code: ti.types.ndarray(ndim=1), idp: ti.types.ndarray(ndim=1),
              posd: ti.types.ndarray(ndim=1), posp2: ti.types.ndarray(ndim=1), velrho2: ti.types.ndarray(ndim=1),
              velrhom12: ti.types.ndarray(ndim=1), code2: ti.types.ndarray(ndim=1), idp2: ti.types.ndarray(ndim=1),
              posd2: ti.types.ndarray(ndim=1), ntot: ti.i32, ncells1: ti.i32, stable: ti.i32):
-    """Move each particle to its slot. ``stable`` = 1: the slots are handed out serially, in index order
-    (the same order every run), into ``dest``, and the particles are then moved in parallel (moved serially,
-    they take most of the loop's time); 0: one parallel loop with atomics (the order inside a cell may vary)."""
-    for c in range(ncells1):
-        offs[c] = starts[c]
-    for _ in range(stable):
-        for i in range(ntot):
-            h = hashes[i]
-            d = offs[h]
-            offs[h] = d + 1
-            dest[i] = d
+    """Move each particle to its slot. ``stable`` = 1: the slot is its key's start plus its rank (from
+    :func:`_hash`, in index order: the same order every run), the particles moved in parallel; 0: one parallel loop
+    with atomics (the order inside a cell may vary)."""
     for i in range(ntot * stable):
-        _copy(i, dest[i], posp, velrho, velrhom1, code, idp, posd, posp2, velrho2, velrhom12, code2, idp2, posd2)
+        _copy(i, starts[hashes[i]] + rank[i], posp, velrho, velrhom1, code, idp, posd, posp2, velrho2, velrhom12,
+              code2, idp2, posd2)
+    for c in range(ncells1 * (1 - stable)):
+        offs[c] = starts[c]
     for i in range(ntot * (1 - stable)):
         d = ti.atomic_add(offs[hashes[i]], 1)
         _copy(i, d, posp, velrho, velrhom1, code, idp, posd, posp2, velrho2, velrhom12, code2, idp2, posd2)
@@ -269,7 +275,7 @@ class CellList:
         self.nblocks = (nc1 + SCAN_BLOCK - 1) // SCAN_BLOCK
         self.hashes = ti.ndarray(ti.i32, shape=ntot)
         self.ndest = ntot if stable else 1
-        self.dest = ti.ndarray(ti.i32, shape=self.ndest)  # each particle's slot (the stable scatter)
+        self.dest = ti.ndarray(ti.i32, shape=self.ndest)  # each particle's rank in its key (the stable sort)
         self.counts = ti.ndarray(ti.i32, shape=nc1)
         self.starts = ti.ndarray(ti.i32, shape=nc1 + 1)
         self.offs = ti.ndarray(ti.i32, shape=nc1)
@@ -286,8 +292,8 @@ class CellList:
         ``b_posp`` … ``b_idp``; the other names are those of :meth:`values`."""
         a = tuple(f"a_{k}" for k in PARTICLE_BUFFERS)
         b = tuple(f"b_{k}" for k in PARTICLE_BUFFERS)
-        return [(_hash, ("a_posp", "a_code", "hashes", "counts", "ntot", "lo0", "lo1", "lo2", "inv_csx", "inv_csy",
-                         "inv_cs", "nx", "ny", "nz")),
+        return [(_hash, ("a_posp", "a_code", "hashes", "counts", "dest", "ntot", "lo0", "lo1", "lo2", "inv_csx",
+                         "inv_csy", "inv_cs", "nx", "ny", "nz", "stable")),
                 (_scan, ("counts", "starts", "blocks", "nkeys", "nblocks")),
                 (_scatter, ("hashes", "starts", "offs", "dest", *a, *b, "ntot", "nkeys", "stable"))]
 
