@@ -620,7 +620,6 @@ def test_floor_bins_stand_behind_the_shield_and_give_it_their_horizontal_force_o
     np.testing.assert_array_equal(sf[fl], np.tile([1.0, 0.0, 0.0], (fl.sum(), 1)))
 
 
-
 def test_cell_sum_is_to_cells_bitwise_with_floor_bins():
     """Issue 37: the force recorder's per-step cell sum (BinMap.cell_sum: the matrices built once, the floor bins'
     columns left out of y and z) gives the bits of BinMap.to_cells (the shield's part taken, then one sparse
@@ -648,6 +647,8 @@ def test_panel_forces_assigned_in_parallel_equal_the_serial_sum(ti_cfg):
     """Issue 37: every panel particle is its own bin, so the solver assigns the bins' forces in parallel (mode 0)
     instead of summing them in one serial loop (mode 1, kept for a set whose bins hold several particles); on the
     tank after a few steps the two give the same bits."""
+    from dataclasses import replace
+
     from hyparshield.fluid.sph.setups.tank import build_tank
     from hyparshield.fluid.sph.solver.wcsph import Solver
 
@@ -663,9 +664,8 @@ def test_panel_forces_assigned_in_parallel_equal_the_serial_sum(ti_cfg):
     np.testing.assert_array_equal(par, ser)
     shared = t.parts.code.copy()
     shared[shared == 1] = 0  # two particles in bin 0
-    from dataclasses import replace
-
     assert Solver(replace(t.parts, code=shared), t.phys, t.bins.size)._bin_mode == 1
+
 
 def test_resume_refuses_a_changed_averaging_window(ti_cfg, tmp_path):
     """Issue 16 defect 2: a resume with another --t-end moved the averaging window (t_end − window) under the

@@ -19,9 +19,10 @@ the key 2·ncells and end up last.
 
 On the CPU the sort is stable (one serial loop counts the keys in index order
 and gives each particle its rank among its key's; the particles then move in
-parallel), so the order inside each cell, and hence every floating-point sum over neighbours, is the same from
-run to run (bitwise reproducible, including after a resume). On CUDA the scatter
-uses atomics: fast, but the order inside a cell may vary between runs.
+parallel), so the order inside each cell, and hence every floating-point sum
+over neighbours, is the same from run to run (bitwise reproducible, including
+after a resume). On CUDA the counts and the scatter use atomics: fast, but the
+order inside a cell may vary between runs.
 """
 
 
