@@ -20,6 +20,7 @@ and one JSON line. The machines these figures come from are shared: read the rat
 from __future__ import annotations
 
 import argparse
+import importlib.util
 import json
 import os
 import statistics
@@ -28,10 +29,48 @@ import sys
 import tarfile
 import tempfile
 import time
+from collections.abc import Callable, Sequence
 from pathlib import Path
+from types import ModuleType
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent
+
+
+def load_revision_file(rev: str, path: str, folder: Path) -> ModuleType:
+    """The Python file ``path`` (relative to the repository) of revision ``rev`` (``git show``), written into
+    ``folder`` and imported as a module named after the file and the revision."""
+    text = subprocess.run(["git", "-C", str(ROOT), "show", f"{rev}:{path}"], check=True, capture_output=True,
+                          text=True).stdout
+    name = Path(path).stem + "_" + "".join(ch if ch.isalnum() else "_" for ch in rev)
+    file = folder / f"{name}.py"
+    file.write_text(text)
+    spec = importlib.util.spec_from_file_location(name, file)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def alternate(runs: Sequence[tuple[str, Callable[[], object]]], reps: int,
+              sync: Callable[[], object] = lambda: None) -> dict[str, list[float]]:
+    """Each named call of ``runs`` timed (s) once a round for ``reps`` rounds, the order reversed every other round
+    (``sync`` before and after each call: Taichi's ``ti.sync`` for kernels)."""
+    times: dict[str, list[float]] = {name: [] for name, _ in runs}
+    for r in range(reps):
+        for name, fn in runs if r % 2 == 0 else runs[::-1]:
+            sync()
+            t0 = time.perf_counter()
+            fn()
+            sync()
+            times[name].append(time.perf_counter() - t0)
+    return times
+
+
+def ratio_stats(times: dict[str, list[float]], base: str, new: str) -> tuple[float, float, float]:
+    """The median of the rounds' time ratios base/new (> 1: ``new`` is faster) and their quartiles."""
+    ratios = sorted(t / o for o, t in zip(times[new], times[base], strict=True))
+    q = len(ratios) // 4
+    return statistics.median(ratios), ratios[q], ratios[-q - 1]
 
 
 def validation_tank(dp: float) -> tuple:

@@ -26,32 +26,15 @@ magnitude), then one JSON line.
 from __future__ import annotations
 
 import argparse
-import importlib.util
 import json
 import os
 import statistics
-import subprocess
 import sys
 import tempfile
-import time
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
-ROOT = HERE.parent
 PASS = "src/hyparshield/fluid/sph/solver/symmetric.py"
-
-
-def load_pass(rev: str, folder: Path):
-    """``symmetric.py`` of revision ``rev`` as a module named after the revision."""
-    text = subprocess.run(["git", "-C", str(ROOT), "show", f"{rev}:{PASS}"], check=True, capture_output=True,
-                          text=True).stdout
-    name = "symmetric_" + "".join(ch if ch.isalnum() else "_" for ch in rev)
-    path = folder / f"{name}.py"
-    path.write_text(text)
-    spec = importlib.util.spec_from_file_location(name, path)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
 
 
 def main() -> None:
@@ -71,12 +54,12 @@ def main() -> None:
     import taichi as ti
 
     from bench_sph import still_water
-    from bench_sph_ab import validation_tank
+    from bench_sph_ab import alternate, load_revision_file, ratio_stats, validation_tank
     from hyparshield.fluid.sph.solver import symmetric, wcsph
 
     print(f"machine: {os.cpu_count()} cores, load average {os.getloadavg()[0]:.2f}")
     with tempfile.TemporaryDirectory(prefix="hyparshield-pass-") as tmp:
-        other = load_pass(a.against, Path(tmp))
+        other = load_revision_file(a.against, PASS, Path(tmp))
         damping, nbins = 0.0, 0
         if a.case == "still":
             parts, phys = still_water(0.02, "cpu", a.n_side)
@@ -98,17 +81,9 @@ def main() -> None:
         for _ in range(10):
             sol.step(damping)
     ti.sync()
-    times: dict[str, list[float]] = {"this checkout": [], a.against: []}
-    pair = (("this checkout", ours), (a.against, theirs))
-    for r in range(a.reps):
-        for name, sol in pair if r % 2 == 0 else pair[::-1]:
-            ti.sync()
-            t0 = time.perf_counter()
-            sol.step(damping) if a.steps else sol.interact()
-            ti.sync()
-            times[name].append(time.perf_counter() - t0)
-    ratios = sorted(t / o for o, t in zip(times["this checkout"], times[a.against], strict=True))
-    q = len(ratios) // 4
+    times = alternate([(name, (lambda sol=sol: sol.step(damping)) if a.steps else sol.interact)
+                       for name, sol in (("this checkout", ours), (a.against, theirs))], a.reps, ti.sync)
+    ratio, q1, q3 = ratio_stats(times, a.against, "this checkout")
     med = {k: statistics.median(v) for k, v in times.items()}
     out = []
     for sol in (ours, theirs):
@@ -118,10 +93,10 @@ def main() -> None:
     diff = float((abs(out[0] - out[1]).max(axis=0) / abs(out[0]).max(axis=0)).max())
     what = "a step" if a.steps else "an interaction"
     print(f"{parts.n:,} particles, {a.reps} rounds: {a.against} {med[a.against] * 1e3:.2f} ms, this checkout "
-          f"{med['this checkout'] * 1e3:.2f} ms {what}; ratio {statistics.median(ratios):.3f}x "
-          f"(quartiles {ratios[q]:.3f}-{ratios[-q - 1]:.3f}); largest difference {diff:.2e} of the largest value")
+          f"{med['this checkout'] * 1e3:.2f} ms {what}; ratio {ratio:.3f}x "
+          f"(quartiles {q1:.3f}-{q3:.3f}); largest difference {diff:.2e} of the largest value")
     print(json.dumps({"against": a.against, "case": a.case, "what": what, "particles": parts.n, "times_s": times,
-                      "medians_s": med, "ratio": statistics.median(ratios), "quartiles": [ratios[q], ratios[-q - 1]],
+                      "medians_s": med, "ratio": ratio, "quartiles": [q1, q3],
                       "max_rel_diff": diff}))
 
 

@@ -33,7 +33,7 @@ def main() -> None:
     _ti.ensure_init("cpu", "f32", 2)
     import taichi as ti
 
-    from bench_sph_ab import ROOT
+    from bench_sph_ab import ROOT, alternate
     from hyparshield.config import load_case
     from hyparshield.fluid.sph import SphSettings
     from hyparshield.fluid.sph.setups.tank import build_tank
@@ -64,12 +64,7 @@ def main() -> None:
         step_t.append(time.perf_counter() - t0)
     if not np.array_equal(before(), after()):
         sys.exit("the two recorders disagree")
-    times: dict[str, list[float]] = {"0.17.0": [], "now": []}
-    for r in range(a.reps):
-        for name, fn in (("now", after), ("0.17.0", before)) if r % 2 == 0 else (("0.17.0", before), ("now", after)):
-            t0 = time.perf_counter()
-            fn()
-            times[name].append(time.perf_counter() - t0)
+    times = alternate([("now", after), ("0.17.0", before)], a.reps, ti.sync)
     med = {k: statistics.median(v) for k, v in times.items()}
     print(f"{tank.parts.n:,} particles, {tank.bins.size:,} bins, {a.reps} rounds: the recorder's sample "
           f"{med['0.17.0'] * 1e3:.2f} ms as in 0.17.0, {med['now'] * 1e3:.2f} ms now "

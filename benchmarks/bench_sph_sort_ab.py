@@ -11,18 +11,14 @@ sorted states are bitwise the same. ``REV``'s file must run with this checkout's
 """
 
 import argparse
-import importlib.util
 import statistics
-import subprocess
 import sys
 import tempfile
-import time
 from pathlib import Path
 
 import numpy as np
 
 HERE = Path(__file__).resolve().parent
-ROOT = HERE.parent
 SORT = "src/hyparshield/fluid/sph/solver/neighbours.py"
 
 
@@ -38,17 +34,11 @@ def main() -> None:
     _ti.ensure_init("cpu", "f32", 2)
     import taichi as ti
 
-    from bench_sph_ab import validation_tank
+    from bench_sph_ab import alternate, load_revision_file, ratio_stats, validation_tank
     from hyparshield.fluid.sph.solver import wcsph
 
-    text = subprocess.run(["git", "-C", str(ROOT), "show", f"{a.against}:{SORT}"], check=True, capture_output=True,
-                          text=True).stdout
     with tempfile.TemporaryDirectory(prefix="hyparshield-sort-") as tmp:
-        path = Path(tmp) / "neighbours_other.py"
-        path.write_text(text)
-        spec = importlib.util.spec_from_file_location("neighbours_other", path)
-        other = importlib.util.module_from_spec(spec)
-        spec.loader.exec_module(other)
+        other = load_revision_file(a.against, SORT, Path(tmp))
         parts, phys, nbins, damping = validation_tank(a.dp)
         ours = wcsph.Solver(parts, phys, nbins)
         keep = wcsph.CellList
@@ -62,26 +52,17 @@ def main() -> None:
         state = ours.get_state()
         theirs.set_state(state)
         ti.sync()
-        times: dict[str, list[float]] = {"this checkout": [], a.against: []}
-        pair = (("this checkout", ours), (a.against, theirs))
-        for r in range(a.reps):
-            for name, sol in pair if r % 2 == 0 else pair[::-1]:
-                ti.sync()
-                t0 = time.perf_counter()
-                sol.sort()
-                ti.sync()
-                times[name].append(time.perf_counter() - t0)
+        times = alternate([("this checkout", ours.sort), (a.against, theirs.sort)], a.reps, ti.sync)
         for sol in (ours, theirs):
             sol.set_state(state)
             sol.sort()
         mine, other_state = ours.get_state(), theirs.get_state()
         same = all(np.array_equal(mine[k], other_state[k]) for k in mine)
-    ratios = sorted(t / o for o, t in zip(times["this checkout"], times[a.against], strict=True))
-    q = len(ratios) // 4
+    ratio, q1, q3 = ratio_stats(times, a.against, "this checkout")
     med = {k: statistics.median(v) for k, v in times.items()}
     print(f"{parts.n:,} particles, {a.reps} rounds: {a.against} {med[a.against] * 1e3:.2f} ms, this checkout "
-          f"{med['this checkout'] * 1e3:.2f} ms a sort; ratio {statistics.median(ratios):.3f}x (quartiles "
-          f"{ratios[q]:.3f}-{ratios[-q - 1]:.3f}); sorted states bitwise the same: {same}")
+          f"{med['this checkout'] * 1e3:.2f} ms a sort; ratio {ratio:.3f}x (quartiles "
+          f"{q1:.3f}-{q3:.3f}); sorted states bitwise the same: {same}")
 
 
 if __name__ == "__main__":
