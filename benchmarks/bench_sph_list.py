@@ -16,7 +16,9 @@ after the other in each round (the order swapped every round), the four colour l
   ``_store``);
 * **the list with no test** (skin 0 only, where every entry is a pair): the entries appended as they are, so
   that only the copy, the physics and the write-back are left. That is the least a list's pass can cost: a list
-  rebuilt at no cost every step.
+  rebuilt at no cost every step. Two more runs of it price a particle's pairs: with each list cut to its first
+  half, and with no entries at all (what the pass costs with no pairs: the units, each particle's own loads and
+  sums).
 
 The list is built on the solver's grid (cells 2hs in y and z), so at a skin above 0 it misses the few pairs
 two cells apart that a real list's wider cells would hold: the list's figures flatter it slightly. The rebuild
@@ -219,7 +221,7 @@ def main() -> None:
         for cx, cz in symmetric.colours(g.nd):
             kernel(*nrow, cx, cz, v["workers"], v["spacing"], v["lam"], *extra)
 
-    def build_list(skin: float) -> tuple[float, float]:
+    def build_list(skin: float) -> float:
         build = list_kernels(g.nd, p.delta > 0, p.tensile, g.periodic, True)[0]
         r2l = (2.0 * p.hs * (1.0 + skin)) ** 2
         with _ti.vector_types():
@@ -233,7 +235,7 @@ def main() -> None:
         counts = pcount.to_numpy()
         if counts.max() >= MAXP:
             sys.exit(f"a particle has {counts.max()} list entries at skin {skin}: raise MAXP")
-        return time.perf_counter() - t0, float(counts.mean())
+        return time.perf_counter() - t0
 
     def acc(run) -> np.ndarray:
         v["acerho"].fill(0.0)
@@ -245,27 +247,41 @@ def main() -> None:
     ref = acc(lambda: colours(cell_pass))
     scale = np.abs(ref).max(axis=0)
     out = {"case": a.case, "particles": sol.ntot, "variants": {}}
+    def vec(fn):
+        def run() -> None:
+            with _ti.vector_types():
+                fn()
+        return run
+
+    cut = ti.ndarray(ti.i32, shape=sol.ntot)
     for skin in (float(s) for s in a.skins.split(",")):
-        build_s, entries = build_list(skin)
-        for test in (True, False) if skin == 0 else (True,):
-            name = f"list, skin {skin:g}" + ("" if test else ", no test")
+        build_s = build_list(skin)
+        # (name, the pass tests distances, its entries a particle: all, the first half, none)
+        variants = [(f"list, skin {skin:g}", True, 1.0)]
+        if skin == 0:
+            variants += [("list, skin 0, no test", False, 1.0),
+                         ("the same, each list cut to its first half", False, 0.5),
+                         ("the same, no entries (the pass's floor)", False, 0.0)]
+        full = pcount.to_numpy()
+        for name, test, keep in variants:
             lp = list_kernels(g.nd, p.delta > 0, p.tensile, g.periodic, test)[1]
-            diff = float((np.abs(acc(lambda lp=lp: colours(lp, plist, pcount)) - ref).max(axis=0) / scale).max())
-
-            def vec(fn):
-                def run() -> None:
-                    with _ti.vector_types():
-                        fn()
-                return run
-
+            counts = pcount
+            if keep < 1.0:
+                cut.from_numpy((full * keep).astype(np.int32))
+                counts = cut
+            diff = None  # a cut list's sums are not the cell scan's
+            if keep == 1.0:
+                diff = float((np.abs(acc(lambda lp=lp: colours(lp, plist, pcount)) - ref).max(axis=0) / scale).max())
             times = alternate([("cell scan", vec(lambda: colours(cell_pass))),
-                               (name, vec(lambda lp=lp: colours(lp, plist, pcount)))], a.reps, ti.sync)
+                               (name, vec(lambda lp=lp, c=counts: colours(lp, plist, c)))], a.reps, ti.sync)
             ratio, q1, q3 = ratio_stats(times, "cell scan", name)
             med = {k: statistics.median(t) for k, t in times.items()}
-            print(f"{name}: {entries:.1f} entries a particle, built in {build_s * 1e3:.1f} ms; the pass "
+            n_entries = float((full * keep).astype(np.int32).mean())
+            print(f"{name}: {n_entries:.1f} entries a particle, built in {build_s * 1e3:.1f} ms; the pass "
                   f"{med[name] * 1e3:.2f} ms against the cell scan's {med['cell scan'] * 1e3:.2f} ms: cell scan / "
-                  f"list {ratio:.3f} (quartiles {q1:.3f}-{q3:.3f}); largest difference {diff:.1e}")
-            out["variants"][name] = {"entries_per_particle": entries, "build_s": build_s, "medians_s": med,
+                  f"list {ratio:.3f} (quartiles {q1:.3f}-{q3:.3f})"
+                  + ("" if diff is None else f"; largest difference {diff:.1e}"))
+            out["variants"][name] = {"entries_per_particle": n_entries, "build_s": build_s, "medians_s": med,
                                      "ratio": ratio, "quartiles": [q1, q3], "max_rel_diff": diff}
     print(json.dumps(out))
 
