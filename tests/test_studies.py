@@ -79,6 +79,24 @@ def test_distributed_scheduler_gives_same_results(tmp_path, case) -> None:
             assert a[k] == b[k]
 
 
+def test_local_cluster_runs_with_quiet_housekeeping() -> None:
+    """The cluster a study starts hands LOCAL_CLUSTER_CONFIG to its worker processes and its scheduler (with
+    Dask's defaults their housekeeping takes about 15 % of a core from the SPH: benchmarks/bench_dask_idle.py)."""
+    from hyparshield.app.studies import LOCAL_CLUSTER_CONFIG, _client
+
+    def config(keys: list[str]) -> dict:
+        import dask
+
+        return {k: dask.config.get(k) for k in keys}
+
+    keys = list(LOCAL_CLUSTER_CONFIG)
+    with _client(None, 2) as client:
+        workers = client.run(config, keys)
+        scheduler = client.run_on_scheduler(config, keys)
+    assert len(workers) == 2
+    assert all(got == LOCAL_CLUSTER_CONFIG for got in [*workers.values(), scheduler])
+
+
 def test_bad_studies(case) -> None:
     with pytest.raises(ValueError, match="dp"):
         FluidRun("sph")

@@ -318,6 +318,19 @@ def _with_errors(row: dict[str, Any], ref: dict[str, float], ref_exact: dict[str
 #: seconds to wait for a Dask scheduler given by address before calling it unreachable
 SCHEDULER_TIMEOUT = 10.0
 
+#: Dask settings for the local cluster a study starts (its scheduler, nannies and workers). With Dask's
+#: defaults the cluster's own housekeeping takes about 14-16 % of a core while one worker runs a long task such as
+#: the SPH: the workers' 100 Hz statistical profiler, the 20 ms event-loop tick, the 100 ms memory monitor and the
+#: 500 ms system monitor. On a 2-core machine the SPH's two threads lose that CPU. With these settings it is about
+#: 2 % (benchmarks/bench_dask_idle.py; RESULTS.md, "The validation study"). The profile and the system monitor feed
+#: only Dask's dashboard, which the local cluster does not start; the memory monitor still checks every second.
+LOCAL_CLUSTER_CONFIG: dict[str, Any] = {
+    "distributed.worker.profile.enabled": False,
+    "distributed.admin.tick.interval": "1s",
+    "distributed.admin.system-monitor.interval": "5s",
+    "distributed.worker.memory.monitor-interval": "1s",
+}
+
 
 def _connect(scheduler: str) -> Any:
     """A Dask Client of the scheduler at ``scheduler``; ``ValueError`` for a malformed or unreachable address."""
@@ -344,6 +357,7 @@ def _client(scheduler: str | None, workers: int | None) -> Iterator[Any]:
     if scheduler == "sync":
         yield None
         return
+    import dask
     from dask.distributed import Client, LocalCluster
 
     if scheduler:
@@ -353,8 +367,11 @@ def _client(scheduler: str | None, workers: int | None) -> Iterator[Any]:
     n = workers or os.cpu_count() or 1  # (run_study checked workers ≥ 1)
     # the workers' and nannies' log below ERROR (a Ctrl-C's cancelled tasks, the nanny killing a worker that
     # does not stop) would follow the study's one "interrupted" line
-    with LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None,
-                      silence_logs=logging.ERROR) as cl, Client(cl) as c:
+    # (the settings hold for the cluster's life: its periodic callbacks are set up when it starts, and the
+    # nannies hand them to the worker processes they spawn)
+    with dask.config.set(LOCAL_CLUSTER_CONFIG), LocalCluster(
+            n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None,
+            silence_logs=logging.ERROR) as cl, Client(cl) as c:
         yield c
 
 
