@@ -399,7 +399,10 @@ class Solver(SplitPasses):
             raise ValueError("interact(lam=True) needs a Solver built with fused=True (the pair-once pass, ν > 0)")
         (self._lam_plan if lam else self.interact_plan).run(self._launch_values())
         self.a, self.b = self.b, self.a
-        return self.stats.to_numpy()
+        # read element by element: to_numpy() launches a copy kernel, 0.19 ms a call on the 2-core machine against
+        # 0.06 ms for the four elements (benchmarks/bench_sph_overhead.py); with the counters' read, 0.25 ms a step
+        st = self.stats
+        return np.array([st[0], st[1], st[2], st[3]])
 
     def time_step(self, stats: np.ndarray) -> float:
         """The variable CFL time step (s) from the statistics of the last interaction."""
@@ -427,7 +430,7 @@ class Solver(SplitPasses):
 
     def _counted(self) -> int:
         """Runaways of the update just run; raise on NaN."""
-        cnt = self.counters.to_numpy()
+        cnt = (int(self.counters[0]), int(self.counters[1]))  # element reads, as in interact()
         if cnt[1]:
             raise SphBlowUpError(f"SPH produced NaN at step {self.nstep} (t = {self.t:.6g} s) in {int(cnt[1])} "
                                  "particles")
