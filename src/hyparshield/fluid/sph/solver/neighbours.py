@@ -275,8 +275,8 @@ class CellList:
         nc1 = 2 * grid.ncells + 1
         self.nblocks = (nc1 + SCAN_BLOCK - 1) // SCAN_BLOCK
         self.hashes = ti.ndarray(ti.i32, shape=ntot)
-        self.ndest = ntot if stable else 1
-        self.dest = ti.ndarray(ti.i32, shape=self.ndest)  # each particle's rank in its key (the stable sort)
+        self.nrank = ntot if stable else 1
+        self.rank = ti.ndarray(ti.i32, shape=self.nrank)  # each particle's rank in its key (the stable sort)
         self.counts = ti.ndarray(ti.i32, shape=nc1)
         self.starts = ti.ndarray(ti.i32, shape=nc1 + 1)
         self.offs = ti.ndarray(ti.i32, shape=nc1)
@@ -285,7 +285,7 @@ class CellList:
     @property
     def nbytes(self) -> int:
         """Bytes held by the grid and sort buffers."""
-        return 4 * (self.ntot + self.ndest + 3 * (2 * self.grid.ncells + 1) + 1 + self.nblocks)
+        return 4 * (self.ntot + self.nrank + 3 * (2 * self.grid.ncells + 1) + 1 + self.nblocks)
 
     def steps(self) -> list[tuple[Callable, tuple[str, ...]]]:
         """The sort's launches for a :class:`~hyparshield.fluid.sph.solver.launch.LaunchPlan`: it reads the particle
@@ -293,15 +293,15 @@ class CellList:
         ``b_posp`` … ``b_idp``; the other names are those of :meth:`values`."""
         a = tuple(f"a_{k}" for k in PARTICLE_BUFFERS)
         b = tuple(f"b_{k}" for k in PARTICLE_BUFFERS)
-        return [(_hash, ("a_posp", "a_code", "hashes", "counts", "dest", "ntot", "lo0", "lo1", "lo2", "inv_csx",
+        return [(_hash, ("a_posp", "a_code", "hashes", "counts", "rank", "ntot", "lo0", "lo1", "lo2", "inv_csx",
                          "inv_csy", "inv_cs", "nx", "ny", "nz", "stable")),
                 (_scan, ("counts", "starts", "blocks", "nkeys", "nblocks")),
-                (_scatter, ("hashes", "starts", "offs", "dest", *a, *b, "ntot", "nkeys", "stable"))]
+                (_scatter, ("hashes", "starts", "offs", "rank", *a, *b, "ntot", "nkeys", "stable"))]
 
     def values(self) -> dict[str, Any]:
         """The sort's launch arguments other than the particle buffers, by name."""
         g = self.grid
-        return {"hashes": self.hashes, "dest": self.dest, "counts": self.counts, "starts": self.starts,
+        return {"hashes": self.hashes, "rank": self.rank, "counts": self.counts, "starts": self.starts,
                 "offs": self.offs, "blocks": self.blocks, "ntot": self.ntot, "lo0": g.lo[0], "lo1": g.lo[1],
                 "lo2": g.lo[2], "inv_csx": 1.0 / g.csx, "inv_csy": 1.0 / g.csy, "inv_cs": 1.0 / g.cs,
                 "nx": g.nx, "ny": g.ny, "nz": g.nz,
