@@ -218,8 +218,12 @@ def main() -> None:
     pcount = ti.ndarray(ti.i32, shape=sol.ntot)
 
     def colours(kernel, *extra) -> None:
-        for cx, cz in symmetric.colours(g.nd):
-            kernel(*nrow, cx, cz, v["workers"], v["spacing"], v["lam"], *extra)
+        # one launch a colour, as the list's kernels run (the solver's pass runs all four in one on the CPU)
+        for c, (cx, cz) in enumerate(symmetric.colours(g.nd)):
+            if kernel is cell_pass:
+                kernel(*nrow[:11], v["done"], *nrow[11:], c, c + 1, v["workers"], v["spacing"], v["lam"])
+            else:
+                kernel(*nrow, cx, cz, v["workers"], v["spacing"], v["lam"], *extra)
 
     def build_list(skin: float) -> float:
         build = list_kernels(g.nd, p.delta > 0, p.tensile, g.periodic, True)[0]

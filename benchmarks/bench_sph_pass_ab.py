@@ -37,6 +37,25 @@ HERE = Path(__file__).resolve().parent
 PASS = "src/hyparshield/fluid/sph/solver/symmetric.py"
 
 
+def _per_colour_solver(wcsph):
+    """A Solver class launching a revision's pass from before 0.17.3 (no ``n_units``): one launch a colour, called
+    as ``kernel(…, work, nx, ny, nz, ndx, cx, cz, workers, spacing, lam)``."""
+
+    class PerColour(wcsph.Solver):
+        def _interaction_steps(self, lam: bool = False):
+            old = wcsph.symmetric
+            names = ("xs", "ys", "zs", "b_posp", "b_velrho", "starts", "acerho", "aux", "stats", "prm", "work", "nx",
+                     "ny", "nz", "ndx")
+            steps = [s for s in super()._interaction_steps(lam) if "done" not in s[1]]
+            kernel = old.colour_pass(self.grid.nd, self.cfg.precision, self.phys.delta > 0, self.phys.tensile,
+                                     self.grid.periodic, lam)
+            launches = [(kernel, (*names, f"k{cx}", f"k{cz}", "workers", "spacing", "lam"))
+                        for cx, cz in old.colours(self.grid.nd)]
+            return steps[:-1] + launches + steps[-1:]
+
+    return PerColour
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--against", required=True, help="the revision whose symmetric.py to compare with")
@@ -68,7 +87,8 @@ def main() -> None:
         ours = wcsph.Solver(parts, phys, nbins)
         wcsph.symmetric = other
         try:
-            theirs = wcsph.Solver(parts, phys, nbins)
+            kind = wcsph.Solver if hasattr(other, "n_units") else _per_colour_solver(wcsph)
+            theirs = kind(parts, phys, nbins)
         finally:
             wcsph.symmetric = symmetric
     for _ in range(5):

@@ -10,7 +10,7 @@ graph) is stepped in a child process with Taichi's kernel profiler on (``TI_KERN
 ``ti.init(kernel_profiler=True)``), and in another with it off. Printed per step:
 
 * the kernel time by part: neighbour binning and sort (``_hash``, ``_scan``, ``_scatter``), the pair
-  pass (the four colour launches of ``colour_pass_kernel``) and its set-up and finish (``zero``,
+  pass (``colour_pass_kernel``: the four colours in one launch since 0.17.3) and its set-up and finish (``zero``,
   ``positions``, ``finish``), the update, the laminar viscosity's sum and apply (every 10th step), the
   copies of the step's statistics to the host, and the probes (none in this case);
 * the wall time with the profiler on, the overhead (wall − kernels: Python, launches and the profiler's

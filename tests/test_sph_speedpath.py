@@ -126,3 +126,38 @@ def test_vector_types_leave_the_pass_bitwise_the_same(ti_cfg):
         sol.interact()
         out.append(sol.acerho.to_numpy()[:sol.ntot])
     assert np.array_equal(out[0], out[1])
+
+
+def test_all_colours_in_one_launch_are_the_per_colour_launches_bitwise(ti_cfg):
+    """On the CPU the pair-once pass runs its four colours in one launch, each unit waiting for its neighbours of
+    earlier colours (0.17.3): against one launch a colour (as on CUDA), 20 steps of seeded water in a box of 5 x
+    blocks × 7 z rows (every unit has neighbours of each other colour) are bitwise the same, the laminar
+    viscosity's fused steps among them, and every unit's flag is set once (one launch a colour sets the last
+    colour's)."""
+    from hyparshield.fluid.sph.solver.symmetric import colours, n_units
+    from hyparshield.fluid.sph.solver.wcsph import Solver
+
+    if ti_cfg.arch != "cpu":
+        pytest.skip("CUDA launches one colour at a time")
+
+    class PerColour(Solver):
+        def _colour_launches(self) -> list[tuple[int, int]]:
+            return [(c, c + 1) for c in range(len(colours(self.grid.nd)))]
+
+    parts, phys = _box()
+    runs = []
+    for kind in (Solver, PerColour):
+        sol = kind(parts, phys)
+        assert sol.fused and len(sol._colour_launches()) == (1 if kind is Solver else 4)
+        for _ in range(20):
+            sol.step()
+        s = sol.get_state()
+        runs.append((s, sol.acerho.to_numpy()[:sol.ntot], sol.done.to_numpy()))
+    g = sol.grid
+    assert n_units(g.nx, g.nz, g.ndx) == 5 * 7 == runs[0][2].size
+    for k in ("posd", "velrho", "idp"):
+        assert np.array_equal(runs[0][0][k], runs[1][0][k])
+    assert np.array_equal(runs[0][1], runs[1][1])
+    assert (runs[0][2] == 1).all()  # one launch: every unit done once
+    iz, bx = np.divmod(np.arange(runs[1][2].size), 5)
+    assert np.array_equal(runs[1][2], (2 * (iz % 2) + bx % 2 == 3).astype(np.int32))  # a launch a colour: the last's

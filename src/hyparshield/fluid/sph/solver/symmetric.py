@@ -15,13 +15,20 @@ dz = 1…nd with every dy, the rows dz = 0, dy = 1…nd, and in its own row the
 x cells ahead of it (the pairs j > i inside its own x cell), so a unit's
 writes stay within its own z row and the nd rows above, and within ndx x
 cells either side of its block. Units whose (x block, z) agree modulo
-(2, nd + 1) never write the same particle, so one colour is one parallel
-loop with no atomics on the sums, and the 4 (nd = 1) colours run one after
-another in a fixed order. The units of a colour go to whichever thread asks
-next (an atomic counter: Taichi's static split of a loop leaves a core idle),
-which changes no sum. Every sum is thus accumulated in the same order on
-every run (bitwise reproducible on the CPU, resume included), and the source
-uses no backend-specific construct. (Units of one y row each, coloured
+(2, nd + 1) never write the same particle, so one colour's units run in
+parallel with no atomics on the sums, and every particle receives its sums
+colour by colour, the 4 (nd = 1) colours in a fixed order. The units go to
+whichever thread asks next (an atomic counter: Taichi's static split of a
+loop leaves a core idle), which changes no sum. On the CPU the four colours
+run in one launch (version 0.17.3): the units are handed out colour after
+colour, and a unit first waits until its neighbours of earlier colours (the
+only units that write its particles) are done, so that a thread that runs
+out of a colour's units starts on the next colour's where they are free
+rather than idling at the colour's end: 1.01–1.03× the interaction's speed,
+bitwise the same (benchmarks/RESULTS.md, "The colours in one launch"). On
+CUDA, where a waiting thread may stall its warp, each colour is a launch of
+its own. Every sum is thus accumulated in the same order on every run
+(bitwise reproducible on the CPU, resume included). (Units of one y row each, coloured
 modulo 2nd + 1 in y too, would make 12 colours: each colour's launch costs about
 0.6 ms of Python and thread hand-over on the 2-core machine with both cores
 idle, so the 8 fewer launches save about 5 ms of an 80 ms step;
@@ -104,6 +111,12 @@ PAD = 16
 VPAD = 8  # the physics loop's pairs are padded to a multiple of this (a divisor of BATCH)
 assert BATCH % VPAD == 0, "a padded batch must fit the batch's local arrays"
 BOUND_BIT = -2147483648  # 1 << 31 as i32: marks a pair index whose pair involves a boundary particle
+
+
+def n_units(nx: int, nz: int, ndx: int) -> int:
+    """The pair-once pass's units on an nx × · × nz grid with x reach ndx (its ``done`` flags): ⌈nx / 2ndx⌉ x blocks
+    × nz z rows."""
+    return -(-nx // (2 * ndx)) * nz
 
 
 def _row_slot(nd: int, dy: int, dz: int) -> int:
@@ -428,8 +441,10 @@ def colour_pass(nd: int, precision: str, use_delta: bool, use_tensile: bool, per
                 use_lam: bool = False) -> Callable:
     """The pair-once kernel for reach ``nd``, precision "f32" | "f64", with or without δ-SPH, the
     tensile correction and a periodic y; called as ``kernel(xs, ys, zs, posp, velrho, starts, acerho, aux,
-    stats, prm, work, nx, ny, nz, ndx, cx, cz, workers, spacing, lam)`` for each colour (cx, cz) of :func:`colours`,
-    in order (``work``: one i32, the units' counter; ``workers`` × ``spacing`` iterations, see the kernel).
+    stats, prm, work, done, nx, ny, nz, ndx, c_first, c_last, workers, spacing, lam)`` for the colours c_first …
+    c_last − 1 of :func:`colours` (numbered in its order): all of them in one launch, or one launch a colour in
+    order (``work``: one i32, the units' counter; ``done``: :func:`n_units` i32 flags; ``workers`` × ``spacing``
+    iterations, see the kernel).
     With ``use_lam`` it also sums the laminar viscosity's pair terms of the fluid–fluid pairs into ``lam``
     (:mod:`fused`; ``lam`` unused otherwise).
 
@@ -444,32 +459,47 @@ def colour_pass(nd: int, precision: str, use_delta: bool, use_tensile: bool, per
                            posp: ti.types.ndarray(ndim=1), velrho: ti.types.ndarray(ndim=1),
                            starts: ti.types.ndarray(ndim=1), acerho: ti.types.ndarray(ndim=1),
                            aux: ti.types.ndarray(ndim=1), stats: ti.types.ndarray(ndim=1),
-                           prm: ti.types.ndarray(ndim=1), work: ti.types.ndarray(ndim=1), nx: ti.i32,
-                           ny: ti.i32, nz: ti.i32, ndx: ti.i32, cx: ti.i32, cz: ti.i32, workers: ti.i32,
-                           spacing: ti.i32, lam: ti.types.ndarray(ndim=1)):
-        """All pairs owned by the units of colour (cx, cz); aux holds (δ-SPH sum, near-boundary count).
+                           prm: ti.types.ndarray(ndim=1), work: ti.types.ndarray(ndim=1),
+                           done: ti.types.ndarray(ndim=1), nx: ti.i32, ny: ti.i32, nz: ti.i32, ndx: ti.i32,
+                           c_first: ti.i32, c_last: ti.i32, workers: ti.i32, spacing: ti.i32,
+                           lam: ti.types.ndarray(ndim=1)):
+        """All pairs owned by the units of the colours c_first … c_last − 1 (in :func:`colours`' order); aux holds
+        (δ-SPH sum, near-boundary count).
 
         For each particle i the half stencil's candidate ranges (at most :func:`n_ranges`) are found first
         (:func:`_stencil_ranges`), then their candidates are tested and the pairs found evaluated a batch
         at a time (:func:`_scan`), and the last batch is evaluated and i's sums stored (:func:`_store`).
-        ``ity`` is the integer type of the float precision (i32 for f32, i64 for f64).
+        ``ity`` is the integer type of the float precision (i32 for f32, i64 for f64). ``done`` holds a flag for
+        each unit of the grid (at least nbx · nz, nbx = ⌈nx / 2ndx⌉), set when the unit is finished.
         """
         ncells = nx * ny * nz
         sz = nd + 1
         bw = 2 * ndx  # x cells per block
-        kx = (nx + bw - 1) // bw
-        kx = (kx - cx + 1) // 2
-        kz = (nz - cz + sz - 1) // sz
+        nbx = (nx + bw - 1) // bw
+        # the units of colour c = (cx, cz) (c = 2cz + cx) are the x blocks bx ≡ cx (mod 2) and the z rows
+        # iz ≡ cz (mod nd + 1); the colours' units are numbered one after another, c_first's first
+        total = 0
+        for cc in ti.static(range(2 * (nd + 1))):
+            if c_first <= cc < c_last:
+                total += ((nbx - cc % 2 + 1) // 2) * ((nz - cc // 2 + sz - 1) // sz)
         # Taichi's CPU backend splits a range-for statically, one contiguous block of at least 512
         # iterations per thread, and the units of a colour differ in work (walls, the free surface),
         # so a static split leaves a core idle for up to a third of a colour. Instead ``workers``
         # iterations, ``spacing`` apart (one per thread's block: spacing 512 and one worker per thread
         # on the CPU), take the units one at a time from a shared counter until none are left. Units of
         # one colour never write the same particle, so which worker does a unit does not change any
-        # sum: the result is still bitwise the same every run.
-        nunits = kx * kz
+        # sum. A unit writes its own z row and the nd rows above it, within ndx x cells of its block, so
+        # it shares particles only with the units of the 3 × (2nd + 1) blocks around it, all of other
+        # colours: before it starts, it waits until those of the earlier colours in this launch are done
+        # (their flags in ``done``). Every particle thus receives its sums colour by colour, as if each
+        # colour were a launch of its own (the result bitwise the same every run), while a thread that
+        # runs out of a colour's units starts on the next colour's wherever they are free (no core idle
+        # at a colour's end). The units are handed out in colour order and a unit waits only for units of
+        # earlier colours, which were handed out before it to a running worker: no wait can deadlock.
         for _ in range(1):
             work[0] = 0
+        for u in range(nbx * nz):
+            done[u] = 0
         for kk in range(workers * spacing):
             if kk % spacing == 0:
                 jb = ti.Vector([0] * BATCH, dt=ti.i32)
@@ -497,9 +527,36 @@ def colour_pass(nd: int, precision: str, use_delta: bool, use_tensile: bool, per
                 rh = ti.Vector([0] * ti.static(n_ranges(nd)), dt=ti.i32)
                 rb = ti.Vector([0] * ti.static(n_ranges(nd)), dt=ti.i32)
                 k = ti.atomic_add(work[0], 1)
-                while k < nunits:
-                    x0 = (cx + 2 * (k % kx)) * bw
-                    iz = cz + sz * (k // kx)
+                while k < total:
+                    # the unit's colour (cx, cz) and its place (bx, iz)
+                    kc = k
+                    ci = -1
+                    cx = 0
+                    cz = 0
+                    kx = 1
+                    for cc in ti.static(range(2 * (nd + 1))):
+                        if ci < 0 and c_first <= cc < c_last:
+                            kxc = (nbx - cc % 2 + 1) // 2
+                            nc = kxc * ((nz - cc // 2 + sz - 1) // sz)
+                            if kc < nc:
+                                ci = cc
+                                cx = cc % 2
+                                cz = cc // 2
+                                kx = kxc
+                            else:
+                                kc -= nc
+                    bx = cx + 2 * (kc % kx)
+                    iz = cz + sz * (kc // kx)
+                    for dbx in ti.static(range(-1, 2)):
+                        for dzu in ti.static(range(-nd, nd + 1)):
+                            bx2 = bx + dbx
+                            iz2 = iz + dzu
+                            if 0 <= bx2 < nbx and 0 <= iz2 < nz:
+                                c2 = 2 * (iz2 % sz) + bx2 % 2
+                                if c_first <= c2 < ci:
+                                    while ti.atomic_or(done[iz2 * nbx + bx2], 0) == 0:  # seq_cst: sees its sums
+                                        pass
+                    x0 = bx * bw
                     vdt_unit = ti.cast(0, ity)
                     for iy in range(ny):
                         orow = (iz * ny + iy) * nx
@@ -522,6 +579,7 @@ def colour_pass(nd: int, precision: str, use_delta: bool, use_tensile: bool, per
                                     vdt_unit = ti.max(vdt_unit, vdt)
                     # once per unit: one shared cache line
                     ti.atomic_max(stats[1], ti.cast(ti.bit_cast(vdt_unit, fty), ti.f64))
+                    ti.atomic_add(done[iz * nbx + bx], 1)  # seq_cst, after the unit's sums
                     k = ti.atomic_add(work[0], 1)
 
     colour_pass_kernel.vector_types = True  # its physics is written on VPAD-vectors (launch.LaunchPlan)

@@ -72,7 +72,7 @@ from hyparshield.fluid.sph.solver.neighbours import (
     make_grid,
 )
 from hyparshield.fluid.sph.solver.splits import SplitPasses
-from hyparshield.fluid.sph.solver.symmetric import PAD
+from hyparshield.fluid.sph.solver.symmetric import PAD, n_units
 
 #: whether a Solver sums the laminar viscosity inside the pair-once pass (:mod:`fused`) unless told otherwise
 FUSED_DEFAULT = True
@@ -235,6 +235,7 @@ class Solver(SplitPasses):
         # `spacing` apart: on the CPU one per thread (Taichi gives each thread one contiguous block of
         # at least 512 iterations), on CUDA one per unit of the largest colour
         self.work = ti.ndarray(ti.i32, shape=1)
+        self.done = ti.ndarray(ti.i32, shape=n_units(self.grid.nx, self.grid.nz, self.grid.ndx))  # units finished
         if self.stable:
             self.workers, self.spacing = self.cfg.cpu_threads, 512
         else:
@@ -348,12 +349,13 @@ class Solver(SplitPasses):
 
     @property
     def nbytes(self) -> int:
-        """Device bytes held by the particle arrays, the search grid and the bins."""
+        """Device bytes held by the particle arrays, the search grid (the pass's unit flags included) and the
+        bins."""
         per = (3 * 16 if self.cfg.precision == "f32" else 3 * 32) + 2 * 4 + 32
         acc = 16 if self.cfg.precision == "f32" else 32
         aux = 8 if self.cfg.precision == "f32" else 16
         return (self.ntot * (2 * per + acc) + self.naux * aux + self.nxyz * 3 * (acc // 4) + self.cells.nbytes
-                + 24 * max(1, self.nbins))
+                + 4 * self.done.shape[0] + 24 * max(1, self.nbins))
 
     # ---- stepping --------------------------------------------------------------
     def _interaction_steps(self, lam: bool = False) -> list[tuple[Callable, tuple[str, ...]]]:
@@ -369,10 +371,18 @@ class Solver(SplitPasses):
                 *([(fused.zero, ("lam", "starts", "ncells"))] if lam else []),
                 (symmetric.positions, ("b_posp", "xs", "ys", "zs", "starts", "ncells")),
                 *((colour_pass, ("xs", "ys", "zs", "b_posp", "b_velrho", "starts", "acerho", "aux", "stats", "prm",
-                                 "work", "nx", "ny", "nz", "ndx", f"k{cx}", f"k{cz}", "workers", "spacing", "lam"))
-                  for cx, cz in symmetric.colours(g.nd)),
+                                 "work", "done", "nx", "ny", "nz", "ndx", f"k{c0}", f"k{c1}", "workers", "spacing",
+                                 "lam"))
+                  for c0, c1 in self._colour_launches()),
                 (symmetric.finish, ("acerho", "aux", "b_code", "starts", "stats", "prm", "ncells", "use_delta",
                                     "block"))]
+
+    def _colour_launches(self) -> list[tuple[int, int]]:
+        """The pair-once pass's launches as ranges of colours (:func:`symmetric.colours`' numbers): all in one
+        launch on the CPU, whose units wait for their neighbours of earlier colours; one launch a colour on CUDA,
+        where a thread waiting on another may stall a warp."""
+        n = len(symmetric.colours(self.grid.nd))
+        return [(0, n)] if self.stable else [(c, c + 1) for c in range(n)]
 
     def _launch_values(self) -> dict[str, Any]:
         """Every launch argument by name: the particle buffers before (``a_*``) and after (``b_*``) the sort."""
@@ -383,8 +393,8 @@ class Solver(SplitPasses):
         v.update(acerho=self.acerho, aux=self.aux, stats=self.stats, prm=self.prm, xs=self.xyz[0], ys=self.xyz[1],
                  zs=self.xyz[2], ncells=g.ncells, ndx=g.ndx, use_delta=int(self.phys.delta > 0),
                  block=self.reduce_block, lam=self.lam_buf)
-        v.update({f"k{c}": c for c in range(g.nd + 1)})  # colour offsets
-        v.update(work=self.work, workers=self.workers, spacing=self.spacing)
+        v.update({f"k{c}": c for c in range(len(symmetric.colours(g.nd)) + 1)})  # colour numbers
+        v.update(work=self.work, done=self.done, workers=self.workers, spacing=self.spacing)
         return v
 
     def sort(self) -> None:
