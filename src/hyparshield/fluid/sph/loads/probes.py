@@ -198,7 +198,8 @@ def mls_pressure(points: np.ndarray, pos: np.ndarray, press: np.ndarray, vol: np
 def _fit(points: np.ndarray, tree: Any, k: int, pos: np.ndarray, press: np.ndarray, vol: np.ndarray,
          hs: float) -> np.ndarray:
     """:func:`mls_pressure` at a block of points, given the particles' k-d tree and k neighbours to ask for."""
-    dist, idx = tree.query(points, k=k, distance_upper_bound=2.0 * hs)
+    # every core: the sample runs between two steps, with the solver's threads asleep (the same neighbours)
+    dist, idx = tree.query(points, k=k, distance_upper_bound=2.0 * hs, workers=-1)
     dist, idx = dist.reshape(len(points), -1), idx.reshape(len(points), -1)
     near = np.isfinite(dist)
     j = np.where(near, idx, 0)
@@ -212,9 +213,17 @@ def _fit(points: np.ndarray, tree: Any, k: int, pos: np.ndarray, press: np.ndarr
         return out
     w, pj = w[fit], pj[fit]
     r = (pos[j[fit]] - points[fit, None, :]) / hs  # scaled offsets, (F, k, 3)
-    basis = np.concatenate([np.ones((*r.shape[:2], 1)), r], axis=2)  # (F, k, 4)
-    gram = np.einsum("pk,pka,pkb->pab", w, basis, basis)
-    rhs = np.einsum("pk,pka->pa", w * pj, basis)
+    # the normal equations of the basis (1, r): Σ w b bᵀ and Σ w p b, from the sums of w, w r and w r rᵀ (a batched
+    # product; a three-operand einsum took most of a sample's time)
+    wr = w[..., None] * r
+    gram = np.empty((len(fit), 4, 4))
+    gram[:, 0, 0] = w.sum(axis=1)
+    gram[:, 0, 1:] = gram[:, 1:, 0] = wr.sum(axis=1)
+    gram[:, 1:, 1:] = np.matmul(wr.transpose(0, 2, 1), r)
+    rhs = np.empty((len(fit), 4))
+    wp = w * pj
+    rhs[:, 0] = wp.sum(axis=1)
+    rhs[:, 1:] = np.matmul(wp[:, None, :], r)[:, 0]
     good = np.abs(np.linalg.det(gram)) > 1e-12 * np.maximum(gram[:, 0, 0], 1e-300) ** 4
     if good.any():
         out[fit[good]] = np.linalg.solve(gram[good], rhs[good][..., None])[:, 0, 0]

@@ -152,7 +152,7 @@ class _Foot:
 def _nearest(samples: dict[str, np.ndarray], pts: np.ndarray) -> _Foot:
     from scipy.spatial import cKDTree
 
-    _, idx = cKDTree(samples["pos"]).query(pts)
+    _, idx = cKDTree(samples["pos"]).query(pts, workers=-1)  # every core: the same neighbours
     off = pts - samples["pos"][idx]
     nrm = samples["nrm"][idx]
     d = np.einsum("ij,ij->i", off, nrm)
