@@ -8,7 +8,9 @@ After every step the tank's run records the fluid's force on each panel bin and 
 the recorder as it runs now (the bins' forces assigned in parallel straight into host memory, one particle a bin;
 the cells by ``BinMap.cell_sum``) and as 0.17.0 ran it (the same kernel in its serial mode into a Taichi array,
 copied out, then ``BinMap.to_cells``'s product), alternating ``--reps`` times, and prints the medians, their
-ratio and the step's time for scale. Both give the same bits (checked here).
+ratio and the step's time for scale. Both give the same bits (checked here). A third form is 0.17.2's: the
+kernel of now with its own loop zeroing the bins (0.17.3 fills the host array instead: a top-level loop of a
+kernel costs a hand-over to the threads).
 """
 
 import argparse
@@ -49,7 +51,27 @@ def main() -> None:
 
     old_bins = ti.ndarray(ti.f64, shape=(tank.bins.size, 3))  # 0.17.0's: a Taichi array, copied out
 
+    @ti.kernel
+    def zeroing_panel_forces(acerho: ti.types.ndarray(ndim=1), code: ti.types.ndarray(ndim=1),
+                             starts: ti.types.ndarray(ndim=1), bins: ti.types.ndarray(ndim=2), mass: ti.f64,
+                             ncells: ti.i32):
+        """0.17.2's steps.panel_forces in its mode 0 (one particle a bin), its bins zeroed by a loop of its own."""
+        for b, k in bins:
+            bins[b, k] = 0.0
+        n = starts[2 * ncells]
+        for i in range(n):
+            c = code[i]
+            if c >= 0:
+                f = acerho[i]
+                for k in ti.static(range(3)):
+                    bins[c, k] = mass * ti.cast(f[k], ti.f64)
+
+    def v0172() -> np.ndarray:
+        zeroing_panel_forces(sol.acerho, sol.a[3], sol.cells.starts, sol.bins, sol.phys.mass, sol.grid.ncells)
+        return now(sol.bins[: sol.nbins].copy())
+
     def before() -> np.ndarray:
+        old_bins.fill(0.0)  # 0.17.0's kernel zeroed its bins itself (a loop of its own)
         steps.panel_forces(sol.acerho, sol.a[3], sol.cells.starts, old_bins, sol.phys.mass, sol.grid.ncells, 1)
         return np.asarray(mat @ tank.bins.shield_force(old_bins.to_numpy()))
 
@@ -62,13 +84,14 @@ def main() -> None:
         sol.step(s.settle_damping)
         ti.sync()
         step_t.append(time.perf_counter() - t0)
-    if not np.array_equal(before(), after()):
-        sys.exit("the two recorders disagree")
-    times = alternate([("now", after), ("0.17.0", before)], a.reps, ti.sync)
+    ref = after()
+    if not (np.array_equal(before(), ref) and np.array_equal(v0172(), ref)):
+        sys.exit("the recorders disagree")
+    times = alternate([("now", after), ("0.17.0", before), ("0.17.2", v0172)], a.reps, ti.sync)
     med = {k: statistics.median(v) for k, v in times.items()}
     print(f"{tank.parts.n:,} particles, {tank.bins.size:,} bins, {a.reps} rounds: the recorder's sample "
-          f"{med['0.17.0'] * 1e3:.2f} ms as in 0.17.0, {med['now'] * 1e3:.2f} ms now "
-          f"({med['0.17.0'] / med['now']:.2f}x); "
+          f"{med['0.17.0'] * 1e3:.2f} ms as in 0.17.0, {med['0.17.2'] * 1e3:.2f} ms as in 0.17.2, "
+          f"{med['now'] * 1e3:.2f} ms now ({med['0.17.0'] / med['now']:.2f}x and {med['0.17.2'] / med['now']:.2f}x); "
           f"a step {statistics.median(step_t[1:]) * 1e3:.1f} ms")
 
 

@@ -197,13 +197,13 @@ def sym_correct(posp: ti.types.ndarray(ndim=1), velrho: ti.types.ndarray(ndim=1)
 def panel_forces(acerho: ti.types.ndarray(ndim=1), code: ti.types.ndarray(ndim=1),
                  starts: ti.types.ndarray(ndim=1), bins: ti.types.ndarray(ndim=2), mass: ti.f64, ncells: ti.i32,
                  mode: ti.template()):
-    """bins[b] = the force (N) of the fluid on the particles whose code is bin b: m·(du/dt, dv/dt) summed.
+    """bins[b] = the force (N) of the fluid on the particles whose code is bin b: m·(du/dt, dv/dt) summed, into
+    ``bins`` zeroed by the caller (a host array's fill costs 0.03 ms, a loop of the kernel's own about 0.3: a task's
+    hand-over to the threads; bench_sph_recorder.py).
 
     ``mode`` 0: one particle at most a bin (every panel particle its own bin), assigned in parallel on either
     backend; for bins of several particles, 1: summed in one serial loop (the same order every run, the CPU) or 2:
     summed with atomics (CUDA). Modes 0 and 1 give the same bits where each bin has one particle."""
-    for b, k in bins:
-        bins[b, k] = 0.0
     n = starts[2 * ncells]
     if ti.static(mode == 0):
         for i in range(n):

@@ -496,10 +496,10 @@ def colour_pass(nd: int, precision: str, use_delta: bool, use_tensile: bool, per
         # runs out of a colour's units starts on the next colour's wherever they are free (no core idle
         # at a colour's end). The units are handed out in colour order and a unit waits only for units of
         # earlier colours, which were handed out before it to a running worker: no wait can deadlock.
-        for _ in range(1):
+        for _ in range(1):  # one task: each of a kernel's top-level loops costs a hand-over to the threads
             work[0] = 0
-        for u in range(nbx * nz):
-            done[u] = 0
+            for u in range(nbx * nz):
+                done[u] = 0
         for kk in range(workers * spacing):
             if kk % spacing == 0:
                 jb = ti.Vector([0] * BATCH, dt=ti.i32)

@@ -526,6 +526,7 @@ class Solver(SplitPasses):
 
     def panel_forces(self) -> np.ndarray:
         """Force (N) of the fluid on each panel bin at the last interaction, (nbins, 3) float64."""
+        self.bins.fill(0.0)
         steps.panel_forces(self.acerho, self.a[3], self.cells.starts, self.bins, self.phys.mass, self.grid.ncells,
                            self._bin_mode)
         return self.bins[: self.nbins].copy()
