@@ -2,9 +2,11 @@
 
 Builds the validation tank at DP (default 0.1 m, the paper's resolution), takes a few solver steps, then times
 (in the same run, on the same machine) the solver's step and one pressure sample
-(``Solver.fluid_state`` and :func:`~hyparshield.fluid.sph.loads.probes.mls_pressure` at the shield's points dp/2
-apart), and prints their ratio and what sampling every ``probe_every`` s of a 7.5 s window adds to a run of
-the paper's 15 s recipe, from the run's step count.
+at the shield's points dp/2 apart: ``Solver.mls_pressures``, the fit on the solver's cell list that the tank's
+runs use since 0.17.3, and ``Solver.fluid_state`` with :func:`~hyparshield.fluid.sph.loads.probes.mls_pressure`,
+the numpy and SciPy fit it replaced (their largest difference printed), alternating 5 times), and prints their
+ratios and what sampling every ``probe_every`` s of a 7.5 s window adds to a run of the paper's 15 s recipe,
+from the run's step count.
 
     .venv/bin/python benchmarks/bench_probes.py [DP]
 """
@@ -12,6 +14,7 @@ the paper's 15 s recipe, from the run's step count.
 from __future__ import annotations
 
 import os
+import statistics
 import sys
 import time
 
@@ -40,22 +43,29 @@ def main() -> None:
     step = (time.perf_counter() - t0) / n
     dt = solver.t / solver.nstep
     probes = shield_probes(c.panel, (s.x0[0], s.x0[1], s.x0[2] + tank.panel_shift), 0.5 * dp)
-    mls_pressure(probes.pos, *solver.fluid_state(), s.hs)  # warm up (scipy import)
-    k = 5
-    t0 = time.perf_counter()
-    for _ in range(k):
-        p = mls_pressure(probes.pos, *solver.fluid_state(), s.hs)
-    sample = (time.perf_counter() - t0) / k
+    from hyparshield.fluid.sph.loads.probes import DRY, MIN_FIT
+
+    ref = mls_pressure(probes.pos, *solver.fluid_state(), s.hs)  # warm up (scipy import)
+    p = solver.mls_pressures(probes.pos, DRY, MIN_FIT)  # compiles
+    times: dict[str, list[float]] = {"device": [], "numpy": []}
+    for _ in range(5):
+        for name, fit in (("device", lambda: solver.mls_pressures(probes.pos, DRY, MIN_FIT)),
+                          ("numpy", lambda: mls_pressure(probes.pos, *solver.fluid_state(), s.hs))):
+            t0 = time.perf_counter()
+            fit()
+            times[name].append(time.perf_counter() - t0)
+    dev, num = (statistics.median(times[k]) for k in ("device", "numpy"))
     steps15 = 15.0 / dt
     samples = 7.5 / s.probe_every
     print(f"machine: {os.cpu_count()} cores; {os.uname().machine}")
     print(f"dp = {dp:g} m: {tank.parts.n} particles, {probes.size} points on the shield "
-          f"(largest mean pressure {p.max() / 1e3:.1f} kPa)")
-    print(f"  one SPH step {step * 1e3:.1f} ms (dt {dt * 1e3:.3f} ms); one pressure sample {sample * 1e3:.1f} ms: "
-          f"{sample / step:.2f} steps")
+          f"(largest pressure {p.max() / 1e3:.1f} kPa; the two fits within {abs(p - ref).max() / ref.max():.1e} of it)")
+    print(f"  one SPH step {step * 1e3:.1f} ms (dt {dt * 1e3:.3f} ms); one pressure sample on the device "
+          f"{dev * 1e3:.1f} ms ({dev / step:.2f} steps), by numpy {num * 1e3:.1f} ms ({num / step:.2f} steps): "
+          f"{num / dev:.1f}x")
     print(f"  the 15 s recipe: about {steps15:,.0f} steps, {samples:.0f} samples every {s.probe_every:g} s: "
-          f"+{100 * samples * sample / (steps15 * step):.2f} % of the run")
-
+          f"+{100 * samples * dev / (steps15 * step):.2f} % of the run (numpy's +"
+          f"{100 * samples * num / (steps15 * step):.2f} %)")
 
 if __name__ == "__main__":
     main()

@@ -173,6 +173,39 @@ def test_the_tank_start_gives_the_exact_loads_by_pressure_but_not_by_particles(t
     assert rel_part.max() > 0.3 and abs(part.sum(0)[2] / ex.sum(0)[2] - 1) > 0.05
 
 
+def test_the_device_fit_is_the_numpy_fit(ti_cfg):
+    """Solver.mls_pressures (the MLS fit on the solver's cell list, which the tank's pressure loads use since 0.17.3)
+    against mls_pressure (numpy and a k-d tree) on the small tank after 20 steps, at the shield's points and at
+    random points above the water, at its surface and inside it: the same pressures to 1e-10 of the largest (the
+    shield's points to 1e-13: 8.5e-15 measured at the validation tank's 28,480; a random point near the free surface,
+    whose fit is ill-conditioned, came to 1.05e-12), the same dry points. After a resume (set_state) the particles are
+    sorted first."""
+    from hyparshield.fluid.sph.loads.probes import DRY, MIN_FIT
+    from hyparshield.fluid.sph.setups.tank import build_tank
+    from hyparshield.fluid.sph.solver.wcsph import Solver
+
+    s = _small_settings()
+    t = build_tank(SMALL, 0.6, s)
+    solver = Solver(t.parts, t.phys, t.bins.size)
+    for _ in range(20):
+        solver.step()
+    pr = shield_probes(SMALL, (s.x0[0], s.x0[1], s.x0[2] + t.panel_shift), 0.5 * s.dp)
+    rng = np.random.default_rng(3)
+    lo, hi = t.parts.pos.min(axis=0), t.parts.pos.max(axis=0)
+    pts = np.concatenate([pr.pos, lo + rng.random((400, 3)) * (hi - lo)])
+    ref = mls_pressure(pts, *solver.fluid_state(), s.hs)
+    got = solver.mls_pressures(pts, DRY, MIN_FIT)
+    assert (ref == 0).sum() > 20 and (ref > 0).sum() > 1000  # dry points above the water, and wet ones
+    np.testing.assert_array_equal(got == 0, ref == 0)
+    n = pr.size
+    np.testing.assert_allclose(got[:n], ref[:n], rtol=0, atol=1e-13 * ref.max())
+    np.testing.assert_allclose(got, ref, rtol=0, atol=1e-10 * ref.max())
+    state = solver.get_state()
+    again = Solver(t.parts, t.phys, t.bins.size)
+    again.set_state(state)
+    np.testing.assert_allclose(again.mls_pressures(pts, DRY, MIN_FIT), ref, rtol=0, atol=1e-10 * ref.max())
+
+
 def test_a_settled_tank_loads_the_shield_within_a_percent_by_pressure(ti_cfg, tmp_path):
     """The small tank run to 0.4 s (settling ramp 0.1 s, averaged over the last 0.2 s) at dp = 0.05 m: the
     pressure loads' totals within 1 % of the exact hydrostatic forces (+0.7 % and +0.4 % in x and z measured;

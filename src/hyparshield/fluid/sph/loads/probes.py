@@ -272,8 +272,7 @@ class ProbeAverage:
 class PressureLoads:
     """The pressure loads of a run: the shield's points, their running mean and the traction factor M.
 
-    ``sample(t, fluid)`` takes a sample when one is due (or always with ``force``); ``fluid`` is a callable
-    returning the fluid's (positions m, pressures Pa, volumes m³), as ``Solver.fluid_state`` does."""
+    ``sample(t, pressure_at)`` takes a sample when one is due (or always with ``force``)."""
 
     def __init__(self, probes: ShieldProbes, t_start: float, every: float, coefh: float, hs: float) -> None:
         self.probes = probes
@@ -281,9 +280,11 @@ class PressureLoads:
         self.factor = lattice_moment(coefh)
         self.hs = float(hs)
 
-    def sample(self, t: float, fluid: Any, force: bool = False) -> bool:
-        """Sample the pressure at the points at time t (s) if due; whether it did."""
+    def sample(self, t: float, pressure_at: Any, force: bool = False) -> bool:
+        """Sample the pressure at the points at time t (s) if due; whether it did. ``pressure_at(points)`` gives
+        the pressure (Pa) at points (P, 3) m: :meth:`Solver.mls_pressures` on the device (the tank), or
+        :func:`mls_pressure` on the fluid's state."""
         if not (self.average.due(t) or (force and t > self.average.t_last and t >= self.average.t_start)):
             return False
-        self.average.add(t, mls_pressure(self.probes.pos, *fluid(), self.hs))
+        self.average.add(t, pressure_at(self.probes.pos))
         return True

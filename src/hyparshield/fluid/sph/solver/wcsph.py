@@ -59,7 +59,7 @@ import numpy as np
 import taichi as ti
 
 from hyparshield.errors import AnalysisError
-from hyparshield.fluid.sph.solver import _ti, fused, gather, shifting, steps, symmetric, viscous
+from hyparshield.fluid.sph.solver import _ti, fused, gather, mls, shifting, steps, symmetric, viscous
 from hyparshield.fluid.sph.solver import params as pm
 from hyparshield.fluid.sph.solver.kernels import alpha_d
 from hyparshield.fluid.sph.solver.launch import LaunchPlan
@@ -259,6 +259,8 @@ class Solver(SplitPasses):
         self.dt_pre = 0.0
         self.runaway = 0
         self._probe_buf: tuple | None = None
+        self._mls_buf: tuple | None = None
+        self._cells_current = False  # whether the cell list (starts) is the particles' last sort
         self.shift_dt = 0.0  # time since the last shift (s)
         self._shift = shifting.shift_kernel(self.grid.nd, self.grid.periodic) if phys.shifting > 0 else None
         self.shift_buf = ti.Vector.ndarray(4, fp, shape=n if phys.shifting > 0 else 1)
@@ -329,6 +331,7 @@ class Solver(SplitPasses):
         """Load a state written by :meth:`get_state` (same particle count and precision). A state without the
         float64 positions (``posd``: a checkpoint of version 0.8 or before) takes them from ``posp``."""
         fp = self.cfg.np_dtype
+        self._cells_current = False
         if "posd" not in s:
             s = {**s, "posd": np.asarray(s["posp"])[:, :3].astype(np.float64)}
         for arr, k in zip(self.a, PARTICLE_BUFFERS, strict=True):
@@ -401,6 +404,7 @@ class Solver(SplitPasses):
         """Sort the particles by cell (swaps the two buffer sets)."""
         self._sort_plan.run(self._launch_values())
         self.a, self.b = self.b, self.a
+        self._cells_current = True
 
     def interact(self, lam: bool = False) -> np.ndarray:
         """Sort, then compute dv/dt and dρ/dt (and with ``lam`` the laminar sums, :mod:`fused`); returns
@@ -409,6 +413,7 @@ class Solver(SplitPasses):
             raise ValueError("interact(lam=True) needs a Solver built with fused=True (the pair-once pass, ν > 0)")
         (self._lam_plan if lam else self.interact_plan).run(self._launch_values())
         self.a, self.b = self.b, self.a
+        self._cells_current = True
         # read element by element: to_numpy() launches a copy kernel, 0.19 ms a call on the 2-core machine against
         # 0.06 ms for the four elements (benchmarks/bench_sph_overhead.py); with the counters' read, 0.25 ms a step
         st = self.stats
@@ -523,6 +528,28 @@ class Solver(SplitPasses):
         out = np.zeros(len(pts))
         out[wet] = s[wet, 0] / s[wet, 1]
         return out
+
+    def mls_pressures(self, points: np.ndarray, dry: float, min_fit: int) -> np.ndarray:
+        """Pressure (Pa) at each point of ``points`` (P, 3) m by the linear MLS fit of the fluid particles within
+        2 hs, on this solver's cell list (:func:`mls.mls_fit`; the rules of ``dry`` and ``min_fit`` are
+        :func:`hyparshield.fluid.sph.loads.probes.mls_pressure`'s). 3-D only. After a resume, before the first
+        step, the particles are sorted first (the cell list is the last interaction's)."""
+        if self.phys.dim != 3:
+            raise ValueError("mls_pressures is 3-D only; use probes.mls_pressure on fluid_state()")
+        pts = np.ascontiguousarray(np.atleast_2d(points), dtype=np.float64)
+        if not len(pts):
+            return np.zeros(0)
+        if not self._cells_current:
+            self.sort()
+        if self._mls_buf is None or self._mls_buf[0].shape[0] != len(pts):
+            self._mls_buf = (ti.ndarray(ti.f64, shape=(len(pts), 3)), ti.ndarray(ti.f64, shape=len(pts)))
+        where, out = self._mls_buf
+        where.from_numpy(pts)
+        g, p = self.grid, self.phys
+        mls.mls_fit(self.a[5], self.a[0], self.a[1], self.a[3], self.cells.starts, where, len(pts), out, g.lo[0],
+                    g.lo[1], g.lo[2], g.csx, g.csy, g.cs, g.nx, g.ny, g.nz, p.hs, alpha_d(p.hs, 3), p.mass,
+                    3.0 * p.hs, float(dry), int(min_fit), g.nd + (g.nd + 1) // 2)
+        return out.to_numpy()
 
     def panel_forces(self) -> np.ndarray:
         """Force (N) of the fluid on each panel bin at the last interaction, (nbins, 3) float64."""

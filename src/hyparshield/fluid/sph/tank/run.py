@@ -31,8 +31,8 @@ from hyparshield._io import atomic_path, write_text_atomic
 from hyparshield.cells import CellForces
 from hyparshield.errors import InputError, Interrupted
 from hyparshield.fluid.sph.loads.forces import BinMap, cell_forces
+from hyparshield.fluid.sph.loads.probes import DRY, MIN_FIT, ShieldProbes, fluid_moment_now, shield_probes
 from hyparshield.fluid.sph.loads.probes import PressureLoads as _Loads
-from hyparshield.fluid.sph.loads.probes import ShieldProbes, fluid_moment_now, shield_probes
 from hyparshield.fluid.sph.loop.checkpoint import CHECKPOINT_NAME
 from hyparshield.fluid.sph.loop.drive import Checkpoints, drive, resume_from
 from hyparshield.fluid.sph.loop.folder import set_aside_previous_run
@@ -335,7 +335,7 @@ def run_tank(panel: Panel, hw: float, settings: SphSettings | None = None, rho0:
     run = drive(solver, s.t_end, step, recorders, checks, before, quiet, "SPH", stop_after_steps,
                 str(out) if out is not None else None)
     if loads is not None:
-        loads.sample(solver.t, solver.fluid_state, force=True)  # the window's end
+        loads.sample(solver.t, _pressure_at(solver), force=True)  # the window's end
     result = _result(tank, solver, acc, s, cfg, panel, hw, run.status, run.wall, run.before.wall, run.before.steps,
                      loads)
     if out is not None:
@@ -374,6 +374,12 @@ class _ForceRecorder:
         """Nothing of its own: :func:`write_outputs` writes the averages and the series."""
 
 
+def _pressure_at(solver: Any) -> Any:
+    """The shield points' pressure (Pa) by the MLS fit on the solver's device (``Solver.mls_pressures``: the
+    numpy fit's rules, 6.8x faster at the validation tank's 28,480 points at dp = 0.1 m)."""
+    return lambda pts: solver.mls_pressures(pts, DRY, MIN_FIT)
+
+
 class _PressureRecorder:
     """The pressure on the shield's points in the window
     (:class:`~hyparshield.fluid.sph.loads.probes.PressureLoads`)."""
@@ -382,7 +388,7 @@ class _PressureRecorder:
         self.loads = loads
 
     def sample(self, solver: Any) -> bool:
-        self.loads.sample(solver.t, solver.fluid_state)
+        self.loads.sample(solver.t, _pressure_at(solver))
         return False
 
     def state(self) -> dict[str, Any]:
