@@ -28,11 +28,9 @@ rather than idling at the colour's end: 1.01–1.03× the interaction's speed,
 bitwise the same (benchmarks/RESULTS.md, "The colours in one launch"). On
 CUDA, where a waiting thread may stall its warp, each colour is a launch of
 its own. Every sum is thus accumulated in the same order on every run
-(bitwise reproducible on the CPU, resume included). (Units of one y row each, coloured
-modulo 2nd + 1 in y too, would make 12 colours: each colour's launch costs about
-0.6 ms of Python and thread hand-over on the 2-core machine with both cores
-idle, so the 8 fewer launches save about 5 ms of an 80 ms step;
-benchmarks/RESULTS.md, the section "fewer launches, one compute graph, units handed out dynamically".)
+(bitwise reproducible on the CPU, resume included). (Units of one y row each
+would make 12 colours: benchmarks/RESULTS.md, "fewer launches, one compute
+graph, units handed out dynamically".)
 
 Inside a unit the work is laid out for the CPU's SIMD lanes, which LLVM
 fills on its own when a loop is simple enough: the candidates' distances
@@ -469,8 +467,7 @@ def colour_pass(nd: int, precision: str, use_delta: bool, use_tensile: bool, per
         For each particle i the half stencil's candidate ranges (at most :func:`n_ranges`) are found first
         (:func:`_stencil_ranges`), then their candidates are tested and the pairs found evaluated a batch
         at a time (:func:`_scan`), and the last batch is evaluated and i's sums stored (:func:`_store`).
-        ``ity`` is the integer type of the float precision (i32 for f32, i64 for f64). ``done`` holds a flag for
-        each unit of the grid (at least nbx · nz, nbx = ⌈nx / 2ndx⌉), set when the unit is finished.
+        ``done`` holds a flag for each unit (:func:`n_units`), set when the unit is finished.
         """
         ncells = nx * ny * nz
         sz = nd + 1
@@ -482,20 +479,12 @@ def colour_pass(nd: int, precision: str, use_delta: bool, use_tensile: bool, per
         for cc in ti.static(range(2 * (nd + 1))):
             if c_first <= cc < c_last:
                 total += ((nbx - cc % 2 + 1) // 2) * ((nz - cc // 2 + sz - 1) // sz)
-        # Taichi's CPU backend splits a range-for statically, one contiguous block of at least 512
-        # iterations per thread, and the units of a colour differ in work (walls, the free surface),
-        # so a static split leaves a core idle for up to a third of a colour. Instead ``workers``
-        # iterations, ``spacing`` apart (one per thread's block: spacing 512 and one worker per thread
-        # on the CPU), take the units one at a time from a shared counter until none are left. Units of
-        # one colour never write the same particle, so which worker does a unit does not change any
-        # sum. A unit writes its own z row and the nd rows above it, within ndx x cells of its block, so
-        # it shares particles only with the units of the 3 × (2nd + 1) blocks around it, all of other
-        # colours: before it starts, it waits until those of the earlier colours in this launch are done
-        # (their flags in ``done``). Every particle thus receives its sums colour by colour, as if each
-        # colour were a launch of its own (the result bitwise the same every run), while a thread that
-        # runs out of a colour's units starts on the next colour's wherever they are free (no core idle
-        # at a colour's end). The units are handed out in colour order and a unit waits only for units of
-        # earlier colours, which were handed out before it to a running worker: no wait can deadlock.
+        # ``workers`` iterations, ``spacing`` apart (one per thread: Taichi's CPU backend gives each thread a block
+        # of at least 512, and a static split of the units, which differ in work, would leave a core idle), take
+        # the units one at a time from a shared counter. A unit shares particles only with the 3 × (2nd + 1) units
+        # around it, all of other colours: it first waits for those of earlier colours in this launch (their
+        # ``done`` flags), so each particle gets its sums colour by colour, bitwise as with a launch a colour (the
+        # module's docstring). A unit waits only for units handed out before it: no wait can deadlock.
         for _ in range(1):  # one task: each of a kernel's top-level loops costs a hand-over to the threads
             work[0] = 0
             for u in range(nbx * nz):
@@ -528,11 +517,9 @@ def colour_pass(nd: int, precision: str, use_delta: bool, use_tensile: bool, per
                 rb = ti.Vector([0] * ti.static(n_ranges(nd)), dt=ti.i32)
                 k = ti.atomic_add(work[0], 1)
                 while k < total:
-                    # the unit's colour (cx, cz) and its place (bx, iz)
+                    # the unit's colour ci = 2cz + cx and its place (bx, iz)
                     kc = k
                     ci = -1
-                    cx = 0
-                    cz = 0
                     kx = 1
                     for cc in ti.static(range(2 * (nd + 1))):
                         if ci < 0 and c_first <= cc < c_last:
@@ -540,13 +527,11 @@ def colour_pass(nd: int, precision: str, use_delta: bool, use_tensile: bool, per
                             nc = kxc * ((nz - cc // 2 + sz - 1) // sz)
                             if kc < nc:
                                 ci = cc
-                                cx = cc % 2
-                                cz = cc // 2
                                 kx = kxc
                             else:
                                 kc -= nc
-                    bx = cx + 2 * (kc % kx)
-                    iz = cz + sz * (kc // kx)
+                    bx = ci % 2 + 2 * (kc % kx)
+                    iz = ci // 2 + sz * (kc // kx)
                     for dbx in ti.static(range(-1, 2)):
                         for dzu in ti.static(range(-nd, nd + 1)):
                             bx2 = bx + dbx
