@@ -15,8 +15,9 @@ nvidia-smi > "$OUT/nvidia-smi.txt" 2>&1 || true
 from hyparshield.fluid.sph.solver import _ti
 print("cuda available:", _ti.cuda_available())
 PY
-# the GPU-parametrised tests (ti.init is per process: this run initialises Taichi on CUDA)
-HYPARSHIELD_TEST_SPH_ARCH=cuda timeout 600 "$PY" -m pytest tests/test_sph.py -q -rs \
+# the GPU-parametrised tests (ti.init is per process: this run initialises Taichi on CUDA); test_probes.py holds
+# the device MLS fit against the numpy one (0.17.3)
+HYPARSHIELD_TEST_SPH_ARCH=cuda timeout 600 "$PY" -m pytest tests/test_sph.py tests/test_probes.py -q -rs \
   > "$OUT/pytest_cuda.txt" 2>&1 || echo "pytest exit $?" >> "$OUT/pytest_cuda.txt"
 # throughput: 1.5e5 particles (the CPU benchmark's size), then 1.04e6 and 7.7e6 (a fluid cube of
 # 96 and 192 particles a side; a GPU needs millions of particles to fill)
