@@ -133,7 +133,8 @@ def test_all_colours_in_one_launch_are_the_per_colour_launches_bitwise(ti_cfg):
     earlier colours (0.17.3): against one launch a colour (as on CUDA), 20 steps of seeded water in a box of 5 x
     blocks × 7 z rows (every unit has neighbours of each other colour) are bitwise the same, the laminar
     viscosity's fused steps among them, and every unit's flag is set once (one launch a colour sets the last
-    colour's)."""
+    colour's). What this pins is the hand-out: one launch covers every unit once, colour by colour; the waits
+    themselves seldom hold a thread on two cores (a colour's last unit and the next's first lie apart)."""
     from hyparshield.fluid.sph.solver.symmetric import colours, n_units
     from hyparshield.fluid.sph.solver.wcsph import Solver
 
