@@ -19,6 +19,7 @@ objects.)
 
 import taichi as ti
 
+from hyparshield.fluid.sph.solver.kernels import wendland
 from hyparshield.fluid.sph.solver.neighbours import FLUID
 
 
@@ -66,9 +67,7 @@ def mls_fit(posd: ti.types.ndarray(ndim=1), posp: ti.types.ndarray(ndim=1), velr
                                     r = ti.Vector([q[0] - px, q[1] - py, q[2] - pz], dt=ti.f64) / hs
                                     qq = r.norm()
                                     if qq < 2.0:
-                                        t = 1.0 - 0.5 * qq
-                                        t2 = t * t
-                                        wgt = mass / ti.cast(velrho[j][3], ti.f64) * (awen * t2 * t2 * (2.0 * qq + 1.0))
+                                        wgt = mass / ti.cast(velrho[j][3], ti.f64) * wendland(qq, awen)
                                         pj = ti.cast(posp[j][3], ti.f64)
                                         s0 += wgt
                                         s1 += wgt * r
